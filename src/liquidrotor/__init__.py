@@ -1,0 +1,55 @@
+"""liquidrotor: dynamics of liquid-filled rotors in hydrodynamic journal bearings."""
+
+from . import io, presets
+from .bearing import (
+    BearingContactError,
+    bearing_force_dimensional,
+    short_bearing_force,
+    short_bearing_jacobian,
+)
+from .io import load_rotor, save_rotor
+from .linear import (
+    balanced_stability,
+    bearing_coefficients,
+    equilibrium,
+    fixed_bearing_frequencies,
+    linear_eigenvalues,
+)
+from .parameters import (
+    Dimensional,
+    Dimensionless,
+    ParameterError,
+    ShortBearingWarning,
+    hz_to_omega_bar,
+    omega_bar_to_hz,
+    omega_bar_to_rad_s,
+    rad_s_to_omega_bar,
+)
+from .system import ConstantSpeedSystem, DimensionalSystem, matrices
+
+__all__ = [
+    "BearingContactError",
+    "ConstantSpeedSystem",
+    "Dimensional",
+    "DimensionalSystem",
+    "Dimensionless",
+    "ParameterError",
+    "ShortBearingWarning",
+    "balanced_stability",
+    "bearing_coefficients",
+    "bearing_force_dimensional",
+    "equilibrium",
+    "fixed_bearing_frequencies",
+    "hz_to_omega_bar",
+    "io",
+    "linear_eigenvalues",
+    "load_rotor",
+    "matrices",
+    "omega_bar_to_hz",
+    "omega_bar_to_rad_s",
+    "presets",
+    "rad_s_to_omega_bar",
+    "save_rotor",
+    "short_bearing_force",
+    "short_bearing_jacobian",
+]

@@ -1,0 +1,283 @@
+"""Short journal bearing with the Guembel (pi-film) condition, in closed form.
+
+The dimensionless short-bearing pressure, eq. (6) with ERRATA.md no. 2 (the
+bracket is linear), is
+
+    Pi = (B/2R)^2 * 3/H^3 * (dH/dphi + 2 dH/dtau) * (zbar^2 - 1),
+
+with the film height H = 1 - x cos(Phi) - y sin(Phi) (ERRATA.md no. 3; x, y the
+journal centre in clearance units, x pointing down). Integrating over the
+bearing width and over the half of the circumference where Pi >= 0 (Guembel),
+eq. (8) becomes
+
+    f = [f_x, f_y] = integral_{g < 0} g(Phi) / H^3 [cos Phi, sin Phi] dPhi,
+    g(Phi) = (w x - 2 y') sin Phi - (w y + 2 x') cos Phi,
+
+with F = eta_B R_B B_B^3 / (2 C^2) * f in SI units (velocities d/dt, w the
+rotor speed in rad/s) or F / (m g) = S_m f in Table 1's units (w = 1,
+velocities d/dtau). The region g < 0 is an interval of length pi whose ends are
+the zeros of g, so the integrand vanishes there and the Jacobian needs no
+boundary terms.
+
+In the frame turned by the attitude angle gamma (H = 1 - eps cos theta) all
+integrals have closed-form antiderivatives. They are written here in forms that
+stay exact as eps -> 0 (no 1/eps cancellation):
+
+    F1 = int 1/H     = 2/sqrt(1-eps^2) atan2(sqrt(1+eps) sin(t/2), sqrt(1-eps) cos(t/2))
+    F2 = int 1/H^2   = (eps sin t / H + F1) / (1 - eps^2)
+    F3 = int 1/H^3   = (eps sin t / H^2 + 3 F2 - F1) / (2 (1 - eps^2))
+    Fcc = int cos^2/H^3 = (sin t (3 eps + cos t (1 - 4 eps^2)) / H^2
+                          + (1 + 2 eps^2) F1) / (2 (1 - eps^2)^2)
+    Fsc = int sin cos/H^3 = -cos^2 t / (2 H^2)
+    Fss = F3 - Fcc
+    S4 = int sin/H^4 = -cos t (1 + H + H^2) / (3 H^3)
+
+and the integrals over H^4 the Jacobian needs follow from d/deps (int P/H^3)
+= 3 int P cos/H^4. The kernels are compiled with numba; the numpy entry points
+broadcast and refuse eps >= 1 (journal touching the bearing wall).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+__all__ = [
+    "BearingContactError",
+    "bearing_force_dimensional",
+    "bearing_scale",
+    "short_bearing_force",
+    "short_bearing_jacobian",
+]
+
+
+class BearingContactError(ValueError):
+    """The journal reached the bearing wall (eps >= 1): the film model no longer holds."""
+
+
+@nb.njit(cache=True, inline="always")
+def _antiderivatives(eps, s, c, sh, ch):
+    """Antiderivatives at theta and their eps-derivatives.
+
+    Parameters are eps, sin(theta), cos(theta), sin(theta/2), cos(theta/2) with
+    theta in (-2 pi, 2 pi), where the atan2 form of F1 is continuous.
+    Returns (Fcc, Fsc, Fss, dFcc, dFsc, dFss, S4), d = d/deps.
+    """
+    e2 = eps * eps
+    q = 1.0 - e2
+    h = 1.0 - eps * c
+    ih = 1.0 / h
+    ih2 = ih * ih
+    ih3 = ih2 * ih
+    f1 = 2.0 / math.sqrt(q) * math.atan2(math.sqrt(1.0 + eps) * sh, math.sqrt(1.0 - eps) * ch)
+    df1 = (s * ih + eps * f1) / q
+    f2 = (eps * s * ih + f1) / q
+    df2 = (s * ih + eps * s * c * ih2 + df1 + 2.0 * eps * f2) / q
+    d3 = 2.0 * q
+    f3 = (eps * s * ih2 + 3.0 * f2 - f1) / d3
+    df3 = (s * ih2 + 2.0 * eps * s * c * ih3 + 3.0 * df2 - df1 + 4.0 * eps * f3) / d3
+    poly = 3.0 * eps + c * (1.0 - 4.0 * e2)
+    dcc = 2.0 * q * q
+    fcc = (s * poly * ih2 + (1.0 + 2.0 * e2) * f1) / dcc
+    dn = (
+        s * (3.0 - 8.0 * eps * c) * ih2
+        + 2.0 * s * poly * c * ih3
+        + 4.0 * eps * f1
+        + (1.0 + 2.0 * e2) * df1
+    )
+    dfcc = (dn + 8.0 * eps * q * fcc) / dcc
+    fsc = -0.5 * c * c * ih2
+    dfsc = -c * c * c * ih3
+    s4 = -c * (1.0 + h + h * h) * ih3 / 3.0
+    return fcc, fsc, f3 - fcc, dfcc, dfsc, df3 - dfcc, s4
+
+
+@nb.njit(cache=True)
+def bearing_kernel(x, y, u, v, w):
+    """Short-bearing force and Jacobian for one journal state (compiled).
+
+    Parameters
+    ----------
+    x, y : float
+        Journal centre in clearance units (x down). Must satisfy x^2 + y^2 < 1.
+    u, v : float
+        Journal velocity in clearance units per unit time.
+    w : float
+        Rotor angular speed in the same time unit (1 in tau units).
+
+    Returns
+    -------
+    tuple
+        (fx, fy, fx_x, fx_y, fx_u, fx_v, fy_x, fy_y, fy_u, fy_v, fx_w, fy_w):
+        the force of the text above and its partial derivatives.
+    """
+    eps = math.sqrt(x * x + y * y)
+    if eps > 0.0:
+        cg = x / eps
+        sg = y / eps
+    else:
+        cg = 1.0
+        sg = 0.0
+    # velocity in the frame turned by gamma: radial xi', tangential eta'
+    ur = cg * u + sg * v
+    vt = -sg * u + cg * v
+    # g(theta) = A sin(theta) + Bc cos(theta) in that frame
+    a_ = w * eps - 2.0 * vt
+    bc = -2.0 * ur
+    beta = math.atan2(bc, a_)
+    # g < 0 on theta in (pi - beta, 2 pi - beta); shift the start into [-pi, pi)
+    t1 = math.pi - beta
+    if t1 >= math.pi:
+        t1 -= 2.0 * math.pi
+    sh = math.sin(0.5 * t1)
+    ch = math.cos(0.5 * t1)
+    s1 = 2.0 * sh * ch
+    c1 = ch * ch - sh * sh
+    # theta2 = theta1 + pi: sin, cos change sign; half angles (ch, -sh)
+    p_cc, p_sc, p_ss, p_dcc, p_dsc, p_dss, p_s4 = _antiderivatives(eps, -s1, -c1, ch, -sh)
+    m_cc, m_sc, m_ss, m_dcc, m_dsc, m_dss, m_s4 = _antiderivatives(eps, s1, c1, sh, ch)
+    jcc = p_cc - m_cc
+    jsc = p_sc - m_sc
+    jss = p_ss - m_ss
+    lccc = (p_dcc - m_dcc) / 3.0
+    lccs = (p_dsc - m_dsc) / 3.0
+    lcss = (p_dss - m_dss) / 3.0
+    lsss = (p_s4 - m_s4) - lccs
+    fr = a_ * jsc + bc * jcc
+    ft = a_ * jss + bc * jsc
+    # local Jacobian: positions (xi, eta), velocities (xi', eta')
+    r_x = w * jsc + 3.0 * (a_ * lccs + bc * lccc)
+    t_x = w * jss + 3.0 * (a_ * lcss + bc * lccs)
+    r_y = -w * jcc + 3.0 * (a_ * lcss + bc * lccs)
+    t_y = -w * jsc + 3.0 * (a_ * lsss + bc * lcss)
+    r_u = -2.0 * jcc
+    t_u = -2.0 * jsc
+    r_v = -2.0 * jsc
+    t_v = -2.0 * jss
+    # rotate back: f = R (fr, ft), J = R J_loc R^T with R = [[cg, -sg], [sg, cg]]
+    fx = cg * fr - sg * ft
+    fy = sg * fr + cg * ft
+    # R J
+    a11 = cg * r_x - sg * t_x
+    a12 = cg * r_y - sg * t_y
+    a21 = sg * r_x + cg * t_x
+    a22 = sg * r_y + cg * t_y
+    b11 = cg * r_u - sg * t_u
+    b12 = cg * r_v - sg * t_v
+    b21 = sg * r_u + cg * t_u
+    b22 = sg * r_v + cg * t_v
+    # (R J) R^T, R^T = [[cg, sg], [-sg, cg]]
+    fx_x = a11 * cg - a12 * sg
+    fx_y = a11 * sg + a12 * cg
+    fy_x = a21 * cg - a22 * sg
+    fy_y = a21 * sg + a22 * cg
+    fx_u = b11 * cg - b12 * sg
+    fx_v = b11 * sg + b12 * cg
+    fy_u = b21 * cg - b22 * sg
+    fy_v = b21 * sg + b22 * cg
+    # derivative with respect to the speed w: dg/dw = eps sin(theta)
+    fx_w = eps * (cg * jsc - sg * jss)
+    fy_w = eps * (sg * jsc + cg * jss)
+    return fx, fy, fx_x, fx_y, fx_u, fx_v, fy_x, fy_y, fy_u, fy_v, fx_w, fy_w
+
+
+@nb.njit(cache=True)
+def _force_loop(x, y, u, v, w, out):
+    for i in range(x.size):
+        r = bearing_kernel(x[i], y[i], u[i], v[i], w[i])
+        for k in range(12):
+            out[i, k] = r[k]
+
+
+def _check_contact(x: np.ndarray, y: np.ndarray) -> None:
+    eps = np.hypot(x, y)
+    bad = ~(eps < 1.0)
+    if np.any(bad):
+        i = int(np.flatnonzero(bad)[0])
+        raise BearingContactError(
+            f"journal eccentricity eps = {float(eps.flat[i])!r} >= 1 at state index {i} "
+            f"(x={float(x.flat[i])!r}, y={float(y.flat[i])!r}): the journal touches the "
+            "bearing wall, "
+            "where the short-bearing film model does not hold"
+        )
+
+
+def _evaluate(x, y, dx, dy, w=1.0) -> tuple[np.ndarray, tuple[int, ...]]:
+    arrs = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (x, y, dx, dy, w)))
+    shape = arrs[0].shape
+    flat = [np.ascontiguousarray(a).ravel() for a in arrs]
+    for name, a in zip(("x", "y", "dx", "dy", "w"), flat, strict=True):
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"short_bearing_force: {name} contains non-finite values")
+    _check_contact(flat[0], flat[1])
+    out = np.empty((flat[0].size, 12))
+    _force_loop(*flat, out)
+    return out, shape
+
+
+def short_bearing_force(x, y, dx, dy, w=1.0) -> tuple[np.ndarray, np.ndarray]:
+    """Dimensionless short-bearing force, eqs. (6)-(8) with the Guembel condition.
+
+    Parameters
+    ----------
+    x, y : array_like
+        Journal centre in clearance units (x down, y horizontal); eps = hypot(x, y) < 1.
+    dx, dy : array_like
+        Journal velocity, derivatives with respect to tau = omega t.
+    w : array_like, optional
+        Rotor speed in the time unit of the velocities; 1 (default) in tau units.
+
+    Returns
+    -------
+    fx, fy : numpy.ndarray
+        The force with F / (m g) = S_m * f (Table 1), broadcast to a common shape.
+
+    Raises
+    ------
+    BearingContactError
+        If any state has eps >= 1 (journal touching the bearing).
+    ValueError
+        If any input is not finite.
+
+    Examples
+    --------
+    >>> fx, fy = short_bearing_force(0.5, 0.0, 0.0, 0.0)
+    >>> round(float(fx), 6), round(float(fy), 6)
+    (-0.888889, 1.2092)
+    """
+    out, shape = _evaluate(x, y, dx, dy, w)
+    return out[:, 0].reshape(shape), out[:, 1].reshape(shape)
+
+
+def short_bearing_jacobian(x, y, dx, dy, w=1.0) -> np.ndarray:
+    """Jacobian d(fx, fy)/d(x, y, dx, dy) of :func:`short_bearing_force`, shape (..., 2, 4)."""
+    out, shape = _evaluate(x, y, dx, dy, w)
+    return out[:, 2:10].reshape((*shape, 2, 4))
+
+
+def bearing_scale(R_B: float, B_B: float, C: float, eta_B: float) -> float:
+    """Force scale eta_B R_B B_B^3 / (2 C^2) in N s, so that F = scale * f(w = omega)."""
+    return eta_B * R_B * B_B**3 / (2.0 * C**2)
+
+
+def bearing_force_dimensional(x, y, xdot, ydot, omega, *, R_B, B_B, C, eta_B):
+    """Short-bearing force in newtons, eq. (8).
+
+    Parameters
+    ----------
+    x, y : array_like
+        Journal centre in m. xdot, ydot: velocity in m/s. omega: rotor speed in rad/s.
+    R_B, B_B, C, eta_B : float
+        Bearing radius (m), width (m), radial clearance (m), viscosity (Pa s).
+
+    Returns
+    -------
+    Fx, Fy : numpy.ndarray
+        Force on the journal in N.
+    """
+    x, y, xdot, ydot = (np.asarray(a, dtype=float) / C for a in (x, y, xdot, ydot))
+    out, shape = _evaluate(x, y, xdot, ydot, omega)
+    k = bearing_scale(R_B, B_B, C, eta_B)
+    return k * out[:, 0].reshape(shape), k * out[:, 1].reshape(shape)

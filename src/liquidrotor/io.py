@@ -1,0 +1,145 @@
+"""Rotor files (TOML) and result files (NetCDF).
+
+A rotor file holds exactly one of two tables::
+
+    description = "optional free text"
+
+    [dimensional]          # SI units, the fields of liquidrotor.Dimensional
+    m_B = 0.1
+    ...
+
+or ``[dimensionless]`` with the fields of :class:`~liquidrotor.Dimensionless`.
+Unknown or missing keys are errors; floats are written with ``repr`` so that a
+round trip is exact. Result files are written to a temporary name and renamed
+when complete, so no half-written file is left behind.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import tempfile
+import tomllib
+from pathlib import Path
+
+import tomli_w
+
+from .parameters import Dimensional, Dimensionless, ParameterError
+
+__all__ = ["load_rotor", "rotor_from_dict", "rotor_to_dict", "save_rotor", "write_netcdf"]
+
+_TABLES = {"dimensional": Dimensional, "dimensionless": Dimensionless}
+
+
+def _field_names(cls) -> tuple[set[str], set[str]]:
+    names = {f.name for f in dataclasses.fields(cls)}
+    required = {
+        f.name
+        for f in dataclasses.fields(cls)
+        if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
+    }
+    return names, required
+
+
+def rotor_to_dict(rotor: Dimensional | Dimensionless) -> dict:
+    """The rotor as ``{"dimensional": {...}}`` or ``{"dimensionless": {...}}`` (no None values)."""
+    for key, cls in _TABLES.items():
+        if isinstance(rotor, cls):
+            values = {
+                f.name: getattr(rotor, f.name)
+                for f in dataclasses.fields(cls)
+                if getattr(rotor, f.name) is not None
+            }
+            return {key: values}
+    raise TypeError(f"expected Dimensional or Dimensionless, got {type(rotor).__name__}")
+
+
+def rotor_from_dict(data: dict, source: str = "rotor") -> Dimensional | Dimensionless:
+    """Build a rotor from the dictionary form of a rotor file, checking every key."""
+    extra = set(data) - set(_TABLES) - {"description"}
+    if extra:
+        raise ParameterError(
+            f"{source}: unknown top-level key(s) {sorted(extra)}; expected one table "
+            "[dimensional] or [dimensionless] and optionally 'description'"
+        )
+    tables = [k for k in _TABLES if k in data]
+    if len(tables) != 1:
+        raise ParameterError(
+            f"{source}: needs exactly one of the tables [dimensional] or [dimensionless], "
+            f"found {tables or 'none'}"
+        )
+    key = tables[0]
+    cls = _TABLES[key]
+    table = data[key]
+    if not isinstance(table, dict):
+        raise ParameterError(f"{source}: [{key}] must be a table")
+    names, required = _field_names(cls)
+    unknown = set(table) - names
+    if unknown:
+        raise ParameterError(
+            f"{source}: unknown key(s) {sorted(unknown)} in [{key}]; allowed: {sorted(names)}"
+        )
+    missing = required - set(table)
+    if missing:
+        raise ParameterError(f"{source}: missing key(s) {sorted(missing)} in [{key}]")
+    for k, v in table.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ParameterError(f"{source}: [{key}] {k} must be a number, got {v!r}")
+    return cls(**{k: float(v) for k, v in table.items()})
+
+
+def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless:
+    """Read a rotor from a TOML file.
+
+    Raises
+    ------
+    FileNotFoundError
+        If the file does not exist.
+    ParameterError
+        On a TOML syntax error, an unknown or missing key, or an invalid value.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"rotor file not found: {path}")
+    try:
+        with path.open("rb") as fh:
+            data = tomllib.load(fh)
+    except tomllib.TOMLDecodeError as exc:
+        raise ParameterError(f"{path}: not valid TOML: {exc}") from None
+    return rotor_from_dict(data, source=str(path))
+
+
+def _atomic_write(path: Path, write) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def save_rotor(
+    rotor: Dimensional | Dimensionless, path: str | os.PathLike, description: str = ""
+) -> Path:
+    """Write a rotor to a TOML file (exact round trip with :func:`load_rotor`)."""
+    data = rotor_to_dict(rotor)
+    if description:
+        data = {"description": description, **data}
+    path = Path(path)
+
+    def write(tmp):
+        with open(tmp, "wb") as fh:
+            tomli_w.dump(data, fh)
+
+    _atomic_write(path, write)
+    return path
+
+
+def write_netcdf(ds, path: str | os.PathLike) -> Path:
+    """Save an xarray Dataset as NetCDF atomically (temporary file, then rename)."""
+    path = Path(path)
+    _atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"))
+    return path

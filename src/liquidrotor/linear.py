@@ -1,0 +1,303 @@
+"""Linear analysis: fixed-bearing frequencies, static equilibrium, balanced-rotor stability.
+
+All speeds are omega_bar = omega sqrt(C/g) and all eigenvalues are returned in
+units of sqrt(g/C) (lambda_bar = omega_bar * lambda_tau), so that a whirl at
+frequency Omega has Im(lambda_bar) = Omega sqrt(C/g) and the whirl frequency
+ratio is Im(lambda_bar) / omega_bar.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+from scipy.optimize import brentq
+
+from .bearing import bearing_kernel
+from .parameters import Dimensional, Dimensionless
+from .system import ConstantSpeedSystem, matrices
+
+__all__ = [
+    "BalancedStability",
+    "BearingCoefficients",
+    "Equilibrium",
+    "balanced_stability",
+    "bearing_coefficients",
+    "equilibrium",
+    "fixed_bearing_frequencies",
+    "linear_eigenvalues",
+    "static_bearing_force",
+]
+
+
+def _dimless(p) -> Dimensionless:
+    if isinstance(p, (Dimensional, Dimensionless)):
+        return p.to_dimensionless()
+    raise TypeError(f"expected Dimensional or Dimensionless, got {type(p).__name__}")
+
+
+def _check_speed(name: str, w) -> float:
+    w = float(w)
+    if not (math.isfinite(w) and w > 0.0):
+        raise ValueError(f"{name} must be a finite number > 0, got {w!r}")
+    return w
+
+
+def fixed_bearing_frequencies(p: Dimensional | Dimensionless) -> np.ndarray:
+    """Eigenfrequencies omega_bar of the rotor on fixed bearings (undamped, non-rotating).
+
+    The journal is held at the bearing centre; what remains is the disk on the
+    shaft spring k_D and, when filled, the ring on k_R (one direction; the other
+    is identical). Empty: omega_bar^2 = k_D / m_D in Table 1's groups.
+
+    Returns
+    -------
+    numpy.ndarray
+        Ascending omega_bar, one value (empty) or two (filled).
+
+    Examples
+    --------
+    >>> from liquidrotor import Dimensionless
+    >>> p = Dimensionless(m_B=0.1, m_D=0.9, k_D=0.9 * 4.52**2, d_a=0.0, rho=0.0, sigma=1.0)
+    >>> fixed_bearing_frequencies(p).round(2)
+    array([4.52])
+    """
+    q = _dimless(p)
+    mats = matrices(q)
+    idx = [2, 4] if q.is_filled else [2]
+    K = mats.K0[np.ix_(idx, idx)]
+    M = mats.M[np.ix_(idx, idx)]
+    w2 = scipy.linalg.eigh(K, M, eigvals_only=True)
+    return np.sqrt(np.sort(w2))
+
+
+def static_bearing_force(eps) -> tuple[np.ndarray, np.ndarray]:
+    """Ocvirk's static short-bearing force (f_r, f_t) along and across the journal offset.
+
+    f_r = -2 eps^2 / (1 - eps^2)^2, f_t = (pi/2) eps / (1 - eps^2)^(3/2).
+    """
+    e = np.asarray(eps, dtype=float)
+    q = 1.0 - e * e
+    return -2.0 * e * e / q**2, 0.5 * math.pi * e / q**1.5
+
+
+def _static_eccentricity(S_m: float) -> float:
+    """Eccentricity at which S_m |f_static(eps)| = 1 (the bearing carries m g)."""
+
+    def resid(e):
+        fr, ft = static_bearing_force(e)
+        return S_m * math.hypot(float(fr), float(ft)) - 1.0
+
+    return brentq(resid, 0.0, 1.0 - 1e-15, xtol=1e-15, rtol=1e-15, maxiter=200)
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """Static equilibrium of the balanced rotor at constant speed.
+
+    Attributes
+    ----------
+    omega_bar : float
+    x : numpy.ndarray
+        Positions [x_B, y_B, x_D, y_D, (x_R, y_R)] in clearance units.
+    eps, gamma : float
+        Journal eccentricity and attitude (angle of the offset from the downward x axis, rad).
+    S_m : float
+        Modified Sommerfeld number sigma * omega_bar.
+    """
+
+    omega_bar: float
+    x: np.ndarray
+    eps: float
+    gamma: float
+    S_m: float
+
+    @property
+    def state(self) -> np.ndarray:
+        """First-order state [x, 0] of :class:`~liquidrotor.system.ConstantSpeedSystem`."""
+        return np.concatenate([self.x, np.zeros_like(self.x)])
+
+
+def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium:
+    """Static equilibrium of the balanced rotor (rho = 0) at omega_bar.
+
+    The bearing carries the whole weight, S_m f(x_B, y_B, 0, 0) = (-1, 0). Its
+    eccentricity follows from Ocvirk's closed form, the attitude from
+    atan2(f_t, f_r); the shaft and ring deflections from the linear rows of
+    eq. (15a) (the ring lags behind under the circulatory terms).
+    """
+    q = _dimless(p)
+    w = _check_speed("omega_bar", omega_bar)
+    S_m = q.S_m(w)
+    eps = _static_eccentricity(S_m)
+    fr, ft = static_bearing_force(eps)
+    gamma = math.pi - math.atan2(float(ft), float(fr))
+    mats = matrices(q)
+    n = mats.M.shape[0]
+    x = np.zeros(n)
+    x[0] = eps * math.cos(gamma)
+    x[1] = eps * math.sin(gamma)
+    K = mats.K0 + w * mats.K1
+    rhs = mats.gravity[2:] - K[2:, :2] @ x[:2]
+    x[2:] = np.linalg.solve(K[2:, 2:], rhs)
+    return Equilibrium(w, x, eps, gamma, S_m)
+
+
+def linear_eigenvalues(p: Dimensional | Dimensionless, omega_bar: float) -> np.ndarray:
+    """Eigenvalues of the balanced rotor linearised at its equilibrium, in units of sqrt(g/C).
+
+    Sorted by descending real part.
+    """
+    q = _dimless(p)
+    eq = equilibrium(q, omega_bar)
+    sys = ConstantSpeedSystem(q, eq.omega_bar)
+    A = sys._eval(0.0, eq.state, True, rho=0.0)[1]
+    lam = np.linalg.eigvals(A) * eq.omega_bar
+    return lam[np.argsort(-lam.real, kind="stable")]
+
+
+@dataclass(frozen=True)
+class BalancedStability:
+    """Stability of the balanced rotor's equilibrium over a speed range.
+
+    Attributes
+    ----------
+    omega : float or None
+        First onset speed omega_bar (stable below, unstable above); None when
+        stable throughout. If the range already starts unstable, ``omega`` is
+        omega_min and ``unstable_at_start`` is True.
+    whirl_ratio : float or None
+        Frequency of the critical mode over the rotor speed at the onset.
+    crossings : list of (float, str)
+        Every located change of stability, ("loss" or "gain").
+    omega_grid, eigenvalues, eps :
+        The scan: speeds, eigenvalues (units sqrt(g/C)) and static eccentricities.
+    """
+
+    omega: float | None
+    whirl_ratio: float | None
+    crossings: list
+    unstable_at_start: bool
+    omega_grid: np.ndarray
+    eigenvalues: np.ndarray
+    eps: np.ndarray
+
+    def to_dataset(self):
+        """The scan as an xarray Dataset with units."""
+        import xarray as xr
+
+        ds = xr.Dataset(
+            {
+                "eigenvalue_real": (("omega_bar", "mode"), self.eigenvalues.real),
+                "eigenvalue_imag": (("omega_bar", "mode"), self.eigenvalues.imag),
+                "eps_B": ("omega_bar", self.eps),
+            },
+            coords={"omega_bar": self.omega_grid},
+        )
+        ds["eigenvalue_real"].attrs["units"] = "sqrt(g/C)"
+        ds["eigenvalue_imag"].attrs["units"] = "sqrt(g/C)"
+        ds["eps_B"].attrs["units"] = "1"
+        ds["omega_bar"].attrs["units"] = "1"
+        ds.attrs["onset_omega_bar"] = np.nan if self.omega is None else self.omega
+        ds.attrs["whirl_ratio"] = np.nan if self.whirl_ratio is None else self.whirl_ratio
+        return ds
+
+    def plot(self, ax=None):
+        """Growth rate and whirl ratio of the least stable mode against speed."""
+        from .plots import plot_balanced_stability
+
+        return plot_balanced_stability(self, ax=ax)
+
+
+def _growth(q: Dimensionless, w: float) -> float:
+    return float(linear_eigenvalues(q, w)[0].real)
+
+
+def balanced_stability(
+    p: Dimensional | Dimensionless,
+    omega_min: float = 0.5,
+    omega_max: float = 10.0,
+    n: int = 200,
+) -> BalancedStability:
+    """Scan the balanced rotor's linear stability and locate the onset speed.
+
+    Parameters
+    ----------
+    p : Dimensional or Dimensionless
+    omega_min, omega_max : float
+        Speed range omega_bar (0 < omega_min < omega_max).
+    n : int
+        Number of scan points (>= 2); crossings are refined with Brent's method
+        to about 1e-10 in omega_bar.
+
+    Returns
+    -------
+    BalancedStability
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> st = balanced_stability(presets.paper(), 1.0, 8.0, n=40)
+    >>> st.omega is not None
+    True
+    """
+    q = _dimless(p)
+    lo = _check_speed("omega_min", omega_min)
+    hi = _check_speed("omega_max", omega_max)
+    if not hi > lo:
+        raise ValueError(f"omega_max = {hi!r} must be > omega_min = {lo!r}")
+    if int(n) < 2:
+        raise ValueError(f"n must be >= 2, got {n!r}")
+    grid = np.linspace(lo, hi, int(n))
+    lams = np.array([linear_eigenvalues(q, w) for w in grid])
+    eps = np.array([equilibrium(q, w).eps for w in grid])
+    growth = lams[:, 0].real
+    crossings = []
+    for i in range(len(grid) - 1):
+        g0, g1 = growth[i], growth[i + 1]
+        if (g0 < 0.0) != (g1 < 0.0):
+            w = brentq(lambda s: _growth(q, s), grid[i], grid[i + 1], xtol=1e-12, rtol=1e-14)
+            crossings.append((w, "loss" if g0 < 0.0 else "gain"))
+    unstable_start = bool(growth[0] >= 0.0)
+    onset = lo if unstable_start else next((w for w, k in crossings if k == "loss"), None)
+    ratio = None
+    if onset is not None:
+        lam = linear_eigenvalues(q, onset)[0]
+        ratio = abs(lam.imag) / onset
+    return BalancedStability(onset, ratio, crossings, unstable_start, grid, lams, eps)
+
+
+@dataclass(frozen=True)
+class BearingCoefficients:
+    """Linearised bearing coefficients at the static equilibrium.
+
+    ``K`` (N/m) and ``D`` (N s/m) for a dimensional rotor, with F = -K dx - D dx'
+    (rows/columns x, y); ``K_bar = K C / W`` and ``D_bar = D C omega / W`` with
+    W = m g the bearing load, as design tables give them.
+    """
+
+    omega_bar: float
+    eps: float
+    K_bar: np.ndarray
+    D_bar: np.ndarray
+    K: np.ndarray | None
+    D: np.ndarray | None
+
+
+def bearing_coefficients(p: Dimensional | Dimensionless, omega_bar: float) -> BearingCoefficients:
+    """Linearised stiffness and damping of one bearing at the balanced rotor's equilibrium."""
+    q = _dimless(p)
+    eq = equilibrium(q, omega_bar)
+    r = bearing_kernel(eq.x[0], eq.x[1], 0.0, 0.0, 1.0)
+    jac = np.array(r[2:10]).reshape(2, 4)
+    K_bar = -eq.S_m * jac[:, :2]
+    D_bar = -eq.S_m * jac[:, 2:]
+    K = D = None
+    if isinstance(p, Dimensional):
+        W = p.m * p.g
+        omega = p.rad_s(eq.omega_bar)
+        K = K_bar * W / p.C
+        D = D_bar * W / (p.C * omega)
+    return BearingCoefficients(eq.omega_bar, eq.eps, K_bar, D_bar, K, D)

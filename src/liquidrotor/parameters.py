@@ -1,0 +1,399 @@
+"""Rotor parameters: one half of the symmetric rotor, dimensional and dimensionless (Table 1).
+
+Two frozen dataclasses describe a rotor:
+
+* :class:`Dimensional` in SI units, as eqs. (1), (10)-(14) use them;
+* :class:`Dimensionless` with the groups of Table 1, as eqs. (15)-(18) use them.
+
+Both validate on construction and name the offending parameter. An empty rotor
+has ``m_R = 0`` and its ring parameters omitted (``None``) or zero.
+``.variant(...)`` turns a filled rotor into the three models of section 3.
+
+Conventions (ERRATA.md): x points down (gravity +x), the rotor turns from x
+towards y; m = m_B + m_D (+ m_R) is the mass of one half of the rotor, carried
+by one bearing; sigma = eta_B R_B B_B^3 / (2 C^2 m sqrt(C g)) (B cubed, no. 4).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import warnings
+from dataclasses import dataclass, fields
+from typing import Literal
+
+__all__ = [
+    "Dimensional",
+    "Dimensionless",
+    "ParameterError",
+    "ShortBearingWarning",
+    "Variant",
+    "hz_to_omega_bar",
+    "omega_bar_to_hz",
+    "omega_bar_to_rad_s",
+    "rad_s_to_omega_bar",
+]
+
+Variant = Literal["empty", "filled", "equivalent_mass"]
+Imbalance = Literal["whole_disk", "liquid_on_axis"]
+_VARIANTS = ("empty", "filled", "equivalent_mass")
+_IMBALANCE = ("whole_disk", "liquid_on_axis")
+
+
+class ParameterError(ValueError):
+    """A rotor parameter is missing, not finite, or outside its admissible range."""
+
+
+class ShortBearingWarning(UserWarning):
+    """B_B >= R_B: the short-bearing assumption of eq. (6) is questionable."""
+
+
+def _finite(name: str, value) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{name} must be a real number, got {value!r}") from None
+    if isinstance(value, bool) or not math.isfinite(v):
+        raise ParameterError(f"{name} must be a finite real number, got {value!r}")
+    return v
+
+
+def _positive(obj, *names: str) -> None:
+    for n in names:
+        if getattr(obj, n) <= 0.0:
+            raise ParameterError(f"{n} must be > 0, got {getattr(obj, n)!r}")
+
+
+def _nonnegative(obj, *names: str) -> None:
+    for n in names:
+        if getattr(obj, n) < 0.0:
+            raise ParameterError(f"{n} must be >= 0, got {getattr(obj, n)!r}")
+
+
+def _normalise_ring(obj, ring: tuple[str, ...], required: tuple[str, ...]) -> None:
+    """Coerce numbers; ring parameters are None/0 for an empty rotor, required when filled."""
+    for f in fields(obj):
+        v = getattr(obj, f.name)
+        if v is None:
+            continue
+        object.__setattr__(obj, f.name, _finite(f.name, v))
+    filled = obj.m_R > 0.0
+    for n in ring:
+        v = getattr(obj, n)
+        if filled and v is None:
+            if n in required:
+                raise ParameterError(f"{n} is required for a filled rotor (m_R = {obj.m_R!r} > 0)")
+            object.__setattr__(obj, n, 0.0)
+        elif not filled:
+            if v not in (None, 0.0):
+                raise ParameterError(
+                    f"{n} = {v!r} is given but m_R = 0 (empty rotor): omit it or set it to 0"
+                )
+            object.__setattr__(obj, n, None)
+
+
+def _check_variant(p, name: str, imbalance: str) -> None:
+    if name not in _VARIANTS:
+        raise ParameterError(f"variant must be one of {_VARIANTS}, got {name!r}")
+    if imbalance not in _IMBALANCE:
+        raise ParameterError(f"imbalance must be one of {_IMBALANCE}, got {imbalance!r}")
+    if name != "empty" and not p.is_filled:
+        raise ParameterError(f"variant {name!r} needs a filled rotor (m_R > 0); this one is empty")
+
+
+@dataclass(frozen=True)
+class Dimensional:
+    """One half of the symmetric rotor in SI units (section 2, fig. 1).
+
+    Parameters
+    ----------
+    m_B : float
+        Journal (bearing point) mass, kg.
+    m_D : float
+        Disk mass (one half), kg.
+    k_D : float
+        Shaft stiffness between disk and journal, N/m.
+    d_a : float
+        External damping of the disk, N s/m.
+    e_D : float
+        Imbalance: offset of the disk's centre of gravity, m.
+    R_B, B_B, C : float
+        Bearing radius, width and radial clearance, m.
+    eta_B : float
+        Oil viscosity, Pa s.
+    m_R : float
+        Mass of the liquid ring, kg (0 for an empty rotor).
+    R_R : float
+        Ring (contact line) radius, m; L = 2 pi R_R.
+    J_R : float
+        Moment of inertia of the ring about the axis, kg m^2.
+    k_R : float
+        Ring spring stiffness, N/m.
+    xi, zeta : float
+        Viscous and "gyroscopic" friction coefficients of eq. (9), N s/m^2.
+    R_F : float
+        Inner radius of the liquid in the rotationally symmetric state, m.
+    g : float
+        Gravity, m/s^2 (default 9.81).
+    m_e : float, optional
+        Mass that carries the imbalance offset e_D (default m_D); the imbalance
+        force is m_e e_D omega^2. Set by the equivalent-mass variant.
+    """
+
+    m_B: float
+    m_D: float
+    k_D: float
+    d_a: float
+    e_D: float
+    R_B: float
+    B_B: float
+    C: float
+    eta_B: float
+    m_R: float = 0.0
+    R_R: float | None = None
+    J_R: float | None = None
+    k_R: float | None = None
+    xi: float | None = None
+    zeta: float | None = None
+    R_F: float | None = None
+    g: float = 9.81
+    m_e: float | None = None
+
+    _RING = ("R_R", "J_R", "k_R", "xi", "zeta", "R_F")
+
+    def __post_init__(self) -> None:
+        if self.m_R is None:
+            object.__setattr__(self, "m_R", 0.0)
+        _normalise_ring(self, self._RING, ("R_R", "J_R", "k_R", "R_F"))
+        _positive(self, "m_B", "m_D", "k_D", "R_B", "B_B", "C", "eta_B", "g")
+        _nonnegative(self, "d_a", "e_D", "m_R")
+        if self.is_filled:
+            _positive(self, "R_R", "J_R", "k_R", "R_F")
+            _nonnegative(self, "xi")
+        if self.m_e is None:
+            object.__setattr__(self, "m_e", self.m_D)
+        _nonnegative(self, "m_e")
+        if self.B_B >= self.R_B:
+            warnings.warn(
+                f"B_B = {self.B_B!r} m >= R_B = {self.R_B!r} m: the short-bearing "
+                "assumption (B_B < R_B, eq. 6) is questionable",
+                ShortBearingWarning,
+                stacklevel=3,
+            )
+
+    # ---------------------------------------------------------------- derived
+    @property
+    def is_filled(self) -> bool:
+        """True when the rotor carries a liquid ring (m_R > 0)."""
+        return self.m_R > 0.0
+
+    @property
+    def m(self) -> float:
+        """Normalising mass m = m_B + m_D (+ m_R) of Table 1, kg."""
+        return self.m_B + self.m_D + self.m_R
+
+    @property
+    def L(self) -> float:
+        """Contact line length 2 pi R_R, m (0 for an empty rotor)."""
+        return 2.0 * math.pi * self.R_R if self.is_filled else 0.0
+
+    @property
+    def d_xi(self) -> float:
+        """xi L, N s/m."""
+        return self.xi * self.L if self.is_filled else 0.0
+
+    @property
+    def d_zeta(self) -> float:
+        """zeta L, N s/m."""
+        return self.zeta * self.L if self.is_filled else 0.0
+
+    @property
+    def time_scale(self) -> float:
+        """sqrt(C/g) in s: omega_bar = omega * time_scale."""
+        return math.sqrt(self.C / self.g)
+
+    def omega_bar(self, f_hz: float) -> float:
+        """Dimensionless speed omega_bar = 2 pi f sqrt(C/g) of a speed in Hz."""
+        return hz_to_omega_bar(f_hz, self.C, self.g)
+
+    def hz(self, omega_bar: float) -> float:
+        """Rotor speed in Hz of a dimensionless speed."""
+        return omega_bar_to_hz(omega_bar, self.C, self.g)
+
+    def rad_s(self, omega_bar: float) -> float:
+        """Rotor speed in rad/s of a dimensionless speed."""
+        return omega_bar_to_rad_s(omega_bar, self.C, self.g)
+
+    def replace(self, **changes) -> Dimensional:
+        """A copy with some parameters changed (validated again)."""
+        return dataclasses.replace(self, **changes)
+
+    def to_dimensionless(self) -> Dimensionless:
+        """The groups of Table 1 (sigma as in ERRATA.md no. 4)."""
+        m, C, g = self.m, self.C, self.g
+        ts = math.sqrt(C / g)
+        kw = dict(
+            m_B=self.m_B / m,
+            m_D=self.m_D / m,
+            m_R=self.m_R / m,
+            k_D=C / (m * g) * self.k_D,
+            d_a=self.d_a / m * ts,
+            rho=self.e_D / C,
+            sigma=self.eta_B * self.R_B * self.B_B**3 / (2.0 * C**2 * m * math.sqrt(C * g)),
+            m_e=self.m_e / m,
+        )
+        if self.is_filled:
+            kw.update(
+                k_R=C / (m * g) * self.k_R,
+                d_xi=self.d_xi / m * ts,
+                d_zeta=self.d_zeta / m * ts,
+                J_R=self.J_R / (m * self.R_R * C),
+                d_R=self.xi * self.L * self.R_R / (m * math.sqrt(C * g)),
+            )
+        return Dimensionless(**kw)
+
+    def variant(self, name: Variant, imbalance: Imbalance = "whole_disk") -> Dimensional:
+        """The empty, filled or equivalent-mass rotor of section 3.
+
+        Parameters
+        ----------
+        name : {"empty", "filled", "equivalent_mass"}
+            "empty" removes the liquid; "filled" is the rotor itself; "equivalent_mass"
+            adds the ring's mass to the disk and removes the liquid coupling.
+        imbalance : {"whole_disk", "liquid_on_axis"}
+            Equivalent-mass rotor only (ERRATA.md no. 9): the heavier disk keeps the
+            offset e_D (force (m_D + m_R) e_D omega^2, default), or the added liquid mass
+            sits on the axis (force m_D e_D omega^2, as for the filled rotor).
+        """
+        _check_variant(self, name, imbalance)
+        if name == "filled" or (name == "empty" and not self.is_filled):
+            return self
+        ring = dict.fromkeys(self._RING)
+        if name == "empty":
+            return dataclasses.replace(self, m_R=0.0, m_e=None, **ring)
+        m_d = self.m_D + self.m_R
+        m_e = m_d if imbalance == "whole_disk" else self.m_D
+        return dataclasses.replace(self, m_D=m_d, m_R=0.0, m_e=m_e, **ring)
+
+
+@dataclass(frozen=True)
+class Dimensionless:
+    """The dimensionless groups of Table 1 for one half of the rotor.
+
+    Parameters
+    ----------
+    m_B, m_D, m_R : float
+        Masses m_i / m; they must sum to 1 (m_R = 0 for an empty rotor).
+    k_D, k_R : float
+        Stiffnesses k_i C / (m g).
+    d_a, d_xi, d_zeta : float
+        Damping/friction d_i / m sqrt(C/g) with d_xi = xi L, d_zeta = zeta L.
+    rho : float
+        Imbalance e_D / C.
+    sigma : float
+        Reciprocal load parameter sigma = S_m / omega_bar (ERRATA.md no. 4);
+        sigma -> infinity is the unloaded bearing.
+    J_R : float
+        Ring inertia J_R / (m R_R C).
+    d_R : float
+        Rotational damping xi L R_R / (m sqrt(C g)).
+    m_e : float, optional
+        Mass fraction carrying the imbalance (default m_D); imbalance force m_e rho omega_bar^2.
+    """
+
+    m_B: float
+    m_D: float
+    k_D: float
+    d_a: float
+    rho: float
+    sigma: float
+    m_R: float = 0.0
+    k_R: float | None = None
+    d_xi: float | None = None
+    d_zeta: float | None = None
+    J_R: float | None = None
+    d_R: float | None = None
+    m_e: float | None = None
+
+    _RING = ("k_R", "d_xi", "d_zeta", "J_R", "d_R")
+
+    def __post_init__(self) -> None:
+        if self.m_R is None:
+            object.__setattr__(self, "m_R", 0.0)
+        _normalise_ring(self, self._RING, ("k_R",))
+        _positive(self, "m_B", "m_D", "k_D", "sigma")
+        _nonnegative(self, "d_a", "rho", "m_R")
+        total = self.m_B + self.m_D + self.m_R
+        if abs(total - 1.0) > 1e-9:
+            raise ParameterError(f"dimensionless masses must sum to 1: m_B + m_D + m_R = {total!r}")
+        if self.is_filled:
+            _positive(self, "k_R")
+            _nonnegative(self, "d_xi")
+        if self.m_e is None:
+            object.__setattr__(self, "m_e", self.m_D)
+        _nonnegative(self, "m_e")
+
+    @property
+    def is_filled(self) -> bool:
+        """True when the rotor carries a liquid ring (m_R > 0)."""
+        return self.m_R > 0.0
+
+    def S_m(self, omega_bar: float) -> float:
+        """Modified Sommerfeld number S_m = sigma * omega_bar (Table 1)."""
+        return self.sigma * omega_bar
+
+    def replace(self, **changes) -> Dimensionless:
+        """A copy with some parameters changed (validated again)."""
+        return dataclasses.replace(self, **changes)
+
+    def to_dimensionless(self) -> Dimensionless:
+        """Itself (so that analyses accept either class)."""
+        return self
+
+    def variant(self, name: Variant, imbalance: Imbalance = "whole_disk") -> Dimensionless:
+        """The empty, filled or equivalent-mass rotor of section 3 in Table 1's groups.
+
+        The empty rotor is normalised by its own mass m_B + m_D, so every group
+        that contains m is rescaled by 1 / (1 - m_R). See :meth:`Dimensional.variant`.
+        """
+        _check_variant(self, name, imbalance)
+        if name == "filled" or (name == "empty" and not self.is_filled):
+            return self
+        ring = dict.fromkeys(self._RING)
+        if name == "empty":
+            s = 1.0 / (1.0 - self.m_R)
+            return dataclasses.replace(
+                self,
+                m_B=self.m_B * s,
+                m_D=1.0 - self.m_B * s,
+                m_R=0.0,
+                k_D=self.k_D * s,
+                d_a=self.d_a * s,
+                sigma=self.sigma * s,
+                m_e=self.m_e * s,
+                **ring,
+            )
+        m_d = self.m_D + self.m_R
+        m_e = m_d if imbalance == "whole_disk" else self.m_D
+        return dataclasses.replace(self, m_D=m_d, m_R=0.0, m_e=m_e, **ring)
+
+
+# ------------------------------------------------------------ speed conversions
+def hz_to_omega_bar(f_hz: float, C: float, g: float = 9.81) -> float:
+    """omega_bar = 2 pi f sqrt(C/g) (Table 1)."""
+    return 2.0 * math.pi * f_hz * math.sqrt(C / g)
+
+
+def omega_bar_to_hz(omega_bar: float, C: float, g: float = 9.81) -> float:
+    """Speed in Hz of omega_bar."""
+    return omega_bar / (2.0 * math.pi * math.sqrt(C / g))
+
+
+def omega_bar_to_rad_s(omega_bar: float, C: float, g: float = 9.81) -> float:
+    """Speed in rad/s of omega_bar."""
+    return omega_bar / math.sqrt(C / g)
+
+
+def rad_s_to_omega_bar(omega: float, C: float, g: float = 9.81) -> float:
+    """omega_bar of a speed in rad/s."""
+    return omega * math.sqrt(C / g)

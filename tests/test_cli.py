@@ -1,0 +1,37 @@
+"""Command line: the README's commands on the default rotor, and clear errors."""
+
+import xarray as xr
+from typer.testing import CliRunner
+
+from liquidrotor.cli import app
+
+runner = CliRunner()
+
+
+def test_linear_on_default_rotor_writes_results(tmp_path):
+    res = runner.invoke(app, ["linear", "--n", "20", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    assert "onset" in res.output
+    for name in ("empty", "filled", "equivalent_mass"):
+        ds = xr.open_dataset(tmp_path / f"linear_{name}.nc")
+        assert ds.attrs["variant"] == name
+        assert 2.0 < ds.attrs["onset_omega_bar"] < 3.5
+        ds.close()
+    assert (tmp_path / "balanced_stability.png").stat().st_size > 10_000
+    assert not list(tmp_path.glob("*.part"))
+
+
+def test_preset_file_round_trip_via_cli(tmp_path):
+    f = tmp_path / "paper.toml"
+    assert runner.invoke(app, ["preset", str(f)]).exit_code == 0
+    res = runner.invoke(app, ["linear", str(f), "-v", "empty", "--n", "5", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+
+
+def test_missing_file_and_bad_variant_are_refused(tmp_path):
+    res = runner.invoke(app, ["linear", str(tmp_path / "nope.toml")])
+    assert res.exit_code == 2
+    assert "rotor file not found" in res.output
+    res = runner.invoke(app, ["linear", "-v", "half"])
+    assert res.exit_code == 2
+    assert "--variant must be one of" in res.output
