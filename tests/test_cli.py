@@ -35,3 +35,24 @@ def test_missing_file_and_bad_variant_are_refused(tmp_path):
     res = runner.invoke(app, ["linear", "-v", "half"])
     assert res.exit_code == 2
     assert "--variant must be one of" in res.output
+
+
+def test_runup_cli_writes_netcdf_and_figures(tmp_path):
+    res = runner.invoke(
+        app,
+        ["runup", "--t-end", "0.3", "--f0", "600", "--snapshot", "3.82", "--out", str(tmp_path)],
+    )
+    assert res.exit_code == 0, res.output
+    assert "reached t_end" in res.output
+    for name in ("empty", "filled", "equivalent_mass"):
+        ds = xr.open_dataset(tmp_path / f"runup_{name}.nc")
+        assert ds.attrs["variant"] == name and ds.attrs["status"] == "completed"
+        ds.close()
+    for fig in ("envelopes.png", "orbits.png", "spectrogram_filled.png"):
+        assert (tmp_path / fig).stat().st_size > 10_000
+
+
+def test_runup_cli_refuses_low_start_speed(tmp_path):
+    res = runner.invoke(app, ["runup", "--t-end", "1", "--f0", "1", "--out", str(tmp_path)])
+    assert res.exit_code == 2
+    assert "too low for the liquid ring" in res.output

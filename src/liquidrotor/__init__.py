@@ -1,6 +1,6 @@
 """liquidrotor: dynamics of liquid-filled rotors in hydrodynamic journal bearings."""
 
-from . import io, presets
+from . import io, postprocess, presets
 from .bearing import (
     BearingContactError,
     bearing_force_dimensional,
@@ -25,6 +25,8 @@ from .parameters import (
     omega_bar_to_rad_s,
     rad_s_to_omega_bar,
 )
+from .profiles import SpeedProfile
+from .runup import RunupOptions, runup
 from .system import ConstantSpeedSystem, DimensionalSystem, matrices
 
 __all__ = [
@@ -34,7 +36,9 @@ __all__ = [
     "DimensionalSystem",
     "Dimensionless",
     "ParameterError",
+    "RunupOptions",
     "ShortBearingWarning",
+    "SpeedProfile",
     "balanced_stability",
     "bearing_coefficients",
     "bearing_force_dimensional",
@@ -47,8 +51,10 @@ __all__ = [
     "matrices",
     "omega_bar_to_hz",
     "omega_bar_to_rad_s",
+    "postprocess",
     "presets",
     "rad_s_to_omega_bar",
+    "runup",
     "save_rotor",
     "short_bearing_force",
     "short_bearing_jacobian",

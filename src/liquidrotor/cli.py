@@ -123,6 +123,74 @@ def linear(
 
 
 @app.command()
+def runup(
+    rotor: RotorArg = None,
+    variant: VariantOpt = None,
+    t_end: Annotated[float, typer.Option("--t-end", help="End time in s.")] = 70.0,
+    f0: Annotated[float, typer.Option(help="Start speed in Hz (eq. 19).")] = 10.0,
+    rate: Annotated[float, typer.Option(help="Ramp rate in Hz/s (eq. 19).")] = 20.0,
+    rtol: Annotated[float, typer.Option(help="Relative tolerance.")] = 1e-6,
+    fs_out: Annotated[float, typer.Option(help="Output samples per second.")] = 4096.0,
+    snapshot: Annotated[
+        list[float] | None, typer.Option(help="omega_bar of orbit snapshots (repeatable).")
+    ] = None,
+    eps_contact: Annotated[
+        float, typer.Option(help="Journal eccentricity counted as contact (stop).")
+    ] = 1.0,
+    out: OutOpt = Path("results/runup"),
+) -> None:
+    """Run-up simulation (figs. 2, 3): NetCDF per variant and PNG figures in --out."""
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from .plots import plot_envelopes, plot_orbits, plot_spectrogram, save_figure
+    from .runup import runup as run
+
+    p = _rotor(rotor)
+    names = _variants(p, variant)
+    if not isinstance(p, Dimensional):
+        console.print("[red]error:[/red] a run-up needs a [dimensional] rotor (SI units)")
+        raise typer.Exit(2)
+    out.mkdir(parents=True, exist_ok=True)
+    runs = {}
+    kw = dict(t_end=t_end, f0=f0, rate=rate, rtol=rtol, fs_out=fs_out, eps_contact=eps_contact)
+    if snapshot:
+        kw["snapshots"] = tuple(snapshot)
+    columns = (
+        TextColumn("{task.description}"),
+        BarColumn(),
+        TextColumn("t = {task.completed:7.2f} / {task.total:g} s   {task.fields[speed]}"),
+        TimeElapsedColumn(),
+    )
+    with Progress(*columns, console=console) as bar:
+        for name in names:
+            task = bar.add_task(f"{name:16s}", total=t_end, speed="")
+
+            def report(t, f_hz, task=task):
+                bar.update(task, completed=t, speed=f"{f_hz:7.1f} Hz")
+
+            try:
+                ds = run(p.variant(name), progress=report, label=name, **kw)
+            except ValueError as exc:
+                console.print(f"[red]error ({name}):[/red] {exc}")
+                raise typer.Exit(2) from None
+            runs[name] = ds
+            write_netcdf(ds, out / f"runup_{name}.nc")
+            colour = "green" if ds.attrs["status"] == "completed" else "yellow"
+            bar.console.print(f"[{colour}]{name}: {ds.attrs['message']}[/{colour}]")
+            if ds.attrs["status"] == "interrupted":
+                break
+    save_figure(plot_envelopes(runs), out / "envelopes.png")
+    try:
+        save_figure(plot_orbits(runs), out / "orbits.png")
+    except ValueError as exc:
+        console.print(f"no orbit figure: {exc}")
+    for name, ds in runs.items():
+        if ds.sizes["t"] >= 64:
+            save_figure(plot_spectrogram(ds.runup.spectrogram()), out / f"spectrogram_{name}.png")
+    console.print(f"written: {out}/runup_*.nc, envelopes.png, orbits.png, spectrogram_*.png")
+
+
+@app.command()
 def preset(
     path: Annotated[Path, typer.Argument(help="TOML file to write.")] = Path("paper.toml"),
 ) -> None:

@@ -117,10 +117,11 @@ def matrices(p: Dimensional | Dimensionless) -> Matrices:
 
 # ------------------------------------------------------------------ kernels
 @nb.njit(cache=True)
-def eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, lscale, wb, fext, acc, jq, jqd, want_jac):
+def eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, lscale, wb, fext, ex, ey, acc, jq, jqd, want_jac):
     """Accelerations M^-1 (f - C x' - (K0 + wk K1) x) and their Jacobian (compiled).
 
-    The bearing force fb * f(x_B/l, y_B/l, x_B'/l, y_B'/l; wb) acts on rows 0-1.
+    The bearing force fb * f(x_B/l, y_B/l, x_B'/l, y_B'/l; wb) acts on rows 0-1,
+    the constant force ``fext`` on all rows and the imbalance (ex, ey) on the disk rows 2-3.
     Returns STATUS_CONTACT (and leaves the outputs unset) when eps_B >= 1.
     """
     n = q.size
@@ -136,6 +137,8 @@ def eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, lscale, wb, fext, acc, jq, jqd, 
         acc[i] = s
     acc[0] += fb * r[0]
     acc[1] += fb * r[1]
+    acc[2] += ex
+    acc[3] += ey
     for i in range(n):
         acc[i] *= minv[i]
     if want_jac:
@@ -165,13 +168,12 @@ def rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, dz, jac, want
     n = minv.size
     q = z[:n]
     qd = z[n:]
-    fext = grav.copy()
-    fext[2] += imb * math.cos(tau)
-    fext[3] += imb * math.sin(tau)
+    ex = imb * math.cos(tau)
+    ey = imb * math.sin(tau)
     acc = dz[n:]
     jq = jac[n:, :n]
     jqd = jac[n:, n:]
-    st = eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, 1.0, 1.0, fext, acc, jq, jqd, want_jac)
+    st = eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, 1.0, 1.0, grav, ex, ey, acc, jq, jqd, want_jac)
     if st != 0:
         return st
     dz[:n] = qd
@@ -195,15 +197,16 @@ def rhs_dimensional(
     n = minv.size
     q = z[:n]
     qd = z[n : 2 * n]
-    fext = grav.copy()
     c = math.cos(phi)
     s = math.sin(phi)
-    fext[2] += imb * (om * om * c + al * s)
-    fext[3] += imb * (om * om * s - al * c)
+    ex = imb * (om * om * c + al * s)
+    ey = imb * (om * om * s - al * c)
     acc = dz[n : 2 * n]
     jq = jac[n : 2 * n, :n]
     jqd = jac[n : 2 * n, n : 2 * n]
-    st = eom_kernel(q, qd, minv, Cm, K0, K1, om, fb, lscale, om, fext, acc, jq, jqd, want_jac)
+    st = eom_kernel(
+        q, qd, minv, Cm, K0, K1, om, fb, lscale, om, grav, ex, ey, acc, jq, jqd, want_jac
+    )
     if st != 0:
         return st
     dz[:n] = qd
@@ -223,6 +226,42 @@ def rhs_dimensional(
         if m > 2 * n:
             jac[2 * n, 2 * n + 1] = 1.0
             jac[2 * n + 1, 2 * n + 1] = -spin
+    return 0
+
+
+@nb.njit(cache=True)
+def rhs_dimensional_dt(
+    t, z, phi, om, al, jerk, minv, Cm, K0, K1, fb, lscale, grav, imb, spin, dt_out
+):
+    """Explicit time derivative d(dz/dt)/dt of :func:`rhs_dimensional` (compiled).
+
+    The right-hand side depends on t through phi_D(t), omega(t), alpha(t): the
+    imbalance of eqs. (1c,d), the speed in the bearing force and in K1, and the
+    ring spin. ``jerk`` is alpha'. Needed by Rosenbrock methods. Returns the status.
+    """
+    n = minv.size
+    X = z[0] / lscale
+    Y = z[1] / lscale
+    if X * X + Y * Y >= 1.0:
+        return 1
+    r = bearing_kernel(X, Y, z[n] / lscale, z[n + 1] / lscale, om)
+    for i in range(z.size):
+        dt_out[i] = 0.0
+    for i in range(n):
+        s = 0.0
+        for j in range(n):
+            s -= K1[i, j] * z[j]
+        dt_out[n + i] = s * al
+    c = math.cos(phi)
+    s_ = math.sin(phi)
+    dt_out[n + 2] += imb * (3.0 * om * al * c + (jerk - om**3) * s_)
+    dt_out[n + 3] += imb * (3.0 * om * al * s_ + (om**3 - jerk) * c)
+    dt_out[n] += fb * r[10] * al
+    dt_out[n + 1] += fb * r[11] * al
+    for i in range(n):
+        dt_out[n + i] *= minv[i]
+    if z.size > 2 * n:
+        dt_out[2 * n + 1] = spin * al
     return 0
 
 

@@ -1,0 +1,143 @@
+"""Post-processing of run-up Datasets: envelopes (fig. 2), orbits (fig. 3), spectrograms.
+
+The functions are also reachable as an xarray accessor on a run-up Dataset::
+
+    ds.runup.envelope()              # per-revolution max/min radius against speed
+    ds.runup.orbit(3.87)             # the orbit snapshot nearest to omega_bar 3.87
+    ds.runup.spectrogram("x_D")      # frequency content against speed
+    ds.runup.plot_envelope(); ds.runup.plot_orbits(); ds.runup.plot_spectrogram()
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from scipy import signal
+
+__all__ = ["envelope", "onset_speed", "orbit", "spectrogram"]
+
+
+def _require(ds: xr.Dataset, *names: str) -> None:
+    missing = [n for n in names if n not in ds.variables]
+    if missing:
+        raise ValueError(f"not a run-up Dataset: missing {missing}")
+
+
+def envelope(ds: xr.Dataset) -> xr.Dataset:
+    """Per-revolution max and min radius of journal and disk (clearance units) against speed."""
+    _require(ds, "rev_omega_bar", "disk_max", "journal_max")
+    names = [
+        "rev_t",
+        "rev_f_D",
+        "rev_omega_bar",
+        "journal_max",
+        "journal_min",
+        "disk_max",
+        "disk_min",
+    ]
+    return ds[names]
+
+
+def onset_speed(ds: xr.Dataset, threshold: float, which: str = "disk_max") -> float | None:
+    """First omega_bar at which the per-revolution amplitude ``which`` exceeds ``threshold``.
+
+    Returns None when it never does (a run-up summary for parameter studies).
+    """
+    env = envelope(ds)
+    above = np.flatnonzero(env[which].values > threshold)
+    return None if above.size == 0 else float(env["rev_omega_bar"].values[above[0]])
+
+
+def orbit(ds: xr.Dataset, omega_bar: float) -> xr.Dataset:
+    """The recorded orbit snapshot nearest to omega_bar (coordinates in clearance units)."""
+    if "snapshot" not in ds.coords:
+        raise ValueError("this run-up recorded no orbit snapshots (option snapshots=...)")
+    i = int(np.argmin(np.abs(ds["snapshot"].values - omega_bar)))
+    names = [v for v in ds.data_vars if v.startswith("snap_")]
+    return ds[names].isel(snapshot=i)
+
+
+def spectrogram(
+    ds: xr.Dataset, var: str = "x_D_bar", segment: float = 1.0, overlap: float = 0.5
+) -> xr.DataArray:
+    """Amplitude spectrum of ``var`` over time windows, against frequency and rotor speed.
+
+    Parameters
+    ----------
+    var : str
+        A variable of the decimated series (default the disk's x in clearance units).
+    segment : float
+        Window length in s (frequency resolution 1/segment Hz).
+    overlap : float
+        Fraction of overlap of consecutive windows.
+
+    Returns
+    -------
+    xarray.DataArray
+        Dimensions (frequency [Hz], window); coordinates ``f_D`` (Hz) and ``omega_bar``
+        of each window's centre. Amplitude in the units of ``var``.
+    """
+    _require(ds, var, "f_D")
+    t = ds["t"].values
+    if t.size < 16:
+        raise ValueError("the run-up is too short for a spectrogram")
+    fs = 1.0 / float(np.median(np.diff(t)))
+    nper = int(min(max(16, round(segment * fs)), t.size))
+    nover = int(overlap * nper)
+    x = ds[var].values - np.mean(ds[var].values)
+    f, tw, S = signal.spectrogram(
+        x, fs=fs, window="hann", nperseg=nper, noverlap=nover, mode="magnitude", scaling="spectrum"
+    )
+    tc = t[0] + tw
+    f_D = np.interp(tc, t, ds["f_D"].values)
+    w = np.interp(tc, t, ds["omega_bar"].values)
+    da = xr.DataArray(
+        2.0 * S,
+        dims=("frequency", "window"),
+        coords={
+            "frequency": f,
+            "f_D": ("window", f_D),
+            "omega_bar": ("window", w),
+            "t": ("window", tc),
+        },
+        name=f"amplitude of {var}",
+        attrs={"units": ds[var].attrs.get("units", "")},
+    )
+    da["frequency"].attrs["units"] = "Hz"
+    da["f_D"].attrs["units"] = "Hz"
+    return da
+
+
+@xr.register_dataset_accessor("runup")
+class RunupAccessor:
+    """``ds.runup``: analyses and plots of a run-up Dataset."""
+
+    def __init__(self, ds: xr.Dataset) -> None:
+        self._ds = ds
+
+    def envelope(self) -> xr.Dataset:
+        return envelope(self._ds)
+
+    def orbit(self, omega_bar: float) -> xr.Dataset:
+        return orbit(self._ds, omega_bar)
+
+    def spectrogram(self, var: str = "x_D_bar", **kw) -> xr.DataArray:
+        return spectrogram(self._ds, var, **kw)
+
+    def onset_speed(self, threshold: float, which: str = "disk_max") -> float | None:
+        return onset_speed(self._ds, threshold, which)
+
+    def plot_envelope(self, label: str | None = None, axes=None):
+        from .plots import plot_envelopes
+
+        return plot_envelopes({label or self._ds.attrs.get("variant", "run-up"): self._ds}, axes)
+
+    def plot_orbits(self, label: str | None = None):
+        from .plots import plot_orbits
+
+        return plot_orbits({label or self._ds.attrs.get("variant", "run-up"): self._ds})
+
+    def plot_spectrogram(self, var: str = "x_D_bar", **kw):
+        from .plots import plot_spectrogram
+
+        return plot_spectrogram(self.spectrogram(var, **kw))

@@ -1,0 +1,144 @@
+"""Prescribed speed profiles phi_D(t) for run-ups (eq. 19 and user profiles).
+
+A profile is stored as a piecewise polynomial of the rotor angle phi_D(t) in
+radians, so that the compiled integrator evaluates phi, omega = phi',
+alpha = phi'' and phi''' (needed for the exact time derivative of the
+right-hand side) with Horner's rule:
+
+* :meth:`SpeedProfile.ramp`: f_D(t) = f0 + a t, eq. (19), one cubic piece;
+* :meth:`SpeedProfile.constant`: a = 0;
+* :meth:`SpeedProfile.table`: a table (t, f) interpolated by a C2 cubic spline
+  (scipy ``CubicSpline``), integrated exactly to the angle;
+* :meth:`SpeedProfile.function`: a Python callable f(t) in Hz, sampled and
+  splined (the compiled loop cannot call back into Python cheaply).
+
+Beyond the last breakpoint a table profile is held at its last speed.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.interpolate import CubicSpline, PPoly
+
+__all__ = ["SpeedProfile"]
+
+TWO_PI = 2.0 * math.pi
+
+
+def _check_speeds(name: str, f: np.ndarray) -> None:
+    if not np.all(np.isfinite(f)):
+        raise ValueError(f"{name}: the speed profile contains non-finite values")
+    if np.any(f < 0.0):
+        i = int(np.flatnonzero(f < 0.0)[0])
+        raise ValueError(f"{name}: the speed must be >= 0 Hz, got {float(f[i])!r} Hz")
+
+
+@dataclass(frozen=True)
+class SpeedProfile:
+    """Rotor angle phi_D(t) as a piecewise polynomial (local coordinate t - breaks[i]).
+
+    Attributes
+    ----------
+    breaks : numpy.ndarray
+        Breakpoints in s, ascending; the last piece extends to infinity.
+    coefs : numpy.ndarray
+        Shape (5, n_pieces): coefficients of (t - t_i)^4 ... (t - t_i)^0 of phi in rad.
+    description : str
+    """
+
+    breaks: np.ndarray
+    coefs: np.ndarray
+    description: str
+
+    # ---------------------------------------------------------------- builders
+    @classmethod
+    def ramp(cls, f0: float = 10.0, rate: float = 20.0) -> SpeedProfile:
+        """Linear run-up f_D(t) = f0 + rate t, eq. (19) (f0 in Hz, rate in Hz/s)."""
+        f0 = float(f0)
+        rate = float(rate)
+        if not (math.isfinite(f0) and math.isfinite(rate)):
+            raise ValueError(f"ramp: f0 and rate must be finite, got f0={f0!r}, rate={rate!r}")
+        if f0 < 0.0:
+            raise ValueError(f"ramp: f0 must be >= 0 Hz, got {f0!r}")
+        coefs = np.array([[0.0], [0.0], [TWO_PI * rate / 2.0], [TWO_PI * f0], [0.0]])
+        desc = f"ramp f_D(t) = {f0:g} Hz + {rate:g} Hz/s * t"
+        return cls(np.array([0.0]), coefs, desc)
+
+    @classmethod
+    def constant(cls, f: float) -> SpeedProfile:
+        """Constant speed f in Hz."""
+        p = cls.ramp(f, 0.0)
+        return cls(p.breaks, p.coefs, f"constant f_D = {float(f):g} Hz")
+
+    @classmethod
+    def table(cls, t, f) -> SpeedProfile:
+        """A table of times (s, strictly increasing) and speeds (Hz), interpolated smoothly."""
+        t = np.asarray(t, dtype=float)
+        f = np.asarray(f, dtype=float)
+        if t.ndim != 1 or t.shape != f.shape or t.size < 2:
+            raise ValueError("table: t and f must be 1-d arrays of the same length >= 2")
+        if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0.0):
+            raise ValueError("table: times must be finite and strictly increasing")
+        _check_speeds("table", f)
+        spline = CubicSpline(t, TWO_PI * f, bc_type="not-a-knot" if t.size > 3 else "natural")
+        if np.any(spline(np.linspace(t[0], t[-1], 20 * t.size)) < -1e-9 * TWO_PI * f.max()):
+            raise ValueError("table: the interpolated speed becomes negative between points")
+        phi = spline.antiderivative()
+        c = np.zeros((5, t.size))
+        c[:, :-1] = phi.c
+        # hold the last speed beyond the table
+        c[3, -1] = TWO_PI * f[-1]
+        c[4, -1] = float(phi(t[-1]))
+        return cls(t.copy(), c, f"table of {t.size} points, {t[0]:g}-{t[-1]:g} s")
+
+    @classmethod
+    def function(cls, fun: Callable[[float], float], t_end: float, n: int = 2001) -> SpeedProfile:
+        """A callable f(t) in Hz on [0, t_end], sampled at n points and splined."""
+        t = np.linspace(0.0, float(t_end), int(n))
+        f = np.array([float(fun(s)) for s in t])
+        _check_speeds("function", f)
+        p = cls.table(t, f)
+        return cls(p.breaks, p.coefs, f"callable sampled at {n} points on 0-{t_end:g} s")
+
+    # --------------------------------------------------------------- evaluate
+    def _piece(self, t: np.ndarray):
+        i = np.clip(np.searchsorted(self.breaks, t, side="right") - 1, 0, self.breaks.size - 1)
+        return i, t - self.breaks[i]
+
+    def phi(self, t) -> np.ndarray:
+        """Rotor angle in rad."""
+        t = np.asarray(t, dtype=float)
+        i, s = self._piece(t)
+        c = self.coefs[:, i]
+        return (((c[0] * s + c[1]) * s + c[2]) * s + c[3]) * s + c[4]
+
+    def omega(self, t) -> np.ndarray:
+        """Rotor speed in rad/s."""
+        t = np.asarray(t, dtype=float)
+        i, s = self._piece(t)
+        c = self.coefs[:, i]
+        return ((4 * c[0] * s + 3 * c[1]) * s + 2 * c[2]) * s + c[3]
+
+    def alpha(self, t) -> np.ndarray:
+        """Angular acceleration in rad/s^2."""
+        t = np.asarray(t, dtype=float)
+        i, s = self._piece(t)
+        c = self.coefs[:, i]
+        return (12 * c[0] * s + 6 * c[1]) * s + 2 * c[2]
+
+    def f_hz(self, t) -> np.ndarray:
+        """Rotor speed in Hz."""
+        return self.omega(t) / TWO_PI
+
+    def check(self, t_end: float, n: int = 2001) -> None:
+        """Refuse a profile whose speed is negative or non-finite on [0, t_end]."""
+        ts = np.linspace(0.0, t_end, n)
+        _check_speeds(self.description, self.f_hz(ts))
+
+    def as_ppoly(self) -> PPoly:
+        """The angle as a scipy PPoly (for plotting and checks)."""
+        return PPoly(self.coefs, np.append(self.breaks, np.inf))
