@@ -7,6 +7,8 @@ from .bearing import (
     short_bearing_force,
     short_bearing_jacobian,
 )
+from .codim2 import Codim2Curve, continue_bifurcation_curve, continue_ns_curve
+from .continuation import Bifurcation, Branch, ContinuationOptions, continue_periodic
 from .io import load_rotor, save_rotor
 from .linear import (
     balanced_stability,
@@ -25,24 +27,35 @@ from .parameters import (
     omega_bar_to_rad_s,
     rad_s_to_omega_bar,
 )
+from .periodic import PeriodicOrbit, ShootingError, find_periodic_orbit
 from .profiles import SpeedProfile
 from .runup import RunupOptions, runup
 from .system import ConstantSpeedSystem, DimensionalSystem, matrices
 
 __all__ = [
     "BearingContactError",
+    "Bifurcation",
+    "Branch",
+    "Codim2Curve",
     "ConstantSpeedSystem",
+    "ContinuationOptions",
     "Dimensional",
     "DimensionalSystem",
     "Dimensionless",
     "ParameterError",
+    "PeriodicOrbit",
     "RunupOptions",
+    "ShootingError",
     "ShortBearingWarning",
     "SpeedProfile",
     "balanced_stability",
     "bearing_coefficients",
     "bearing_force_dimensional",
+    "continue_bifurcation_curve",
+    "continue_ns_curve",
+    "continue_periodic",
     "equilibrium",
+    "find_periodic_orbit",
     "fixed_bearing_frequencies",
     "hz_to_omega_bar",
     "io",

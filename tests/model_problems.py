@@ -1,0 +1,137 @@
+"""Forced model problems with known Floquet multipliers and bifurcations (closed form)."""
+
+import math
+
+import numba as nb
+import numpy as np
+
+from liquidrotor.periodic import ForcedProblem
+
+
+@nb.njit
+def oscillator_rhs(tau, z, args, dz, jac, want):
+    """x'' + 2 zeta w0 x' + w0^2 x = F cos(tau)."""
+    w0, zeta, F = args
+    dz[0] = z[1]
+    dz[1] = -2 * zeta * w0 * z[1] - w0 * w0 * z[0] + F * math.cos(tau)
+    if want:
+        jac[0, 0] = 0.0
+        jac[0, 1] = 1.0
+        jac[1, 0] = -w0 * w0
+        jac[1, 1] = -2 * zeta * w0
+    return 0
+
+
+def oscillator(zeta=0.05, F=0.3):
+    return ForcedProblem(oscillator_rhs, 2, lambda w0: (w0, zeta, F), "w0", (0, 1, 0, 1))
+
+
+@nb.njit
+def torus_rhs(tau, z, args, dz, jac, want):
+    """Forced oscillator (x, x') plus an autonomous Hopf oscillator (u, v) with rate mu.
+
+    The periodic orbit has u = v = 0; its multipliers are those of the oscillator and
+    exp(2 pi (mu +- i w)): a Neimark-Sacker point at mu = 0 with angle 2 pi w.
+    """
+    mu, w = args
+    dz[0] = z[1]
+    dz[1] = -0.2 * z[1] - 2.0 * z[0] - z[0] ** 3 + 0.5 * math.cos(tau)
+    r2 = z[2] * z[2] + z[3] * z[3]
+    dz[2] = mu * z[2] - w * z[3] - r2 * z[2]
+    dz[3] = w * z[2] + mu * z[3] - r2 * z[3]
+    if want:
+        for i in range(4):
+            for j in range(4):
+                jac[i, j] = 0.0
+        jac[0, 1] = 1.0
+        jac[1, 0] = -2.0 - 3.0 * z[0] ** 2
+        jac[1, 1] = -0.2
+        jac[2, 2] = mu - r2 - 2 * z[2] * z[2]
+        jac[2, 3] = -w - 2 * z[2] * z[3]
+        jac[3, 2] = w - 2 * z[2] * z[3]
+        jac[3, 3] = mu - r2 - 2 * z[3] * z[3]
+    return 0
+
+
+def torus(w=0.3):
+    return ForcedProblem(torus_rhs, 4, lambda mu: (mu, w), "mu", (0, 1, 2, 3))
+
+
+@nb.njit
+def saddle_rhs(tau, z, args, dz, jac, want):
+    """u' = mu u, v' = (mu - 1) v, x' = -x + cos tau: real pair with product 1 at mu = 1/2."""
+    mu = args[0]
+    dz[0] = mu * z[0]
+    dz[1] = (mu - 1.0) * z[1]
+    dz[2] = -z[2] + math.cos(tau)
+    if want:
+        for i in range(3):
+            for j in range(3):
+                jac[i, j] = 0.0
+        jac[0, 0] = mu
+        jac[1, 1] = mu - 1.0
+        jac[2, 2] = -1.0
+    return 0
+
+
+def saddle():
+    return ForcedProblem(saddle_rhs, 3, lambda mu: (mu,), "mu", (0, 1, 0, 1))
+
+
+@nb.njit
+def flip_rhs(tau, z, args, dz, jac, want):
+    """w' = (J/2 + R(tau/2) diag(mu, -1) R(tau/2)^T) w: multipliers -exp(2 pi mu), -exp(-2 pi).
+
+    A period doubling at mu = 0. A forced scalar x' = -x + cos(tau) rides along.
+    """
+    mu = args[0]
+    c = math.cos(0.5 * tau)
+    s = math.sin(0.5 * tau)
+    # R D R^T with D = diag(mu, -1)
+    a11 = mu * c * c - s * s
+    a12 = (mu + 1.0) * c * s
+    a22 = mu * s * s - c * c
+    A00 = a11
+    A01 = a12 - 0.5
+    A10 = a12 + 0.5
+    A11 = a22
+    cub = z[0] * z[0] + z[1] * z[1]
+    dz[0] = A00 * z[0] + A01 * z[1] - cub * z[0]
+    dz[1] = A10 * z[0] + A11 * z[1] - cub * z[1]
+    dz[2] = -z[2] + math.cos(tau)
+    if want:
+        jac[0, 0] = A00 - cub - 2 * z[0] * z[0]
+        jac[0, 1] = A01 - 2 * z[0] * z[1]
+        jac[1, 0] = A10 - 2 * z[0] * z[1]
+        jac[1, 1] = A11 - cub - 2 * z[1] * z[1]
+        jac[0, 2] = jac[1, 2] = jac[2, 0] = jac[2, 1] = 0.0
+        jac[2, 2] = -1.0
+    return 0
+
+
+def flip():
+    return ForcedProblem(flip_rhs, 3, lambda mu: (mu,), "mu", (0, 1, 2, 2))
+
+
+@nb.njit
+def fold_rhs(tau, z, args, dz, jac, want):
+    """x' = lam - x^2, y' = -y + cos tau: equilibria x = +-sqrt(lam), a fold at lam = 0."""
+    lam = args[0]
+    dz[0] = lam - z[0] * z[0]
+    dz[1] = -z[1] + math.cos(tau)
+    if want:
+        jac[0, 0] = -2.0 * z[0]
+        jac[0, 1] = 0.0
+        jac[1, 0] = 0.0
+        jac[1, 1] = -1.0
+    return 0
+
+
+def fold():
+    return ForcedProblem(fold_rhs, 2, lambda lam: (lam,), "lam", (0, 1, 0, 1))
+
+
+def oscillator_steady_state(w0, zeta, F):
+    """x = Re(A e^{i tau}), A = F / (w0^2 - 1 + 2 i zeta w0): state at tau = 0."""
+    A = F / (w0 * w0 - 1.0 + 2j * zeta * w0)
+    return np.array([A.real, (1j * A).real])
