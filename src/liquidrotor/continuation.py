@@ -66,7 +66,7 @@ def bialternate(A: np.ndarray) -> np.ndarray:
     return A[np.ix_(p, p)] * A[np.ix_(q, q)] - A[np.ix_(p, q)] * A[np.ix_(q, p)]
 
 
-def test_functions(M: np.ndarray) -> np.ndarray:
+def bifurcation_test_functions(M: np.ndarray) -> np.ndarray:
     """(psi_LP, psi_PD, psi_NS) of a monodromy matrix."""
     n = M.shape[0]
     B = bialternate(M)
@@ -331,7 +331,7 @@ class PeriodicContinuation:
         mu = sorted_multipliers(M)
         lam = float(X[-1])
         zs = X[:-1].reshape(self.shape).copy()
-        psi = test_functions(M)
+        psi = bifurcation_test_functions(M)
         w = self.problem.omega(lam)
         return BranchPoint(lam, w, zs, mu, M, psi, float(meas[0]), float(meas[1]), t.copy(), its)
 
@@ -515,9 +515,9 @@ def continue_periodic(
     Examples
     --------
     >>> from liquidrotor import presets
-    >>> br = continue_periodic(presets.paper().variant("empty"), 2.0, 3.0)
-    >>> [b.kind for b in br.bifurcations][:1]
-    ['NS']
+    >>> br = continue_periodic(presets.paper().variant("empty").replace(e_D=1e-8), 2.0, 3.0)
+    >>> br.status, [b.kind for b in br.bifurcations]
+    ('completed', ['NS'])
     """
     if parameter == "omega_bar" and not omega_min > 0:
         raise ValueError(f"omega_min must be > 0, got {omega_min!r}")
