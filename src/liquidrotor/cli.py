@@ -191,6 +191,119 @@ def runup(
 
 
 @app.command()
+def bifurcation(
+    rotor: RotorArg = None,
+    variant: VariantOpt = None,
+    omega_min: Annotated[float, typer.Option(help="Start of the branch (omega_bar).")] = 2.0,
+    omega_max: Annotated[float, typer.Option(help="End of the branch (omega_bar).")] = 7.0,
+    segments: Annotated[int, typer.Option(help="Shooting segments.")] = 1,
+    out: OutOpt = Path("results/bifurcation"),
+) -> None:
+    """Continuation of the periodic solutions in omega_bar, NS/PD/LP points (fig. 4 left)."""
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    from .continuation import continue_periodic
+    from .plots import VARIANT_STYLE, plot_branch, save_figure
+
+    p = _rotor(rotor)
+    names = _variants(p, variant)
+    out.mkdir(parents=True, exist_ok=True)
+    table = Table(
+        title=f"Bifurcations of the periodic solution, omega_bar {omega_min}..{omega_max}"
+    )
+    for col in ("variant", "kind", "omega_bar", "Hz", "torus ratio", "|mu| max"):
+        table.add_column(col)
+    fig = None
+    cols = (SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn())
+    with Progress(*cols, console=console) as bar:
+        for name in names:
+            task = bar.add_task(name)
+            pv = p.variant(name)
+
+            def report(pt, task=task, name=name):
+                bar.update(task, description=f"{name:16s} omega_bar = {pt.omega_bar:.4f}")
+
+            try:
+                br = continue_periodic(pv, omega_min, omega_max, segments=segments, progress=report)
+            except ValueError as exc:
+                console.print(f"[red]error ({name}):[/red] {exc}")
+                raise typer.Exit(2) from None
+            colour = "green" if br.status == "completed" else "yellow"
+            bar.console.print(
+                f"[{colour}]{name}: {len(br.points)} points, {br.status}: {br.message}[/{colour}]"
+            )
+            for b in br.bifurcations:
+                hz = pv.hz(b.omega) if isinstance(pv, Dimensional) else float("nan")
+                ratio = "-" if b.frequency_ratio is None else f"{b.frequency_ratio:.4f}"
+                mu = f"{np.abs(b.multipliers).max():.4f}"
+                table.add_row(name, b.kind, f"{b.omega:.6f}", f"{hz:.1f}", ratio, mu)
+            ds = br.to_dataset()
+            ds.attrs["variant"] = name
+            write_netcdf(ds, out / f"branch_{name}.nc")
+            fig = plot_branch(
+                br, ax=None if fig is None else fig.axes[0], label=name, style=VARIANT_STYLE[name]
+            )
+    save_figure(fig, out / "branches.png")
+    console.print(table)
+    console.print(f"written: {out}/branch_*.nc, {out}/branches.png")
+
+
+@app.command("ns-curve")
+def ns_curve(
+    rotor: RotorArg = None,
+    variant: VariantOpt = None,
+    kind: Annotated[
+        str, typer.Option(help="NS, PD, LP or first (whatever comes first).")
+    ] = "first",
+    second: Annotated[
+        str, typer.Option(help="Second parameter (a Dimensionless field).")
+    ] = "sigma",
+    omega_min: Annotated[float, typer.Option(help="omega_bar range: lower end.")] = 2.0,
+    omega_max: Annotated[float, typer.Option(help="omega_bar range: upper end.")] = 7.0,
+    factor: Annotated[
+        float, typer.Option(help="Range of the second parameter: value/f..value*f.")
+    ] = 3.1623,
+    out: OutOpt = Path("results/ns_curve"),
+) -> None:
+    """Two-parameter continuation of the first NS (PD, LP) point, fig. 4 right."""
+    from .codim2 import continue_ns_curve
+    from .periodic import ShootingError
+    from .plots import VARIANT_STYLE, plot_codim2, save_figure
+
+    p = _rotor(rotor)
+    names = _variants(p, variant)
+    out.mkdir(parents=True, exist_ok=True)
+    fig = None
+    for name in names:
+        q = p.variant(name).to_dimensionless()
+        v2 = getattr(q, second, None)
+        if v2 is None:
+            console.print(f"[red]error:[/red] unknown second parameter {second!r}")
+            raise typer.Exit(2)
+        with console.status(f"{name}: continuing the {kind} curve in (omega_bar, {second}) ..."):
+            try:
+                curve = continue_ns_curve(
+                    q, omega_min, omega_max, second=second, kind=kind,
+                    second_range=(v2 / factor, v2 * factor),
+                )  # fmt: skip
+            except ShootingError as exc:
+                console.print(f"[yellow]{name}: no curve: {exc}[/yellow]")
+                continue
+        console.print(f"{name}: {curve.kind} curve, {len(curve.l1)} points; {curve.message}")
+        for ev in curve.events:
+            console.print(f"   {ev[0]} at omega_bar = {ev[1]:.5f}, {second} = {ev[2]:.5g} {ev[3]}")
+        ds = curve.to_dataset()
+        ds.attrs["variant"] = name
+        write_netcdf(ds, out / f"curve_{name}.nc")
+        fig = plot_codim2(
+            curve, ax=None if fig is None else fig.axes[0], label=name, style=VARIANT_STYLE[name]
+        )
+    if fig is not None:
+        save_figure(fig, out / "curves.png")
+        console.print(f"written: {out}/curve_*.nc, {out}/curves.png")
+
+
+@app.command()
 def preset(
     path: Annotated[Path, typer.Argument(help="TOML file to write.")] = Path("paper.toml"),
 ) -> None:

@@ -188,29 +188,39 @@ def continue_bifurcation_curve(
         g, th = _g(kind, M)
         return np.r_[F.ravel(), g], Ms, th
 
-    def jac(Y, base):
+    def jac(Y, base, g0):
+        """[dF/dY; dg/dY]: shooting block analytic, F_lambda and dg/dY by forward differences."""
         J = np.empty((n + 1, n + 2))
+        J[:n, :n] = shooting_jacobian(base)
+        G0 = None
         for k in range(n + 2):
             h = 1e-7 * max(1.0, abs(Y[k]))
             Yp = Y.copy()
-            Ym = Y.copy()
             Yp[k] += h
-            Ym[k] -= h
-            J[:, k] = (F_and_g(Yp)[0] - F_and_g(Ym)[0]) / (2 * h)
-        # the shooting block is known analytically
-        J[:n, :n] = shooting_jacobian(base)
+            if k < n:
+                # only g needs the perturbed monodromy; F's z-derivatives are the shooting block
+                J[n, k] = (F_and_g(Yp)[0][n] - g0) / h
+            else:
+                if G0 is None:
+                    G0 = F_and_g(Y)[0]
+                J[:, k] = (F_and_g(Yp)[0] - G0) / h
         return J
 
     def correct(Yp, t):
+        """Chord Newton (Jacobian at the predictor), refreshed once if it stalls."""
         Y = Yp.copy()
-        for _ in range(10):
-            G, Ms, th = F_and_g(Y)
-            J = jac(Y, Ms)
+        G, Ms, th = F_and_g(Y)
+        J = jac(Y, Ms, G[n])
+        refreshed = False
+        for it in range(16):
             dY = np.linalg.solve(np.vstack([J, t]), -np.r_[G, t @ (Y - Yp)])
             Y = Y + dY
+            G, Ms, th = F_and_g(Y)
             if np.abs(dY).max() < tol:
-                G, Ms, th = F_and_g(Y)
                 return Y, J, th
+            if it == 7 and not refreshed:
+                J = jac(Y, Ms, G[n])
+                refreshed = True
         raise ShootingError("corrector of the codim-2 curve did not converge")
 
     Y = np.r_[bif.state, bif.omega if problem.names[0] == "omega_bar" else bif.param, l2_start]
@@ -237,6 +247,7 @@ def continue_bifurcation_curve(
 
     record(Y, th)
     t_prev = t
+    stalled = 0
     while len(curve.l1) < max_points:
         if not (l1min <= Y[-2] <= l1max and l2min <= Y[-1] <= l2max):
             curve.status = "completed"
@@ -246,7 +257,7 @@ def continue_bifurcation_curve(
             return curve
         try:
             Yn, J, thn = correct(Y + step * t, t)
-        except (ShootingError, np.linalg.LinAlgError) as exc:
+        except (ShootingError, np.linalg.LinAlgError, ValueError) as exc:
             step *= 0.5
             if step < ds_min:
                 curve.status = "ended"
@@ -273,6 +284,15 @@ def continue_bifurcation_curve(
                     curve.events.append((f"resonance 1:{k}", float(Yn[-2]), float(Yn[-1]), ""))
         Y, t, t_prev = Yn, tn, tn
         record(Y, thn)
+        stalled = stalled + 1 if step < 20 * ds_min else 0
+        if stalled >= 25:
+            curve.status = "stalled"
+            curve.message = (
+                f"stalled at {problem.names[0]}={Y[-2]:.8g}, {problem.names[1]}={Y[-1]:.8g}: "
+                "steps stay tiny near a degenerate point (e.g. a 1:2 resonance, where PD and "
+                "NS curves meet)"
+            )
+            return curve
         step = min(step * 1.3, ds_max)
     curve.status, curve.message = "max_points", f"stopped after {max_points} points"
     return curve
@@ -294,8 +314,9 @@ def continue_ns_curve(
     """The curve of the first NS (or PD, LP) point of the rotor in (omega_bar, ``second``).
 
     Runs :func:`~liquidrotor.continuation.continue_periodic` over [omega_min, omega_max],
-    takes its ``which``-th point of ``kind`` and continues it in both directions inside
-    omega_min..omega_max and ``second_range`` (default a decade around the rotor's value).
+    takes its ``which``-th point of ``kind`` ("NS", "PD", "LP", or "first" for whatever
+    comes first) and continues it in both directions inside omega_min..omega_max and
+    ``second_range`` (default a decade around the rotor's value).
     """
     from .continuation import continue_periodic
 
@@ -303,13 +324,14 @@ def continue_ns_curve(
     v2 = float(getattr(q, second))
     lo2, hi2 = second_range or (v2 / math.sqrt(10.0), v2 * math.sqrt(10.0))
     br = continue_periodic(q, omega_min, omega_max)
-    pts = [b for b in br.bifurcations if b.kind == kind]
+    pts = [b for b in br.bifurcations if kind in (None, "first", b.kind)]
     if len(pts) <= which:
         raise ShootingError(
             f"no {kind} point no. {which + 1} on the branch over omega_bar {omega_min}..{omega_max}"
             f" (found: {[b.kind for b in br.bifurcations]})"
         )
     bif = pts[which]
+    kind = bif.kind
     ns = nsteps or br.nsteps
     prob = rotor_problem2(q, second)
     box = (omega_min, omega_max, lo2, hi2)

@@ -91,7 +91,7 @@ class ContinuationOptions:
 
     ds: float = 0.05
     ds_min: float = 1e-6
-    ds_max: float = 0.25
+    ds_max: float = 0.1
     max_points: int = 2000
     newton_tol: float = 1e-10
     newton_max_iter: int = 8
@@ -378,7 +378,7 @@ class PeriodicContinuation:
                     landing = True
             try:
                 Xn, Ms, meas, its, DF = self.correct(X + step * t, t)
-            except (ShootingError, np.linalg.LinAlgError) as exc:
+            except (ShootingError, np.linalg.LinAlgError, ValueError) as exc:
                 ds *= 0.5
                 if ds < o.ds_min:
                     self.status = "failed"
