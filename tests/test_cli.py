@@ -56,3 +56,34 @@ def test_runup_cli_refuses_low_start_speed(tmp_path):
     res = runner.invoke(app, ["runup", "--t-end", "1", "--f0", "1", "--out", str(tmp_path)])
     assert res.exit_code == 2
     assert "too low for the liquid ring" in res.output
+
+
+def test_bifurcation_and_ns_curve_cli(tmp_path):
+    res = runner.invoke(
+        app, ["bifurcation", "-v", "empty", "--omega-max", "3.3", "--out", str(tmp_path)]
+    )
+    assert res.exit_code == 0, res.output
+    assert "PD" in res.output and "completed" in res.output
+    ds = xr.open_dataset(tmp_path / "branch_empty.nc")
+    assert ds.attrs["status"] == "completed" and "bif_kind" in ds
+    ds.close()
+    assert (tmp_path / "branches.png").stat().st_size > 10_000
+    res = runner.invoke(
+        app,
+        [
+            "ns-curve",
+            "-v",
+            "filled",
+            "--omega-max",
+            "3.0",
+            "--factor",
+            "1.3",
+            "--out",
+            str(tmp_path),
+        ],
+    )
+    assert res.exit_code == 0, res.output
+    assert "curve" in res.output
+    ds = xr.open_dataset(tmp_path / "curve_filled.nc")
+    assert ds.sizes["point"] > 3
+    ds.close()
