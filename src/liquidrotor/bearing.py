@@ -94,7 +94,7 @@ def _antiderivatives(eps, s, c, sh, ch):
     return fcc, fsc, f3 - fcc, dfcc, dfsc, df3 - dfcc, s4
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def bearing_kernel(x, y, u, v, w):
     """Short-bearing force and Jacobian for one journal state (compiled).
 

@@ -102,7 +102,7 @@ def _lu_factor(a, piv):
     return True
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _lu_solve(lu, piv, b):
     """Solve in place: b <- A^-1 b."""
     n = lu.shape[0]
@@ -142,7 +142,7 @@ def _w_factor(J, c, nd, R, S, piv):
     return _lu_factor(R, piv)
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _w_solve(R, S, piv, c, nd, spin, b, tmp):
     """Solve (c I - J) x = b in place with the factors of :func:`_w_factor`."""
     for i in range(nd):
@@ -169,14 +169,14 @@ def _f(t, y, breaks, coefs, model, out, jac):
     )
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _dense(theta, y0, y1, kd1, kd2, out):
     th1 = 1.0 - theta
     for i in range(y0.size):
         out[i] = th1 * y0[i] + theta * (y1[i] + th1 * (kd1[i] + theta * kd2[i]))
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _eps(y, lscale):
     return math.sqrt(y[0] * y[0] + y[1] * y[1]) / lscale
 

@@ -116,7 +116,7 @@ def matrices(p: Dimensional | Dimensionless) -> Matrices:
 
 
 # ------------------------------------------------------------------ kernels
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, lscale, wb, fext, ex, ey, acc, jq, jqd, want_jac):
     """Accelerations M^-1 (f - C x' - (K0 + wk K1) x) and their Jacobian (compiled).
 
@@ -184,7 +184,7 @@ def rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, dz, jac, want
     return 0
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def rhs_dimensional(
     t, z, phi, om, al, minv, Cm, K0, K1, fb, lscale, grav, imb, spin, dz, jac, want_jac
 ):
@@ -229,7 +229,7 @@ def rhs_dimensional(
     return 0
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def rhs_dimensional_dt(
     t, z, phi, om, al, jerk, minv, Cm, K0, K1, fb, lscale, grav, imb, spin, dt_out
 ):
