@@ -303,6 +303,67 @@ def ns_curve(
         console.print(f"written: {out}/curve_*.nc, {out}/curves.png")
 
 
+@app.command("sweep")
+def sweep_cmd(
+    spec: Annotated[Path, typer.Argument(help="Sweep specification (TOML).")],
+    scheduler: Annotated[
+        str | None, typer.Option(help="Address of an existing Dask scheduler.")
+    ] = None,
+    resume: Annotated[bool, typer.Option(help="Continue the sweep in its store.")] = False,
+    workers: Annotated[int | None, typer.Option(help="LocalCluster workers.")] = None,
+    out: OutOpt = Path("results/sweep"),
+) -> None:
+    """Parameter study on Dask: results in the spec's Zarr store, NetCDF and maps in --out."""
+    import time as _time
+
+    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from .plots import plot_sweep_map, save_figure
+    from .sweeps import load_spec, sweep
+
+    try:
+        sp = load_spec(spec)
+    except (FileNotFoundError, ValueError) as exc:
+        console.print(f"[red]error:[/red] {exc}")
+        raise typer.Exit(2) from None
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = _time.perf_counter()
+    cols = (
+        TextColumn("sweep"), BarColumn(),
+        TextColumn("{task.completed:.0f}/{task.total:.0f} done, {task.fields[failed]} failed, "
+                   "{task.fields[rate]}"),
+        TimeRemainingColumn(),
+    )  # fmt: skip
+    with Progress(*cols, console=console) as bar:
+        task = bar.add_task("sweep", total=1, failed=0, rate="")
+
+        def report(done, failed, total, computed):
+            rate = computed / max(_time.perf_counter() - t0, 1e-9)
+            bar.update(task, completed=done + failed, total=total, failed=failed,
+                       rate=f"{rate:.2f} points/s")  # fmt: skip
+
+        try:
+            ds = sweep(sp, scheduler=scheduler, resume=resume, progress=report, n_workers=workers)
+        except (FileExistsError, ValueError) as exc:
+            console.print(f"[red]error:[/red] {exc}")
+            raise typer.Exit(2) from None
+    write_netcdf(ds, out / "sweep.nc")
+    n_fail = int((ds["status"] == 2).sum())
+    console.print(
+        f"{int((ds['status'] == 1).sum())} points done, {n_fail} failed, "
+        f"{ds.attrs['computed_this_run']} computed in this run; store {sp.store}"
+    )
+    if n_fail:
+        errs = ds["error"].values[ds["status"].values == 2]
+        console.print(f"first failure: {errs[0]}")
+    params = [d for d in ds["status"].dims if d != "variant"]
+    if len(params) == 2:
+        save_figure(plot_sweep_map(ds), out / "map.png")
+        console.print(f"written: {out}/sweep.nc, {out}/map.png")
+    else:
+        console.print(f"written: {out}/sweep.nc")
+
+
 @app.command()
 def preset(
     path: Annotated[Path, typer.Argument(help="TOML file to write.")] = Path("paper.toml"),
