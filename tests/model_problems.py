@@ -135,3 +135,17 @@ def oscillator_steady_state(w0, zeta, F):
     """x = Re(A e^{i tau}), A = F / (w0^2 - 1 + 2 i zeta w0): state at tau = 0."""
     A = F / (w0 * w0 - 1.0 + 2j * zeta * w0)
     return np.array([A.real, (1j * A).real])
+
+
+@nb.njit
+def flip2_rhs(tau, z, args, dz, jac, want):
+    """:func:`flip_rhs` with mu replaced by mu - c^2: a curve of PD points mu = c^2."""
+    mu, c = args
+    return flip_rhs(tau, z, (mu - c * c,), dz, jac, want)
+
+
+@nb.njit
+def fold2_rhs(tau, z, args, dz, jac, want):
+    """:func:`fold_rhs` with lam replaced by lam - c: a curve of folds lam = c."""
+    lam, c = args
+    return fold_rhs(tau, z, (lam - c,), dz, jac, want)

@@ -125,3 +125,29 @@ def test_ns_curve_passes_through_one_parameter_ns_points():
     order = np.argsort(l2)
     assert np.interp(s2, l2[order], l1[order]) == pytest.approx(other.omega, abs=2e-5)
     assert np.all((th > 0) & (th < math.pi))
+
+
+@pytest.mark.parametrize(
+    ("rhs_name", "start", "lo", "hi", "kind", "curve"),
+    [
+        ("flip2_rhs", [0.0, 0.0, 0.5], -0.3, 0.8, "PD", lambda c: c * c),
+        ("fold2_rhs", [1.0, 0.5], -0.5, 1.5, "LP", lambda c: c),
+    ],
+)
+def test_pd_and_fold_curves_follow_the_closed_form(rhs_name, start, lo, hi, kind, curve):
+    import model_problems as mp
+    from liquidrotor.codim2 import TwoParameterProblem
+    from liquidrotor.periodic import ForcedProblem
+
+    rhs = getattr(mp, rhs_name)
+    c0 = 0.3
+    one = ForcedProblem(rhs, len(start), lambda lam: (lam, c0), "mu")
+    direction = -1 if kind == "LP" else 1
+    br = continue_problem(one, lo, hi, start=np.array(start), direction=direction)
+    bif = next(b for b in br.bifurcations if b.kind == kind)
+    assert bif.param == pytest.approx(curve(c0), abs=1e-8)
+    two = TwoParameterProblem(rhs, len(start), lambda lam, c: (lam, c), ("mu", "c"), (0, 1, 0, 1))
+    res = continue_bifurcation_curve(two, bif, c0, (lo, hi, 0.0, 0.8), nsteps=br.nsteps)
+    l1, l2, _ = res.arrays()
+    assert len(l1) > 5 and l2.max() > 0.6
+    np.testing.assert_allclose(l1, curve(l2), atol=1e-7)
