@@ -58,12 +58,12 @@ class BearingContactError(ValueError):
 
 
 @nb.njit(cache=True, inline="always")
-def _antiderivatives(eps, s, c, sh, ch):
-    """Antiderivatives at theta and their eps-derivatives.
+def _antiderivatives(eps, s, c, sh, ch, want_d):
+    """Antiderivatives at theta and (if want_d) their eps-derivatives.
 
     Parameters are eps, sin(theta), cos(theta), sin(theta/2), cos(theta/2) with
     theta in (-2 pi, 2 pi), where the atan2 form of F1 is continuous.
-    Returns (Fcc, Fsc, Fss, dFcc, dFsc, dFss, S4), d = d/deps.
+    Returns (Fcc, Fsc, Fss, dFcc, dFsc, dFss, S4), d = d/deps (zeros unless want_d).
     """
     e2 = eps * eps
     q = 1.0 - e2
@@ -72,15 +72,18 @@ def _antiderivatives(eps, s, c, sh, ch):
     ih2 = ih * ih
     ih3 = ih2 * ih
     f1 = 2.0 / math.sqrt(q) * math.atan2(math.sqrt(1.0 + eps) * sh, math.sqrt(1.0 - eps) * ch)
-    df1 = (s * ih + eps * f1) / q
     f2 = (eps * s * ih + f1) / q
-    df2 = (s * ih + eps * s * c * ih2 + df1 + 2.0 * eps * f2) / q
     d3 = 2.0 * q
     f3 = (eps * s * ih2 + 3.0 * f2 - f1) / d3
-    df3 = (s * ih2 + 2.0 * eps * s * c * ih3 + 3.0 * df2 - df1 + 4.0 * eps * f3) / d3
     poly = 3.0 * eps + c * (1.0 - 4.0 * e2)
     dcc = 2.0 * q * q
     fcc = (s * poly * ih2 + (1.0 + 2.0 * e2) * f1) / dcc
+    fsc = -0.5 * c * c * ih2
+    if not want_d:
+        return fcc, fsc, f3 - fcc, 0.0, 0.0, 0.0, 0.0
+    df1 = (s * ih + eps * f1) / q
+    df2 = (s * ih + eps * s * c * ih2 + df1 + 2.0 * eps * f2) / q
+    df3 = (s * ih2 + 2.0 * eps * s * c * ih3 + 3.0 * df2 - df1 + 4.0 * eps * f3) / d3
     dn = (
         s * (3.0 - 8.0 * eps * c) * ih2
         + 2.0 * s * poly * c * ih3
@@ -88,7 +91,6 @@ def _antiderivatives(eps, s, c, sh, ch):
         + (1.0 + 2.0 * e2) * df1
     )
     dfcc = (dn + 8.0 * eps * q * fcc) / dcc
-    fsc = -0.5 * c * c * ih2
     dfsc = -c * c * c * ih3
     s4 = -c * (1.0 + h + h * h) * ih3 / 3.0
     return fcc, fsc, f3 - fcc, dfcc, dfsc, df3 - dfcc, s4
@@ -97,6 +99,21 @@ def _antiderivatives(eps, s, c, sh, ch):
 @nb.njit(cache=True, inline="always")
 def bearing_kernel(x, y, u, v, w):
     """Short-bearing force and Jacobian for one journal state (compiled).
+
+    See :func:`_kernel`; :func:`bearing_force_kernel` skips the Jacobian.
+    """
+    return _kernel(x, y, u, v, w, True)
+
+
+@nb.njit(cache=True, inline="always")
+def bearing_force_kernel(x, y, u, v, w):
+    """As :func:`bearing_kernel` with the position and velocity Jacobian entries left zero."""
+    return _kernel(x, y, u, v, w, False)
+
+
+@nb.njit(cache=True, inline="always")
+def _kernel(x, y, u, v, w, want_jac):
+    """Short-bearing force and (if want_jac) Jacobian for one journal state (compiled).
 
     Parameters
     ----------
@@ -136,17 +153,24 @@ def bearing_kernel(x, y, u, v, w):
     s1 = 2.0 * sh * ch
     c1 = ch * ch - sh * sh
     # theta2 = theta1 + pi: sin, cos change sign; half angles (ch, -sh)
-    p_cc, p_sc, p_ss, p_dcc, p_dsc, p_dss, p_s4 = _antiderivatives(eps, -s1, -c1, ch, -sh)
-    m_cc, m_sc, m_ss, m_dcc, m_dsc, m_dss, m_s4 = _antiderivatives(eps, s1, c1, sh, ch)
+    p_cc, p_sc, p_ss, p_dcc, p_dsc, p_dss, p_s4 = _antiderivatives(eps, -s1, -c1, ch, -sh, want_jac)
+    m_cc, m_sc, m_ss, m_dcc, m_dsc, m_dss, m_s4 = _antiderivatives(eps, s1, c1, sh, ch, want_jac)
     jcc = p_cc - m_cc
     jsc = p_sc - m_sc
     jss = p_ss - m_ss
+    fr = a_ * jsc + bc * jcc
+    ft = a_ * jss + bc * jsc
+    fx = cg * fr - sg * ft
+    fy = sg * fr + cg * ft
+    # derivative with respect to the speed w: dg/dw = eps sin(theta)
+    fx_w = eps * (cg * jsc - sg * jss)
+    fy_w = eps * (sg * jsc + cg * jss)
+    if not want_jac:
+        return fx, fy, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, fx_w, fy_w
     lccc = (p_dcc - m_dcc) / 3.0
     lccs = (p_dsc - m_dsc) / 3.0
     lcss = (p_dss - m_dss) / 3.0
     lsss = (p_s4 - m_s4) - lccs
-    fr = a_ * jsc + bc * jcc
-    ft = a_ * jss + bc * jsc
     # local Jacobian: positions (xi, eta), velocities (xi', eta')
     r_x = w * jsc + 3.0 * (a_ * lccs + bc * lccc)
     t_x = w * jss + 3.0 * (a_ * lcss + bc * lccs)
@@ -156,9 +180,7 @@ def bearing_kernel(x, y, u, v, w):
     t_u = -2.0 * jsc
     r_v = -2.0 * jsc
     t_v = -2.0 * jss
-    # rotate back: f = R (fr, ft), J = R J_loc R^T with R = [[cg, -sg], [sg, cg]]
-    fx = cg * fr - sg * ft
-    fy = sg * fr + cg * ft
+    # rotate back: J = R J_loc R^T with R = [[cg, -sg], [sg, cg]]
     # R J
     a11 = cg * r_x - sg * t_x
     a12 = cg * r_y - sg * t_y
@@ -177,9 +199,6 @@ def bearing_kernel(x, y, u, v, w):
     fx_v = b11 * sg + b12 * cg
     fy_u = b21 * cg - b22 * sg
     fy_v = b21 * sg + b22 * cg
-    # derivative with respect to the speed w: dg/dw = eps sin(theta)
-    fx_w = eps * (cg * jsc - sg * jss)
-    fy_w = eps * (sg * jsc + cg * jss)
     return fx, fy, fx_x, fx_y, fx_u, fx_v, fy_x, fy_y, fy_u, fy_v, fx_w, fy_w
 
 

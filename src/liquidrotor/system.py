@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
-from .bearing import bearing_kernel, bearing_scale
+from .bearing import bearing_force_kernel, bearing_kernel, bearing_scale
 from .liquid import ring_blocks
 from .parameters import Dimensional, Dimensionless
 
@@ -129,7 +129,10 @@ def eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, lscale, wb, fext, ex, ey, acc, j
     Y = q[1] / lscale
     if X * X + Y * Y >= 1.0:
         return 1
-    r = bearing_kernel(X, Y, qd[0] / lscale, qd[1] / lscale, wb)
+    if want_jac:
+        r = bearing_kernel(X, Y, qd[0] / lscale, qd[1] / lscale, wb)
+    else:
+        r = bearing_force_kernel(X, Y, qd[0] / lscale, qd[1] / lscale, wb)
     for i in range(n):
         s = fext[i]
         for j in range(n):
@@ -244,7 +247,7 @@ def rhs_dimensional_dt(
     Y = z[1] / lscale
     if X * X + Y * Y >= 1.0:
         return 1
-    r = bearing_kernel(X, Y, z[n] / lscale, z[n + 1] / lscale, om)
+    r = bearing_force_kernel(X, Y, z[n] / lscale, z[n + 1] / lscale, om)
     for i in range(z.size):
         dt_out[i] = 0.0
     for i in range(n):
