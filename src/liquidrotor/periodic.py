@@ -58,7 +58,9 @@ def rotor_rhs(tau, z, args, dz, jac, want_jac):
     return rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, dz, jac, want_jac)
 
 
-@nb.njit(cache=True)
+# _stage and flow take the right-hand side as a first-class function argument; numba cannot cache
+# such functions reliably across processes (stale dispatcher references): compiled per process.
+@nb.njit(cache=False)
 def _stage(rhs, tau, z, Phi, args, dz, jac, dPhi, want_M):
     st = rhs(tau, z, args, dz, jac, want_M)
     if st != 0 or not want_M:
@@ -73,7 +75,7 @@ def _stage(rhs, tau, z, Phi, args, dz, jac, dPhi, want_M):
     return 0
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=False)
 def flow(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx):
     """RK4 flow z(tau1) of z(tau0) = z0 and (if want_M) its derivative M = dz(tau1)/dz0.
 
