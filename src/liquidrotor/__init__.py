@@ -7,6 +7,7 @@ from .bearing import (
     short_bearing_force,
     short_bearing_jacobian,
 )
+from .calibrate import CalibrationResult, Target, calibrate
 from .codim2 import Codim2Curve, continue_bifurcation_curve, continue_ns_curve
 from .continuation import Bifurcation, Branch, ContinuationOptions, continue_periodic
 from .io import load_rotor, save_rotor
@@ -36,6 +37,7 @@ __all__ = [
     "BearingContactError",
     "Bifurcation",
     "Branch",
+    "CalibrationResult",
     "Codim2Curve",
     "ConstantSpeedSystem",
     "ContinuationOptions",
@@ -48,9 +50,11 @@ __all__ = [
     "ShootingError",
     "ShortBearingWarning",
     "SpeedProfile",
+    "Target",
     "balanced_stability",
     "bearing_coefficients",
     "bearing_force_dimensional",
+    "calibrate",
     "continue_bifurcation_curve",
     "continue_ns_curve",
     "continue_periodic",

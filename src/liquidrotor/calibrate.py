@@ -1,0 +1,214 @@
+"""Calibration: identify unknown rotor parameters from measured or published behaviour.
+
+:func:`calibrate` fits chosen free parameters of a rotor (fields of :class:`Dimensional` or
+:class:`Dimensionless`) within bounds to target quantities by bounded least squares
+(scipy ``least_squares``, trust-region reflective, in log coordinates for positive
+parameters). Each target is one number computed from a variant of the rotor:
+
+* ``fixed_frequency`` (``index`` 0 or 1): fixed-bearing eigenfrequency, omega_bar;
+* ``onset``: onset speed of the balanced rotor (``omega_min``, ``omega_max`` options);
+* ``first_bifurcation``: omega_bar of the first NS (or ``kind``) point of the periodic branch;
+* ``whirl_ratio``: whirl frequency ratio at the balanced onset.
+
+The result reports every target's computed value and residual and says plainly which
+targets are not met (relative miss above ``tolerance``) - targets can be inconsistent with
+the model, as the paper's four eigenfrequencies are (ERRATA.md: at best 0.0054 off each).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from .parameters import Dimensional, Dimensionless
+
+__all__ = ["CalibrationResult", "Target", "calibrate", "evaluate_target"]
+
+KINDS = ("fixed_frequency", "onset", "first_bifurcation", "whirl_ratio")
+
+
+@dataclass(frozen=True)
+class Target:
+    """One quantity to match.
+
+    Parameters
+    ----------
+    kind : str
+        One of ``fixed_frequency``, ``onset``, ``first_bifurcation``, ``whirl_ratio``.
+    value : float
+        The target value.
+    variant : str
+        "empty", "filled" or "equivalent_mass".
+    weight : float
+        Weight of the (relative) residual.
+    options : dict
+        index (fixed_frequency), omega_min/omega_max (onset, first_bifurcation), kind ("NS").
+    """
+
+    kind: str
+    value: float
+    variant: str = "filled"
+    weight: float = 1.0
+    options: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise ValueError(f"target kind must be one of {KINDS}, got {self.kind!r}")
+        if not (math.isfinite(self.value) and self.value > 0):
+            raise ValueError(f"target value must be finite and > 0, got {self.value!r}")
+        if self.variant not in ("empty", "filled", "equivalent_mass"):
+            raise ValueError(f"target variant {self.variant!r} unknown")
+        if not self.weight > 0:
+            raise ValueError(f"target weight must be > 0, got {self.weight!r}")
+
+    @property
+    def label(self) -> str:
+        extra = f"[{self.options['index']}]" if "index" in self.options else ""
+        return f"{self.kind}{extra} ({self.variant})"
+
+
+def evaluate_target(p: Dimensional | Dimensionless, t: Target) -> float:
+    """The model's value of a target for rotor p (raises if it does not exist)."""
+    from .continuation import continue_periodic
+    from .linear import balanced_stability, fixed_bearing_frequencies
+
+    pv = p.variant(t.variant)
+    o = t.options
+    if t.kind == "fixed_frequency":
+        return float(fixed_bearing_frequencies(pv)[int(o.get("index", 0))])
+    if t.kind in ("onset", "whirl_ratio"):
+        st = balanced_stability(
+            pv, o.get("omega_min", 0.5), o.get("omega_max", 10.0), int(o.get("n", 40))
+        )
+        if st.omega is None:
+            raise ValueError("the balanced rotor is stable over the whole range")
+        return float(st.omega if t.kind == "onset" else st.whirl_ratio)
+    br = continue_periodic(pv, o.get("omega_min", 2.0), o.get("omega_max", 7.0))
+    want = o.get("kind")
+    pts = [b for b in br.bifurcations if want in (None, b.kind)]
+    if not pts:
+        raise ValueError(f"no {want or 'bifurcation'} point on the branch ({br.message})")
+    return float(pts[0].omega)
+
+
+@dataclass
+class CalibrationResult:
+    """Outcome of :func:`calibrate`.
+
+    Attributes
+    ----------
+    rotor : the calibrated rotor
+    parameters : dict of the fitted values
+    table : list of (label, target, achieved, relative residual, met)
+    success : bool, all targets met within ``tolerance``
+    message : str
+    cost : float, half the sum of squared weighted residuals
+    """
+
+    rotor: object
+    parameters: dict
+    table: list
+    success: bool
+    message: str
+    cost: float
+    evaluations: int
+
+    def report(self) -> str:
+        """A Markdown table of targets against achieved values."""
+        lines = ["| target | value | achieved | rel. residual | met |", "|---|---|---|---|---|"]
+        for label, v, a, r, ok in self.table:
+            a_s = "n/a" if a is None else f"{a:.5g}"
+            r_s = "n/a" if r is None else f"{r:+.2e}"
+            lines.append(f"| {label} | {v:.5g} | {a_s} | {r_s} | {'yes' if ok else 'NO'} |")
+        return "\n".join(lines)
+
+
+def calibrate(
+    rotor: Dimensional | Dimensionless,
+    free: dict[str, tuple[float, float]],
+    targets: list[Target],
+    *,
+    tolerance: float = 1e-3,
+    max_evaluations: int = 200,
+    penalty: float = 10.0,
+) -> CalibrationResult:
+    """Fit free parameters of ``rotor`` within bounds to the targets (bounded least squares).
+
+    Parameters
+    ----------
+    rotor : Dimensional or Dimensionless
+        Starting rotor; the free parameters start from its values (clipped into the bounds).
+    free : dict
+        name -> (lower, upper) bounds, names being fields of the rotor's class.
+    targets : list of Target
+    tolerance : float
+        Relative miss below which a target counts as met.
+    penalty : float
+        Residual used where a target cannot be computed (e.g. no NS point).
+
+    Returns
+    -------
+    CalibrationResult
+        With a per-target table and ``success`` False, plus a message naming the targets
+        that are not met, when the model cannot match them.
+    """
+    if not free:
+        raise ValueError("free: name at least one parameter to fit")
+    if not targets:
+        raise ValueError("targets: give at least one target")
+    names = list(free)
+    fields_ = {f.name for f in dataclasses.fields(type(rotor))}
+    lo, hi, x0 = [], [], []
+    for n in names:
+        if n not in fields_:
+            raise ValueError(f"free: {n!r} is not a parameter of {type(rotor).__name__}")
+        a, b = (float(v) for v in free[n])
+        if not (0 < a < b):
+            raise ValueError(f"free: bounds of {n!r} must satisfy 0 < lower < upper, got {free[n]}")
+        v = getattr(rotor, n)
+        v = min(max(v if v else math.sqrt(a * b), a), b)
+        lo.append(math.log(a))
+        hi.append(math.log(b))
+        x0.append(min(max(math.log(v), math.log(a) + 1e-12), math.log(b) - 1e-12))
+    count = [0]
+
+    def model(x):
+        return rotor.replace(**{n: float(math.exp(v)) for n, v in zip(names, x, strict=True)})
+
+    def residuals(x):
+        count[0] += 1
+        p = model(x)
+        r = np.empty(len(targets))
+        for k, t in enumerate(targets):
+            try:
+                r[k] = t.weight * (evaluate_target(p, t) - t.value) / t.value
+            except (ValueError, RuntimeError, np.linalg.LinAlgError):
+                r[k] = t.weight * penalty
+        return r
+
+    sol = least_squares(
+        residuals, np.array(x0), bounds=(np.array(lo), np.array(hi)), method="trf",
+        x_scale=1.0, diff_step=1e-6, max_nfev=max_evaluations,
+    )  # fmt: skip
+    p = model(sol.x)
+    table = []
+    missed = []
+    for t in targets:
+        try:
+            a = evaluate_target(p, t)
+            rel = (a - t.value) / t.value
+        except (ValueError, RuntimeError, np.linalg.LinAlgError) as exc:
+            a, rel = None, None
+            missed.append(f"{t.label}: cannot be computed ({exc})")
+        ok = rel is not None and abs(rel) <= tolerance
+        if rel is not None and not ok:
+            missed.append(f"{t.label}: {a:.5g} instead of {t.value:.5g} ({rel:+.2e})")
+        table.append((t.label, t.value, a, rel, ok))
+    success = not missed
+    msg = "all targets met" if success else "targets not met: " + "; ".join(missed)
+    params = {n: float(getattr(p, n)) for n in names}
+    return CalibrationResult(p, params, table, success, msg, float(sol.cost), count[0])
