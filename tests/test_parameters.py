@@ -103,6 +103,7 @@ def test_toml_round_trip_and_errors(tmp_path):
     p = presets.paper()
     path = lr.io.save_rotor(p, tmp_path / "r.toml", description="paper")
     assert lr.load_rotor(path) == p
+    assert path.stat().st_mode & 0o044  # readable by others (umask permitting), not 0600
     q = p.to_dimensionless()
     assert lr.load_rotor(lr.io.save_rotor(q, tmp_path / "q.toml")) == q
     text = path.read_text()
