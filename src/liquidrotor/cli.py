@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import os
 from pathlib import Path
 from typing import Annotated
 
@@ -137,6 +138,9 @@ def runup(
     eps_contact: Annotated[
         float, typer.Option(help="Journal eccentricity counted as contact (stop).")
     ] = 1.0,
+    jobs: Annotated[
+        int | None, typer.Option(help="Variants run in parallel (default: one per core).")
+    ] = None,
     out: OutOpt = Path("results/runup"),
 ) -> None:
     """Run-up simulation (figs. 2, 3): NetCDF per variant and PNG figures in --out."""
@@ -161,33 +165,112 @@ def runup(
         TextColumn("t = {task.completed:7.2f} / {task.total:g} s   {task.fields[speed]}"),
         TimeElapsedColumn(),
     )
+    jobs = max(1, min(jobs or (os.cpu_count() or 1), len(names)))
     with Progress(*columns, console=console) as bar:
-        for name in names:
-            task = bar.add_task(f"{name:16s}", total=t_end, speed="")
+        tasks = {name: bar.add_task(f"{name:16s}", total=t_end, speed="") for name in names}
 
-            def report(t, f_hz, task=task):
-                bar.update(task, completed=t, speed=f"{f_hz:7.1f} Hz")
+        def report(name, t, f_hz):
+            bar.update(tasks[name], completed=t, speed=f"{f_hz:7.1f} Hz")
 
-            try:
-                ds = run(p.variant(name), progress=report, label=name, **kw)
-            except ValueError as exc:
-                console.print(f"[red]error ({name}):[/red] {exc}")
-                raise typer.Exit(2) from None
+        def finished(name, ds):
             runs[name] = ds
             write_netcdf(ds, out / f"runup_{name}.nc")
             colour = "green" if ds.attrs["status"] == "completed" else "yellow"
             bar.console.print(f"[{colour}]{name}: {ds.attrs['message']}[/{colour}]")
-            if ds.attrs["status"] == "interrupted":
-                break
+
+        try:
+            if jobs == 1:
+                for name in names:
+                    ds = run(p.variant(name), progress=lambda t, f, n=name: report(n, t, f),
+                             label=name, **kw)  # fmt: skip
+                    finished(name, ds)
+                    if ds.attrs["status"] == "interrupted":
+                        break
+            else:
+                _parallel_runups(p, names, kw, jobs, report, finished)
+        except ValueError as exc:
+            console.print(f"[red]error:[/red] {exc}")
+            raise typer.Exit(2) from None
+    if not runs:
+        return
+    written = [f"runup_{n}.nc" for n in runs]
     save_figure(plot_envelopes(runs), out / "envelopes.png")
+    written.append("envelopes.png")
     try:
         save_figure(plot_orbits(runs), out / "orbits.png")
+        written.append("orbits.png")
     except ValueError as exc:
         console.print(f"no orbit figure: {exc}")
     for name, ds in runs.items():
         if ds.sizes["t"] >= 64:
             save_figure(plot_spectrogram(ds.runup.spectrogram()), out / f"spectrogram_{name}.png")
-    console.print(f"written: {out}/runup_*.nc, envelopes.png, orbits.png, spectrogram_*.png")
+            written.append(f"spectrogram_{name}.png")
+    console.print(f"written to {out}: " + ", ".join(written))
+
+
+def _runup_worker(rotor, name, kw, queue, stop):
+    """One variant's run-up in a worker process; progress goes through ``queue``.
+
+    The run stops (keeping its results) when ``stop`` is set or the manager behind it is gone,
+    which is what Ctrl-C does.
+    """
+    from .runup import runup as run
+
+    def progress(t, f_hz):
+        try:
+            queue.put((name, t, f_hz))
+            halt = stop.is_set()
+        except Exception:  # the manager died with Ctrl-C
+            halt = True
+        if halt:
+            raise KeyboardInterrupt
+
+    try:
+        return name, run(rotor.variant(name), progress=progress, label=name, **kw), None
+    except ValueError as exc:
+        return name, None, str(exc)
+
+
+def _parallel_runups(p, names, kw, jobs, report, finished):
+    """Run the variants in ``jobs`` processes; Ctrl-C interrupts all and keeps their results."""
+    import multiprocessing as mp
+    import queue as _queue
+    from concurrent.futures import ProcessPoolExecutor, wait
+
+    ctx = mp.get_context("spawn")
+    with ctx.Manager() as manager, ProcessPoolExecutor(jobs, mp_context=ctx) as pool:
+        q = manager.Queue()
+        stop = manager.Event()
+        futs = [pool.submit(_runup_worker, p, n, kw, q, stop) for n in names]
+        pending = set(futs)
+        errors = []
+        while pending:
+            try:
+                done, pending = wait(pending, timeout=0.2)
+                while True:
+                    try:
+                        report(*q.get_nowait())
+                    except (_queue.Empty, EOFError, OSError):
+                        break
+                for f in done:
+                    if f.cancelled():
+                        continue
+                    name, ds, err = f.result()
+                    if err:
+                        errors.append(f"{name}: {err}")
+                    else:
+                        finished(name, ds)
+            except KeyboardInterrupt:
+                # running variants stop and return what they computed; queued ones stop at once
+                for f in pending:
+                    f.cancel()
+                try:
+                    stop.set()
+                except Exception:
+                    pass
+                console.print("[yellow]interrupted: collecting what was computed[/yellow]")
+        if errors:
+            raise ValueError("; ".join(errors))
 
 
 @app.command()
