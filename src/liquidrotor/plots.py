@@ -224,11 +224,9 @@ def plot_sweep_map(ds, var: str | None = None, x: str | None = None, y: str | No
         ax.set_xlabel(x)
         if k == 0:
             ax.set_ylabel(y)
-        if (
-            ds[x].size > 2
-            and np.all(ds[x].values > 0)
-            and ds[x].values.max() / ds[x].values.min() > 20
-        ):
-            ax.set_xscale("log")
+        for axis, name_ in (("x", x), ("y", y)):
+            v = ds[name_].values
+            if v.size > 2 and np.all(v > 0) and v.max() / v.min() > 5:
+                getattr(ax, f"set_{axis}scale")("log")
     fig.colorbar(im, ax=axes[0].tolist(), label=var)
     return fig
