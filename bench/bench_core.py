@@ -61,7 +61,16 @@ def main() -> None:
     loop_force(10, x, y, u, v)
     loop_rhs(10, z, *args, dz, jac, True)
 
-    py_kernel = bearing_kernel.py_func
+    # the interpreted baseline: the undecorated source, its helper interpreted too (the
+    # compiled loops above were compiled already, so patching the module's globals is safe)
+    from liquidrotor import bearing as _bearing
+
+    lr.short_bearing_force(0.1, 0.1, 0.0, 0.0)  # compile the batch entry point before patching
+    _bearing._antiderivatives = _bearing._antiderivatives.py_func
+
+    def py_kernel(x, y, u, v, w):
+        return _bearing._kernel.py_func(x, y, u, v, w, True)
+
     minv, Cm, K0, K1, wk, fb, grav, imb = args
     K = K0 + wk * K1
 
