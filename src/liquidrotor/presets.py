@@ -14,12 +14,12 @@ Pinned by the text
 Chosen (plausible, to be refined by calibration)
     m_D = 1.0 kg (half disk), m_B = 0.1 kg (journal), R_B = 10 mm (C/R_B = 1e-3),
     B_B = 5 mm (B/D = 1/4, a short bearing), eta_B chosen so that the empty
-    rotor's balanced onset of oil whirl lies near omega_bar 2.6 (see
-    ``docs/model.md``); e_D = 0.5 um (rho = 0.05, balance quality about G 2.5 at
-    700 Hz); d_a = 1 % of critical damping of the disk on the shaft; ring radius
-    R_R = 50 mm with J_R = m_R R_R^2 (thin ring); R_F = 40 mm (inner liquid
-    radius, sqrt(g/R_F) = 2.5 Hz below the 10 Hz start); xi gives the ring
-    coupling 5 % of critical damping; zeta = xi / 2.
+    rotor's balanced onset of oil whirl lies near omega_bar 2.6 (2.66 with
+    eta_B = 0.01 Pa s, see ``liquidrotor linear``); e_D = 0.5 um (rho = 0.05,
+    balance quality about G 2.5 at 700 Hz); d_a = 1 % of critical damping of the
+    disk on the shaft; ring radius R_R = 50 mm with J_R = m_R R_R^2 (thin ring);
+    R_F = 40 mm (inner liquid radius, sqrt(g/R_F) = 2.5 Hz below the 10 Hz start);
+    xi gives the ring coupling 5 % of critical damping; zeta = xi / 2.
 """
 
 from __future__ import annotations
