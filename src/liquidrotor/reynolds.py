@@ -1,0 +1,171 @@
+"""Finite-length journal bearing: numerical solution of Reynolds' equation (5b) with both terms.
+
+Dimensionless form (eq. 5b, ERRATA 1): with Pi = C^2/R^2 p/(eta omega), zbar = 2 z / B,
+H = 1 - x cos(phi) - y sin(phi) and lambda = (2 R / B)^2,
+
+    d/dphi (H^3 dPi/dphi) + lambda d/dzbar (H^3 dPi/dzbar) = 6 (w dH/dphi + 2 dH/dtau),
+
+on phi in [0, 2 pi) (periodic) and zbar in [-1, 1] with Pi = 0 at the bearing ends. The film is
+discretised by finite volumes on a uniform grid (second order), the sparse system solved by
+scipy's direct solver. Cavitation:
+
+* ``"gumbel"``: the linear solution, negative pressures discarded in the force integral (as the
+  paper); its lambda -> infinity limit is the short-bearing closed form of :mod:`.bearing`;
+* ``"reynolds"`` (Swift-Stieber): Pi >= 0 with a free boundary, solved as a linear
+  complementarity problem by projected Gauss-Seidel (PSOR) started from the Guembel solution.
+
+The force is returned in the short bearing's units, F = eta omega R B^3 / (2 C^2) f, i.e.
+f = -(R/B)^2 * integral of Pi (cos phi, sin phi) dphi dzbar, so that it can be compared with
+:func:`~liquidrotor.bearing.short_bearing_force` directly.
+
+Status: the direct solver (this module) exists and is tested against the short-bearing and the
+long-bearing (Sommerfeld) limits; the fast tabulated model, the bearing interface of the rotor and
+the study of issue 7 are not written yet (docs/status.md).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numba as nb
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+__all__ = ["FilmSolution", "solve_reynolds"]
+
+
+@dataclass(frozen=True)
+class FilmSolution:
+    """Pressure field and force of one journal state.
+
+    Attributes
+    ----------
+    phi : (n_phi,) cell centres in phi; zbar : (n_z,) interior nodes in zbar
+    pressure : (n_z, n_phi) dimensionless pressure Pi (negative parts kept for "gumbel")
+    f : (2,) force in the short bearing's units (see the module docstring)
+    """
+
+    phi: np.ndarray
+    zbar: np.ndarray
+    pressure: np.ndarray
+    f: np.ndarray
+    cavitation: str
+
+
+def _film(x, y, u, v, w, phi):
+    H = 1.0 - x * np.cos(phi) - y * np.sin(phi)
+    H_phi = x * np.sin(phi) - y * np.cos(phi)
+    H_tau = -u * np.cos(phi) - v * np.sin(phi)
+    return H, 6.0 * (w * H_phi + 2.0 * H_tau)
+
+
+def solve_reynolds(
+    x: float, y: float, u: float, v: float, *, B_over_R: float, w: float = 1.0,
+    n_phi: int = 120, n_z: int = 31, cavitation: str = "gumbel",
+    tol: float = 1e-10, max_sweeps: int = 20000,
+) -> FilmSolution:  # fmt: skip
+    """Solve eq. (5b) for one journal state and integrate the force, eq. (8).
+
+    Parameters
+    ----------
+    x, y, u, v : float
+        Journal position (clearance units, eps < 1) and velocity (d/dtau).
+    B_over_R : float
+        Bearing width over radius (> 0).
+    w : float
+        Rotor speed in the time unit of the velocities (1 in tau units).
+    n_phi, n_z : int
+        Cells around the circumference, interior nodes across the width (odd keeps the mid-plane).
+    cavitation : {"gumbel", "reynolds"}
+    """
+    if not (math.hypot(x, y) < 1.0):
+        raise ValueError(f"journal eccentricity {math.hypot(x, y)!r} >= 1: no film")
+    if not B_over_R > 0:
+        raise ValueError(f"B_over_R must be > 0, got {B_over_R!r}")
+    if n_phi < 8 or n_z < 3:
+        raise ValueError("need n_phi >= 8 and n_z >= 3")
+    if cavitation not in ("gumbel", "reynolds"):
+        raise ValueError(f"cavitation must be 'gumbel' or 'reynolds', got {cavitation!r}")
+    lam = (2.0 / B_over_R) ** 2
+    dphi = 2.0 * math.pi / n_phi
+    phi = (np.arange(n_phi) + 0.5) * dphi
+    dz = 2.0 / (n_z + 1)
+    zbar = -1.0 + dz * np.arange(1, n_z + 1)
+    H, rhs_phi = _film(x, y, u, v, w, phi)
+    H3 = H**3
+    Hp = (1.0 - x * np.cos(phi + 0.5 * dphi) - y * np.sin(phi + 0.5 * dphi)) ** 3  # at i + 1/2
+    Hm = np.roll(Hp, 1)  # at i - 1/2
+    N = n_phi * n_z
+    idx = np.arange(N).reshape(n_z, n_phi)
+    cphi_p = np.broadcast_to(Hp / dphi**2, (n_z, n_phi))
+    cphi_m = np.broadcast_to(Hm / dphi**2, (n_z, n_phi))
+    cz = np.broadcast_to(lam * H3 / dz**2, (n_z, n_phi))
+    diag = -(cphi_p + cphi_m + 2.0 * cz)
+    rows = [idx.ravel()]
+    cols = [idx.ravel()]
+    vals = [diag.ravel()]
+    for shift, coef in ((-1, cphi_p), (1, cphi_m)):  # phi neighbours (periodic)
+        rows.append(idx.ravel())
+        cols.append(np.roll(idx, shift, axis=1).ravel())
+        vals.append(coef.ravel())
+    for dj in (-1, 1):  # zbar neighbours; the ends hold Pi = 0
+        j = np.arange(n_z)
+        ok = (j + dj >= 0) & (j + dj < n_z)
+        rows.append(idx[ok].ravel())
+        cols.append(idx[j[ok] + dj].ravel())
+        vals.append(cz[ok].ravel())
+    A = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), (N, N))
+    b = np.broadcast_to(rhs_phi, (n_z, n_phi)).ravel().copy()
+    P = spla.spsolve(A.tocsc(), b)
+    if cavitation == "reynolds":
+        P = _psor(A, b, np.maximum(P, 0.0), tol, max_sweeps)
+    P = P.reshape(n_z, n_phi)
+    Ppos = np.maximum(P, 0.0)
+    # f = -(R/B)^2 int int Pi (cos, sin) dphi dzbar (trapezoid in zbar incl. the zero ends)
+    w_z = dz
+    integ_c = -((1.0 / B_over_R) ** 2) * np.sum(Ppos * np.cos(phi)) * dphi * w_z
+    integ_s = -((1.0 / B_over_R) ** 2) * np.sum(Ppos * np.sin(phi)) * dphi * w_z
+    return FilmSolution(phi, zbar, P, np.array([integ_c, integ_s]), cavitation)
+
+
+def _psor(A, b, P, tol, max_sweeps, omega=1.7):
+    """Projected SOR for A P = b, P >= 0 (A negative definite: write as -A P = -b)."""
+    A = A.tocsr()
+    d = A.diagonal()
+    indptr, indices, data = A.indptr, A.indices, A.data
+    P, sweeps, converged = _psor_sweeps(
+        indptr, indices, data, d, b, P.copy(), omega, tol, max_sweeps
+    )
+    if not converged:
+        raise RuntimeError(
+            f"PSOR for the Reynolds cavitation condition did not converge in {sweeps} sweeps"
+        )
+    return P
+
+
+@nb.njit(cache=True)
+def _psor_sweeps(indptr, indices, data, d, b, P, omega, tol, max_sweeps):
+    """Gauss-Seidel sweeps with over-relaxation and projection onto P >= 0 (compiled)."""
+    n = P.size
+    change = np.inf
+    k = 0
+    for k in range(1, max_sweeps + 1):
+        change = 0.0
+        scale = 0.0
+        for i in range(n):
+            s = b[i]
+            for q in range(indptr[i], indptr[i + 1]):
+                j = indices[q]
+                if j != i:
+                    s -= data[q] * P[j]
+            new = (1.0 - omega) * P[i] + omega * s / d[i]
+            if new < 0.0:
+                new = 0.0
+            change = max(change, abs(new - P[i]))
+            scale = max(scale, abs(new))
+            P[i] = new
+        if change <= tol * max(scale, 1.0):
+            return P, k, True
+    return P, k, False

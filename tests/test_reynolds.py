@@ -1,0 +1,65 @@
+"""Finite-length Reynolds solver: grid convergence and the short- and long-bearing limits."""
+
+import math
+
+import numpy as np
+import pytest
+
+import liquidrotor as lr
+from liquidrotor.reynolds import solve_reynolds
+
+STATE = (0.5 * math.cos(0.4), 0.5 * math.sin(0.4), 0.1, -0.05)
+
+
+def test_short_bearing_limit_with_guembel():
+    """B/R -> 0: the finite-length force tends to the closed form, error ~ (B/R)^2."""
+    ref = np.array(lr.short_bearing_force(*STATE)).ravel()
+    errs = []
+    for br in (0.4, 0.2, 0.1):
+        f = solve_reynolds(*STATE, B_over_R=br, n_phi=240, n_z=41).f
+        errs.append(np.abs(f - ref).max() / np.abs(ref).max())
+    assert errs[0] > errs[1] > errs[2]
+    assert errs[2] < 5e-3
+    assert errs[0] / errs[1] > 2.5  # at least ~ (B/R)^1.3
+
+
+def test_long_bearing_limit_is_sommerfeld():
+    """B/R -> infinity: the mid-plane pressure is Sommerfeld's, second order in the grid."""
+    e, g = 0.4, 0.7
+    errs = []
+    for n in (60, 120, 240):
+        sol = solve_reynolds(e * math.cos(g), e * math.sin(g), 0.0, 0.0, B_over_R=160.0,
+                             n_phi=n, n_z=41)  # fmt: skip
+        mid = sol.pressure[sol.zbar.size // 2]
+        th = sol.phi - g - math.pi  # H = 1 + e cos(th)
+        ref = 6 * e * np.sin(th) * (2 + e * np.cos(th)) / ((2 + e * e) * (1 + e * np.cos(th)) ** 2)
+        errs.append(np.abs(mid - ref).max() / np.abs(ref).max())
+    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all(orders > 1.8)
+    assert errs[-1] < 2e-4
+
+
+def test_grid_convergence_of_the_force():
+    """Observed order of the Guembel force at B/R = 1 (the cut at Pi = 0 limits it below 2)."""
+    fs = [solve_reynolds(*STATE, B_over_R=1.0, n_phi=n, n_z=n // 4 + 1).f for n in (60, 120, 240)]
+    d1 = np.abs(fs[1] - fs[0]).max()
+    d2 = np.abs(fs[2] - fs[1]).max()
+    assert math.log2(d1 / d2) > 1.2
+
+
+def test_reynolds_cavitation_is_a_complementarity_solution():
+    sol = solve_reynolds(*STATE, B_over_R=1.0, cavitation="reynolds", n_phi=96, n_z=23)
+    assert sol.pressure.min() >= 0.0
+    g = solve_reynolds(*STATE, B_over_R=1.0, n_phi=96, n_z=23)
+    # the Reynolds condition shifts the film end: a different, but close force
+    assert not np.allclose(sol.f, g.f, rtol=1e-3)
+    assert np.abs(sol.f - g.f).max() < 0.2 * np.abs(g.f).max()
+
+
+def test_bad_input_is_refused():
+    with pytest.raises(ValueError, match="eccentricity"):
+        solve_reynolds(1.0, 0.0, 0.0, 0.0, B_over_R=0.5)
+    with pytest.raises(ValueError, match="B_over_R must be > 0"):
+        solve_reynolds(0.1, 0.0, 0.0, 0.0, B_over_R=0.0)
+    with pytest.raises(ValueError, match="cavitation"):
+        solve_reynolds(0.1, 0.0, 0.0, 0.0, B_over_R=0.5, cavitation="elrod")
