@@ -87,3 +87,12 @@ def test_bifurcation_and_ns_curve_cli(tmp_path):
     ds = xr.open_dataset(tmp_path / "curve_filled.nc")
     assert ds.sizes["point"] > 3
     ds.close()
+
+
+def test_bearing_cli(tmp_path):
+    res = runner.invoke(app, ["bearing", "--b-over-r", "0.5", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    assert "Static load curve" in res.output
+    assert (tmp_path / "characteristics.png").stat().st_size > 10_000
+    res = runner.invoke(app, ["bearing", "--cavitation", "elrod", "--out", str(tmp_path)])
+    assert res.exit_code == 2 and "cavitation" in res.output

@@ -63,3 +63,22 @@ def test_bad_input_is_refused():
         solve_reynolds(0.1, 0.0, 0.0, 0.0, B_over_R=0.0)
     with pytest.raises(ValueError, match="cavitation"):
         solve_reynolds(0.1, 0.0, 0.0, 0.0, B_over_R=0.5, cavitation="elrod")
+
+
+def test_static_characteristics_short_and_finite():
+    from liquidrotor.reynolds import static_characteristics
+
+    eps = np.array([0.2, 0.5, 0.8])
+    short = static_characteristics(0.1, eps, model="short")
+    # Ocvirk: tan(attitude) = pi sqrt(1 - eps^2) / (4 eps)
+    np.testing.assert_allclose(
+        np.tan(short["attitude"]), math.pi * np.sqrt(1 - eps**2) / (4 * eps), rtol=1e-12
+    )
+    fin = static_characteristics(0.1, eps, model="finite", n_phi=240, n_z=41)
+    # within 2 %: the short-bearing error grows with eps (1.2 % at eps 0.8, B/R 0.1)
+    np.testing.assert_allclose(fin["sommerfeld"], short["sommerfeld"], rtol=2e-2)
+    wide = static_characteristics(2.0, eps, model="finite")
+    # the finite width lowers the load capacity relative to the short-bearing formula
+    assert np.all(
+        wide["load"].values < static_characteristics(2.0, eps, model="short")["load"].values
+    )

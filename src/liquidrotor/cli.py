@@ -448,6 +448,44 @@ def sweep_cmd(
 
 
 @app.command()
+def bearing(
+    b_over_r: Annotated[float, typer.Option("--b-over-r", help="Bearing width over radius.")] = 0.5,
+    cavitation: Annotated[str, typer.Option(help="gumbel or reynolds.")] = "gumbel",
+    eps: Annotated[float, typer.Option(help="Eccentricity of the pressure-field plot.")] = 0.6,
+    out: OutOpt = Path("results/bearing"),
+) -> None:
+    """Bearing characteristics: static load curves, short against finite length, pressure field."""
+    from .plots import plot_bearing_characteristics, save_figure
+    from .reynolds import solve_reynolds, static_characteristics
+
+    try:
+        short = static_characteristics(b_over_r, model="short")
+        fin = static_characteristics(b_over_r, model="finite", cavitation=cavitation)
+        field = solve_reynolds(eps, 0.0, 0.0, 0.0, B_over_R=b_over_r, cavitation=cavitation)
+    except (ValueError, RuntimeError) as exc:
+        console.print(f"[red]error:[/red] {exc}")
+        raise typer.Exit(2) from None
+    out.mkdir(parents=True, exist_ok=True)
+    table = Table(title=f"Static load curve, B/R = {b_over_r:g} ({cavitation})")
+    for col in ("eps", "S short", "S finite", "attitude short [deg]", "attitude finite [deg]"):
+        table.add_column(col)
+    for k in range(0, fin.sizes["eps"], 3):
+        table.add_row(
+            f"{float(fin['eps'][k]):.2f}",
+            f"{float(short['sommerfeld'][k]):.4g}",
+            f"{float(fin['sommerfeld'][k]):.4g}",
+            f"{np.degrees(float(short['attitude'][k])):.1f}",
+            f"{np.degrees(float(fin['attitude'][k])):.1f}",
+        )
+    console.print(table)
+    write_netcdf(fin, out / "static_finite.nc")
+    write_netcdf(short, out / "static_short.nc")
+    fig = plot_bearing_characteristics({"short (closed form)": short, "finite length": fin}, field)
+    save_figure(fig, out / "characteristics.png")
+    console.print(f"written to {out}: static_finite.nc, static_short.nc, characteristics.png")
+
+
+@app.command()
 def preset(
     path: Annotated[Path, typer.Argument(help="TOML file to write.")] = Path("paper.toml"),
 ) -> None:

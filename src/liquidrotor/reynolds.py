@@ -169,3 +169,52 @@ def _psor_sweeps(indptr, indices, data, d, b, P, omega, tol, max_sweeps):
         if change <= tol * max(scale, 1.0):
             return P, k, True
     return P, k, False
+
+
+def static_characteristics(
+    B_over_R: float, eps=None, *, model: str = "finite", cavitation: str = "gumbel",
+    n_phi: int = 120, n_z: int = 31,
+):  # fmt: skip
+    """Static load curve of a bearing: eccentricity and attitude angle against Sommerfeld number.
+
+    Parameters
+    ----------
+    B_over_R : float
+        Width over radius.
+    eps : array_like, optional
+        Eccentricities (default 0.05 ... 0.95).
+    model : {"finite", "short"}
+        The numerical solution of eq. (5b) or the short-bearing closed form.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``load`` = |f| (short bearing's units), ``attitude`` (rad, between the load line and the
+        line of centres) and the classical Sommerfeld number
+        ``S = (eta N / P) (R/C)^2 = 2 / (pi (B/R)^2 |f|)`` (N rev/s, P load per projected area).
+    """
+    import xarray as xr
+
+    from .bearing import short_bearing_force
+
+    eps = np.linspace(0.05, 0.95, 19) if eps is None else np.asarray(eps, dtype=float)
+    if model not in ("finite", "short"):
+        raise ValueError(f"model must be 'finite' or 'short', got {model!r}")
+    f = np.empty((eps.size, 2))
+    for k, e in enumerate(eps):
+        if model == "short":
+            f[k] = np.array(short_bearing_force(e, 0.0, 0.0, 0.0)).ravel()
+        else:
+            f[k] = solve_reynolds(e, 0.0, 0.0, 0.0, B_over_R=B_over_R, n_phi=n_phi, n_z=n_z,
+                                  cavitation=cavitation).f  # fmt: skip
+    load = np.hypot(f[:, 0], f[:, 1])
+    ds = xr.Dataset(
+        {
+            "load": ("eps", load, {"units": "eta omega R B^3 / (2 C^2)"}),
+            "attitude": ("eps", np.arctan2(f[:, 1], -f[:, 0]), {"units": "rad"}),
+            "sommerfeld": ("eps", 2.0 / (math.pi * B_over_R**2 * load), {"units": "1"}),
+        },
+        coords={"eps": eps},
+        attrs={"B_over_R": B_over_R, "model": model, "cavitation": cavitation},
+    )
+    return ds
