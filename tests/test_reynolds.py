@@ -82,3 +82,11 @@ def test_static_characteristics_short_and_finite():
     assert np.all(
         wide["load"].values < static_characteristics(2.0, eps, model="short")["load"].values
     )
+
+
+def test_finite_bearing_jacobian_tends_to_the_short_one():
+    from liquidrotor.reynolds import finite_bearing_jacobian
+
+    J = finite_bearing_jacobian(*STATE, B_over_R=0.05, n_phi=240, n_z=41)
+    J_short = lr.short_bearing_jacobian(*STATE)
+    np.testing.assert_allclose(J, J_short, rtol=0, atol=0.01 * np.abs(J_short).max())

@@ -218,3 +218,23 @@ def static_characteristics(
         attrs={"B_over_R": B_over_R, "model": model, "cavitation": cavitation},
     )
     return ds
+
+
+def finite_bearing_jacobian(
+    x: float, y: float, u: float = 0.0, v: float = 0.0, *, B_over_R: float, h: float = 1e-5, **kw
+) -> np.ndarray:
+    """d(f_x, f_y)/d(x, y, x', y') of the finite-length force by central differences, (2, 4).
+
+    With F / (m g) = S_m f this gives the linearised stiffness and damping coefficients as for the
+    short bearing (:func:`~liquidrotor.linear.bearing_coefficients`): K_bar = -S_m df/dx,
+    D_bar = -S_m df/dx'. ``kw`` are passed to :func:`solve_reynolds` (grid, cavitation).
+    """
+    base = np.array([x, y, u, v], dtype=float)
+    J = np.empty((2, 4))
+    for k in range(4):
+        e = np.zeros(4)
+        e[k] = h
+        fp = solve_reynolds(*(base + e), B_over_R=B_over_R, **kw).f
+        fm = solve_reynolds(*(base - e), B_over_R=B_over_R, **kw).f
+        J[:, k] = (fp - fm) / (2 * h)
+    return J
