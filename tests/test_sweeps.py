@@ -141,3 +141,16 @@ def test_spec_validation(tmp_path):
     assert len(pts) == 5 and all(1.0 <= p["sigma"] <= 5.0 for p in pts)
     with pytest.raises(FileNotFoundError, match="sweep spec not found"):
         load_spec(tmp_path / "none.toml")
+
+
+def test_other_analyses_per_point():
+    res = evaluate_point(
+        "first_bifurcation", "paper", "empty", {"rho": 1e-3}, {"omega_min": 2.0, "omega_max": 3.2}
+    )
+    assert res["error"] == "" and res["first_kind"] == "NS"
+    assert res["first_omega_bar"] == pytest.approx(2.6639, abs=1e-3)
+    res = evaluate_point("runup_onset", "paper", "empty", {"mass_ratio": 0.5},
+                         {"t_end": 1.0, "threshold": 0.05})  # fmt: skip
+    assert res["error"] == "" and res["runup_onset_omega_bar"] > 0
+    res = evaluate_point("runup_onset", "paper", "empty", {"sigma": 1.0}, {"t_end": 1.0})
+    assert "use mass_ratio only" in res["error"]
