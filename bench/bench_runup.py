@@ -105,6 +105,27 @@ def compare_lsoda(name="empty", f_hz=600.0, t_seg=0.1):
         )
         if best is None and e <= e_rodas:
             best = (rtol, tl)
+    try:  # optional baseline: SUNDIALS CVODE (BDF) through scikit-sundae, pip install '.[bench]'
+        from sksundae.cvode import CVODE
+    except ImportError:
+        print("  (CVODE baseline skipped: scikit-sundae not installed, pip install '.[bench]')")
+    else:
+
+        def rhs(t, y, yp):
+            yp[:] = fun(t, y)
+
+        def jf(t, y, yp, JJ):
+            JJ[:, :] = jac(t, y)
+
+        for rtol in (1e-7, 1e-8):
+            solver = CVODE(rhs, method="BDF", rtol=rtol, atol=rtol * scale, jacfn=jf)
+            solver.solve(t_eval[:50], y0)  # warm-up
+            t0 = time.perf_counter()
+            sol = solver.solve(t_eval, y0)
+            tc = time.perf_counter() - t0
+            e = err(np.asarray(sol.y).T)
+            print(f"  CVODE  rtol {rtol:.0e}: {tc / revs * 1e6:9.1f} us/rev, max position error "
+                  f"{e:.2e} C  (Python callbacks)")  # fmt: skip
     if best is None:
         print("  LSODA did not reach RODAS4's accuracy at rtol >= 1e-9")
     else:
