@@ -25,11 +25,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .continuation import Bifurcation, _critical_pair
-from .parameters import Dimensional, Dimensionless
+from .parameters import Dimensional, Dimensionless, as_dimensionless, check_field
 from .periodic import (
     ForcedProblem,
     ShootingError,
     monodromy_of,
+    rotor_problem,
     rotor_rhs,
     shooting_jacobian,
     shooting_residual,
@@ -66,14 +67,13 @@ class TwoParameterProblem:
 
 def rotor_problem2(p: Dimensional | Dimensionless, second: str = "sigma") -> TwoParameterProblem:
     """The rotor in (omega_bar, ``second``), ``second`` any Dimensionless field (default sigma)."""
-    q = p.to_dimensionless()
-    with_parameter(q, second, getattr(q, second, 1.0))
-    n = 2 * (6 if q.is_filled else 4)
+    q = as_dimensionless(p)
+    check_field(q, second)
 
     def make(l1, l2):
         return system_args(with_parameter(q, second, l2), l1)
 
-    return TwoParameterProblem(rotor_rhs, n, make, ("omega_bar", second))
+    return TwoParameterProblem(rotor_rhs, rotor_problem(q).n, make, ("omega_bar", second))
 
 
 def _g(kind: str, M: np.ndarray) -> tuple[float, float | None]:

@@ -182,29 +182,15 @@ class Branch:
     monodromy_evaluations: int = 0
     nsteps: int = 0
 
-    @property
-    def param(self) -> np.ndarray:
-        return np.array([q.param for q in self.points])
+    def _column(self, name: str) -> np.ndarray:
+        return np.array([getattr(q, name) for q in self.points])
 
-    @property
-    def omega(self) -> np.ndarray:
-        return np.array([q.omega_bar for q in self.points])
-
-    @property
-    def multipliers(self) -> np.ndarray:
-        return np.array([q.multipliers for q in self.points])
-
-    @property
-    def stable(self) -> np.ndarray:
-        return np.array([q.stable for q in self.points])
-
-    @property
-    def max_eps(self) -> np.ndarray:
-        return np.array([q.max_eps for q in self.points])
-
-    @property
-    def max_disk(self) -> np.ndarray:
-        return np.array([q.max_disk for q in self.points])
+    param = property(lambda self: self._column("param"), doc="Continuation parameter.")
+    omega = property(lambda self: self._column("omega_bar"), doc="omega_bar of every point.")
+    multipliers = property(lambda self: self._column("multipliers"), doc="Floquet multipliers.")
+    stable = property(lambda self: self._column("stable"), doc="Stability of every point.")
+    max_eps = property(lambda self: self._column("max_eps"), doc="Max journal eccentricity.")
+    max_disk = property(lambda self: self._column("max_disk"), doc="Max disk radius / C.")
 
     def to_dataset(self):
         """The branch as an xarray Dataset (special points in their own dimension)."""

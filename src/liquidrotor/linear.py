@@ -16,7 +16,7 @@ import scipy.linalg
 from scipy.optimize import brentq
 
 from .bearing import bearing_kernel
-from .parameters import Dimensional, Dimensionless
+from .parameters import Dimensional, Dimensionless, as_dimensionless
 from .system import ConstantSpeedSystem, matrices
 
 __all__ = [
@@ -30,12 +30,6 @@ __all__ = [
     "linear_eigenvalues",
     "static_bearing_force",
 ]
-
-
-def _dimless(p) -> Dimensionless:
-    if isinstance(p, (Dimensional, Dimensionless)):
-        return p.to_dimensionless()
-    raise TypeError(f"expected Dimensional or Dimensionless, got {type(p).__name__}")
 
 
 def _check_speed(name: str, w) -> float:
@@ -64,7 +58,7 @@ def fixed_bearing_frequencies(p: Dimensional | Dimensionless) -> np.ndarray:
     >>> fixed_bearing_frequencies(p).round(2)
     array([4.52])
     """
-    q = _dimless(p)
+    q = as_dimensionless(p)
     mats = matrices(q)
     idx = [2, 4] if q.is_filled else [2]
     K = mats.K0[np.ix_(idx, idx)]
@@ -128,7 +122,7 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
     atan2(f_t, f_r); the shaft and ring deflections from the linear rows of
     eq. (15a) (the ring lags behind under the circulatory terms).
     """
-    q = _dimless(p)
+    q = as_dimensionless(p)
     w = _check_speed("omega_bar", omega_bar)
     S_m = q.S_m(w)
     eps = _static_eccentricity(S_m)
@@ -150,7 +144,7 @@ def linear_eigenvalues(p: Dimensional | Dimensionless, omega_bar: float) -> np.n
 
     Sorted by descending real part.
     """
-    q = _dimless(p)
+    q = as_dimensionless(p)
     eq = equilibrium(q, omega_bar)
     sys = ConstantSpeedSystem(q, eq.omega_bar)
     A = sys._eval(0.0, eq.state, True, rho=0.0)[1]
@@ -243,7 +237,7 @@ def balanced_stability(
     >>> st.omega is not None
     True
     """
-    q = _dimless(p)
+    q = as_dimensionless(p)
     lo = _check_speed("omega_min", omega_min)
     hi = _check_speed("omega_max", omega_max)
     if not hi > lo:
@@ -288,7 +282,7 @@ class BearingCoefficients:
 
 def bearing_coefficients(p: Dimensional | Dimensionless, omega_bar: float) -> BearingCoefficients:
     """Linearised stiffness and damping of one bearing at the balanced rotor's equilibrium."""
-    q = _dimless(p)
+    q = as_dimensionless(p)
     eq = equilibrium(q, omega_bar)
     r = bearing_kernel(eq.x[0], eq.x[1], 0.0, 0.0, 1.0)
     jac = np.array(r[2:10]).reshape(2, 4)

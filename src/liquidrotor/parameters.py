@@ -378,6 +378,19 @@ class Dimensionless:
         return dataclasses.replace(self, m_D=m_d, m_R=0.0, m_e=m_e, **ring)
 
 
+def as_dimensionless(p) -> Dimensionless:
+    """Table 1's groups of either parameter class (TypeError for anything else)."""
+    if isinstance(p, (Dimensional, Dimensionless)):
+        return p.to_dimensionless()
+    raise TypeError(f"expected Dimensional or Dimensionless, got {type(p).__name__}")
+
+
+def check_field(p: Dimensionless, name: str) -> None:
+    """Raise ValueError unless ``name`` is a parameter of the (dimensionless) rotor."""
+    if name not in {f.name for f in fields(p)}:
+        raise ValueError(f"unknown continuation parameter {name!r}")
+
+
 # ------------------------------------------------------------ speed conversions
 def hz_to_omega_bar(f_hz: float, C: float, g: float = 9.81) -> float:
     """omega_bar = 2 pi f sqrt(C/g) (Table 1)."""

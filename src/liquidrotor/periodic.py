@@ -22,7 +22,6 @@ segment matrices.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -30,7 +29,7 @@ import numba as nb
 import numpy as np
 
 from .linear import equilibrium
-from .parameters import Dimensional, Dimensionless
+from .parameters import Dimensional, Dimensionless, as_dimensionless, check_field
 from .system import ConstantSpeedSystem, rhs_dimensionless
 
 __all__ = [
@@ -158,8 +157,7 @@ def _dimless(p) -> Dimensionless:
 
 def with_parameter(p: Dimensionless, name: str, value: float) -> Dimensionless:
     """A copy of p with one parameter changed (any Dimensionless field)."""
-    if name not in {f.name for f in dataclasses.fields(p)}:
-        raise ValueError(f"unknown continuation parameter {name!r}")
+    check_field(p, name)
     return p.replace(**{name: value})
 
 
@@ -225,7 +223,7 @@ def rotor_problem(
     ``parameter`` is "omega_bar" or any :class:`Dimensionless` field; then
     ``omega_bar`` fixes the speed.
     """
-    q = _dimless(p)
+    q = as_dimensionless(p)
     n = ConstantSpeedSystem(q, 1.0).n_states
     if parameter == "omega_bar":
 
@@ -239,7 +237,7 @@ def rotor_problem(
     if omega_bar is None:
         raise ValueError(f"continuation in {parameter!r} needs a fixed omega_bar")
     w = float(omega_bar)
-    with_parameter(q, parameter, getattr(q, parameter, 1.0))
+    check_field(q, parameter)
 
     def make_p(lam):
         return system_args(with_parameter(q, parameter, lam), w)

@@ -355,7 +355,7 @@ def integrate_chunk(
                 break
             th_prev = th
             # envelope sample
-            phi_s = _profile(t + th * h, breaks, coefs)[0]
+            phi_s, om_s, _, _ = _profile(t + th * h, breaks, coefs)
             rev = int(math.floor(phi_s / (2.0 * math.pi)))  # noqa: RUF046 (numba)
             if rev != env_state[0]:
                 if env_state[0] >= 0 and env_count[0] < env_rev.size:
@@ -374,7 +374,7 @@ def integrate_chunk(
             rb = _eps(ys, 1.0)
             rd = math.sqrt(ys[2] * ys[2] + ys[3] * ys[3])
             env_state[1] = t + th * h
-            env_state[2] = _profile(t + th * h, breaks, coefs)[1]
+            env_state[2] = om_s
             env_state[3] = max(env_state[3], rb)
             env_state[4] = min(env_state[4], rb)
             env_state[5] = max(env_state[5], rd)
