@@ -149,3 +149,12 @@ def test_ctrl_c_keeps_what_was_computed():
     assert ds.attrs["status"] == "interrupted"
     assert ds["t"].values[-1] <= calls[-1] + 1e-9
     assert ds.sizes["t"] > 100
+
+
+def test_tolerances_from_options_are_kept_unless_given_explicitly():
+    rotor = presets.paper().variant("empty")
+    kw = dict(t_end=0.01, f0=300.0, rate=0.0)
+    ds = lr.runup(rotor, options=lr.RunupOptions(rtol=1e-8), **kw)
+    assert ds.attrs["rtol"] == 1e-8
+    assert lr.runup(rotor, rtol=1e-5, options=lr.RunupOptions(rtol=1e-8), **kw).attrs["rtol"] == 1e-5
+    assert lr.runup(rotor, **kw).attrs["rtol"] == 1e-6

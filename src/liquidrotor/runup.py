@@ -132,7 +132,7 @@ def runup(
     t_end: float = 70.0,
     f0: float = 10.0,
     rate: float = 20.0,
-    rtol: float = 1e-6,
+    rtol: float | None = None,
     atol: float | Sequence[float] | None = None,
     *,
     profile: SpeedProfile | Callable[[float], float] | None = None,
@@ -152,8 +152,9 @@ def runup(
     f0, rate : float
         Start speed (Hz) and rate (Hz/s) of the linear ramp of eq. (19); ignored
         when ``profile`` is given.
-    rtol, atol : float
-        Tolerances of the error control (see :class:`RunupOptions`).
+    rtol, atol : float, optional
+        Tolerances of the error control (see :class:`RunupOptions`); when not
+        given, those of ``options`` (default rtol 1e-6) apply.
     profile : SpeedProfile or callable, optional
         A user speed profile; a callable f(t) in Hz is sampled on [0, t_end].
     options : RunupOptions, optional
@@ -192,7 +193,8 @@ def runup(
     if not (math.isfinite(t_end) and t_end > 0.0):
         raise ValueError(f"t_end must be a finite time > 0 s (the run starts at 0), got {t_end!r}")
     opts = options or RunupOptions()
-    opts = RunupOptions(**{**opts.__dict__, "rtol": rtol, "atol": atol, **option_kw})
+    given = {k: v for k, v in (("rtol", rtol), ("atol", atol)) if v is not None}
+    opts = RunupOptions(**{**opts.__dict__, **given, **option_kw})
     if profile is None:
         prof = SpeedProfile.ramp(f0, rate)
     elif isinstance(profile, SpeedProfile):
