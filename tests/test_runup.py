@@ -156,5 +156,6 @@ def test_tolerances_from_options_are_kept_unless_given_explicitly():
     kw = dict(t_end=0.01, f0=300.0, rate=0.0)
     ds = lr.runup(rotor, options=lr.RunupOptions(rtol=1e-8), **kw)
     assert ds.attrs["rtol"] == 1e-8
-    assert lr.runup(rotor, rtol=1e-5, options=lr.RunupOptions(rtol=1e-8), **kw).attrs["rtol"] == 1e-5
+    both = lr.runup(rotor, rtol=1e-5, options=lr.RunupOptions(rtol=1e-8), **kw)
+    assert both.attrs["rtol"] == 1e-5
     assert lr.runup(rotor, **kw).attrs["rtol"] == 1e-6
