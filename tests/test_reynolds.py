@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import liquidrotor as lr
-from liquidrotor.reynolds import solve_reynolds
+from liquidrotor.reynolds import solve_reynolds, static_characteristics
 
 STATE = (0.5 * math.cos(0.4), 0.5 * math.sin(0.4), 0.1, -0.05)
 
@@ -90,3 +90,28 @@ def test_finite_bearing_jacobian_tends_to_the_short_one():
     J = finite_bearing_jacobian(*STATE, B_over_R=0.05, n_phi=240, n_z=41)
     J_short = lr.short_bearing_jacobian(*STATE)
     np.testing.assert_allclose(J, J_short, rtol=0, atol=0.01 * np.abs(J_short).max())
+
+
+# Raimondi & Boyd (1958), full 360-degree bearing with the Reynolds (Swift-Stieber) condition,
+# as tabulated in Shigley's Mechanical Engineering Design: eps -> (Sommerfeld number S,
+# attitude angle in degrees).
+RAIMONDI_BOYD = {
+    1.0: {0.2: (0.631, 74.02), 0.4: (0.264, 63.10), 0.6: (0.121, 50.58), 0.8: (0.0446, 36.24),
+          0.9: (0.0188, 26.45)},
+    0.5: {0.2: (2.03, 74.94), 0.4: (0.779, 61.45), 0.6: (0.319, 48.14), 0.8: (0.0923, 33.31),
+          0.9: (0.0313, 23.66)},
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("L_over_D", [1.0, 0.5])
+def test_static_load_against_raimondi_boyd(L_over_D):
+    table = RAIMONDI_BOYD[L_over_D]
+    eps = np.array(sorted(table))
+    ds = static_characteristics(2.0 * L_over_D, eps, cavitation="reynolds", n_phi=120, n_z=31)
+    S_ref = np.array([table[e][0] for e in eps])
+    phi_ref = np.array([table[e][1] for e in eps])
+    np.testing.assert_allclose(ds["sommerfeld"].values, S_ref, rtol=0.025)
+    att = np.degrees(ds["attitude"].values)
+    # Raimondi and Boyd's coarse 1958 grid: attitude within 4 degrees, 1.5 above eps 0.5
+    assert np.all(np.abs(att - phi_ref) < 4.0)
+    assert np.all(np.abs(att - phi_ref)[eps > 0.5] < 1.5)
