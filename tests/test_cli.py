@@ -60,11 +60,11 @@ def test_runup_cli_refuses_low_start_speed(tmp_path):
 
 def test_bifurcation_and_ns_curve_cli(tmp_path):
     res = runner.invoke(
-        app, ["bifurcation", "-v", "empty", "--omega-max", "3.3", "--out", str(tmp_path)]
+        app, ["bifurcation", "-v", "filled", "--omega-max", "3.0", "--out", str(tmp_path)]
     )
     assert res.exit_code == 0, res.output
     assert "PD" in res.output and "completed" in res.output
-    ds = xr.open_dataset(tmp_path / "branch_empty.nc")
+    ds = xr.open_dataset(tmp_path / "branch_filled.nc")
     assert ds.attrs["status"] == "completed" and "bif_kind" in ds
     ds.close()
     assert (tmp_path / "branches.png").stat().st_size > 10_000

@@ -11,6 +11,7 @@ from liquidrotor import presets
 from liquidrotor.codim2 import continue_bifurcation_curve, rotor_problem2
 from liquidrotor.continuation import bialternate, continue_problem
 from model_problems import flip, fold, saddle, torus
+from rotors import whirl_rotor
 
 
 def test_bialternate_product_eigenvalues():
@@ -60,7 +61,7 @@ def test_fold_is_passed_and_located():
 
 
 def test_hopf_point_is_small_imbalance_limit_of_first_ns():
-    q = presets.paper().variant("empty").to_dimensionless()
+    q = whirl_rotor().variant("empty").to_dimensionless()
     hopf = lr.balanced_stability(q, 2.0, 3.2, n=13)
     errs = []
     for rho in (1e-2, 1e-3):
@@ -73,7 +74,7 @@ def test_hopf_point_is_small_imbalance_limit_of_first_ns():
 
 
 def test_rotor_branch_results_netcdf_and_plot(tmp_path):
-    p = presets.paper()
+    p = whirl_rotor()
     br = lr.continue_periodic(p.variant("empty"), 2.0, 4.0)
     assert br.status == "completed" and br.points[0].stable
     assert br.bifurcations and br.bifurcations[0].kind in ("NS", "PD", "LP")
@@ -112,7 +113,7 @@ def test_continuation_in_another_parameter():
 
 
 def test_ns_curve_passes_through_one_parameter_ns_points():
-    q = presets.paper().variant("empty").to_dimensionless().replace(rho=1e-3)
+    q = whirl_rotor().variant("empty").to_dimensionless().replace(rho=1e-3)
     br = lr.continue_periodic(q, 2.0, 3.2)
     ns = br.bifurcations[0]
     box = (2.0, 3.2, q.sigma / 2, q.sigma * 2)

@@ -10,6 +10,7 @@ import liquidrotor as lr
 from liquidrotor import presets
 from liquidrotor.periodic import ShootingError, find_periodic_orbit, solve_periodic
 from model_problems import oscillator, oscillator_steady_state
+from rotors import whirl_rotor
 
 
 def test_forced_linear_oscillator_multipliers_and_orbit():
@@ -92,7 +93,7 @@ def test_orbit_agrees_with_settled_runup_and_fd_monodromy():
 
 
 def test_multiple_shooting_gives_the_same_orbit():
-    q = presets.paper().variant("empty").to_dimensionless()
+    q = whirl_rotor().variant("empty").to_dimensionless()
     a = find_periodic_orbit(q, 3.5)
     b = find_periodic_orbit(q, 3.5, segments=4, nsteps=a.nsteps)
     np.testing.assert_allclose(b.z0[0], a.z0[0], atol=1e-9)

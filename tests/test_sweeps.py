@@ -10,8 +10,10 @@ import numpy as np
 import pytest
 from dask.distributed import Client, LocalCluster
 
+import liquidrotor as lr
 from liquidrotor.plots import plot_sweep_map
 from liquidrotor.sweeps import SweepSpec, evaluate_point, load_spec, sweep
+from rotors import whirl_rotor
 
 SPEC_TOML = """
 [sweep]
@@ -143,9 +145,10 @@ def test_spec_validation(tmp_path):
         load_spec(tmp_path / "none.toml")
 
 
-def test_other_analyses_per_point():
+def test_other_analyses_per_point(tmp_path):
+    path = lr.save_rotor(whirl_rotor(), tmp_path / "whirl.toml")
     res = evaluate_point(
-        "first_bifurcation", "paper", "empty", {"rho": 1e-3}, {"omega_min": 2.0, "omega_max": 3.2}
+        "first_bifurcation", str(path), "empty", {"rho": 1e-3}, {"omega_min": 2.0, "omega_max": 3.2}
     )
     assert res["error"] == "" and res["first_kind"] == "NS"
     assert res["first_omega_bar"] == pytest.approx(2.6639, abs=1e-3)

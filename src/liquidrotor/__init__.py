@@ -18,6 +18,7 @@ from .linear import (
     fixed_bearing_frequencies,
     linear_eigenvalues,
 )
+from .parallel import runup_variants
 from .parameters import (
     Dimensional,
     Dimensionless,
@@ -30,6 +31,7 @@ from .parameters import (
 )
 from .periodic import PeriodicOrbit, ShootingError, find_periodic_orbit
 from .profiles import SpeedProfile
+from .reproduce import ReproduceOptions, Reproduction, reproduce
 from .runup import RunupOptions, runup
 from .system import ConstantSpeedSystem, DimensionalSystem, matrices
 
@@ -46,6 +48,8 @@ __all__ = [
     "Dimensionless",
     "ParameterError",
     "PeriodicOrbit",
+    "ReproduceOptions",
+    "Reproduction",
     "RunupOptions",
     "ShootingError",
     "ShortBearingWarning",
@@ -71,7 +75,9 @@ __all__ = [
     "postprocess",
     "presets",
     "rad_s_to_omega_bar",
+    "reproduce",
     "runup",
+    "runup_variants",
     "save_rotor",
     "short_bearing_force",
     "short_bearing_jacobian",

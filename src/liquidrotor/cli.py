@@ -146,8 +146,8 @@ def runup(
     """Run-up simulation (figs. 2, 3): NetCDF per variant and PNG figures in --out."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from .parallel import runup_variants
     from .plots import plot_envelopes, plot_orbits, plot_spectrogram, save_figure
-    from .runup import runup as run
 
     p = _rotor(rotor)
     names = _variants(p, variant)
@@ -179,15 +179,9 @@ def runup(
             bar.console.print(f"[{colour}]{name}: {ds.attrs['message']}[/{colour}]")
 
         try:
-            if jobs == 1:
-                for name in names:
-                    ds = run(p.variant(name), progress=lambda t, f, n=name: report(n, t, f),
-                             label=name, **kw)  # fmt: skip
-                    finished(name, ds)
-                    if ds.attrs["status"] == "interrupted":
-                        break
-            else:
-                _parallel_runups(p, names, kw, jobs, report, finished)
+            runup_variants(p, names, jobs=jobs, report=report, finished=finished, **kw)
+        except KeyboardInterrupt:
+            bar.console.print("[yellow]interrupted: keeping what was computed[/yellow]")
         except ValueError as exc:
             console.print(f"[red]error:[/red] {exc}")
             raise typer.Exit(2) from None
@@ -206,71 +200,6 @@ def runup(
             save_figure(plot_spectrogram(ds.runup.spectrogram()), out / f"spectrogram_{name}.png")
             written.append(f"spectrogram_{name}.png")
     console.print(f"written to {out}: " + ", ".join(written))
-
-
-def _runup_worker(rotor, name, kw, queue, stop):
-    """One variant's run-up in a worker process; progress goes through ``queue``.
-
-    The run stops (keeping its results) when ``stop`` is set or the manager behind it is gone,
-    which is what Ctrl-C does.
-    """
-    from .runup import runup as run
-
-    def progress(t, f_hz):
-        try:
-            queue.put((name, t, f_hz))
-            halt = stop.is_set()
-        except Exception:  # the manager died with Ctrl-C
-            halt = True
-        if halt:
-            raise KeyboardInterrupt
-
-    try:
-        return name, run(rotor.variant(name), progress=progress, label=name, **kw), None
-    except ValueError as exc:
-        return name, None, str(exc)
-
-
-def _parallel_runups(p, names, kw, jobs, report, finished):
-    """Run the variants in ``jobs`` processes; Ctrl-C interrupts all and keeps their results."""
-    import multiprocessing as mp
-    import queue as _queue
-    from concurrent.futures import ProcessPoolExecutor, wait
-
-    ctx = mp.get_context("spawn")
-    with ctx.Manager() as manager, ProcessPoolExecutor(jobs, mp_context=ctx) as pool:
-        q = manager.Queue()
-        stop = manager.Event()
-        futs = [pool.submit(_runup_worker, p, n, kw, q, stop) for n in names]
-        pending = set(futs)
-        errors = []
-        while pending:
-            try:
-                done, pending = wait(pending, timeout=0.2)
-                while True:
-                    try:
-                        report(*q.get_nowait())
-                    except (_queue.Empty, EOFError, OSError):
-                        break
-                for f in done:
-                    if f.cancelled():
-                        continue
-                    name, ds, err = f.result()
-                    if err:
-                        errors.append(f"{name}: {err}")
-                    else:
-                        finished(name, ds)
-            except KeyboardInterrupt:
-                # running variants stop and return what they computed; queued ones stop at once
-                for f in pending:
-                    f.cancel()
-                try:
-                    stop.set()
-                except Exception:
-                    pass
-                console.print("[yellow]interrupted: collecting what was computed[/yellow]")
-        if errors:
-            raise ValueError("; ".join(errors))
 
 
 @app.command()
@@ -483,6 +412,38 @@ def bearing(
     fig = plot_bearing_characteristics({"short (closed form)": short, "finite length": fin}, field)
     save_figure(fig, out / "characteristics.png")
     console.print(f"written to {out}: static_finite.nc, static_short.nc, characteristics.png")
+
+
+@app.command()
+def reproduce(
+    rotor: RotorArg = None,
+    quick: Annotated[
+        bool, typer.Option("--quick", help="Reduced version (run-up to 32 s), under a minute.")
+    ] = False,
+    jobs: Annotated[
+        int | None, typer.Option(help="Run-ups in parallel (default: one per core).")
+    ] = None,
+    out: OutOpt = Path("results/reproduce"),
+) -> None:
+    """Recompute figs. 2-4 and the eigenfrequencies; write the figures and report.md."""
+    from .reproduce import reproduce as run
+
+    p = _rotor(rotor)
+    if not isinstance(p, Dimensional) or not p.is_filled:
+        console.print("[red]error:[/red] reproduce needs a filled [dimensional] rotor")
+        raise typer.Exit(2)
+    with console.status("reproducing ...") as status:
+        res = run(p, out, quick=quick, jobs=jobs, progress=lambda s: status.update(s))
+    table = Table(title=f"paper against reproduction ({res.agreeing} of {len(res.rows)} agree)")
+    for col in ("quantity", "paper", "reproduced", "residual", "agrees"):
+        table.add_column(col)
+    for r in res.rows:
+        rep = r.reproduced
+        rep_s = "n/a" if rep is None else (f"{rep:.4g}" if isinstance(rep, float) else str(rep))
+        rs = "" if r.residual is None else f"{r.residual:+.1%}"
+        table.add_row(r.quantity, str(r.reported), rep_s, rs, "yes" if r.agrees else "no")
+    console.print(table)
+    console.print(f"written to {out}: report.md, comparison.json, figures and NetCDF files")
 
 
 @app.command()

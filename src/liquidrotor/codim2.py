@@ -309,6 +309,7 @@ def continue_ns_curve(
     which: int = 0,
     nsteps: int | None = None,
     both_directions: bool = True,
+    branch=None,
     **kw,
 ) -> Codim2Curve:
     """The curve of the first NS (or PD, LP) point of the rotor in (omega_bar, ``second``).
@@ -316,14 +317,15 @@ def continue_ns_curve(
     Runs :func:`~liquidrotor.continuation.continue_periodic` over [omega_min, omega_max],
     takes its ``which``-th point of ``kind`` ("NS", "PD", "LP", or "first" for whatever
     comes first) and continues it in both directions inside omega_min..omega_max and
-    ``second_range`` (default a decade around the rotor's value).
+    ``second_range`` (default a decade around the rotor's value). ``branch`` is that
+    one-parameter branch when the caller has it already (it is not recomputed).
     """
     from .continuation import continue_periodic
 
     q = p.to_dimensionless()
     v2 = float(getattr(q, second))
     lo2, hi2 = second_range or (v2 / math.sqrt(10.0), v2 * math.sqrt(10.0))
-    br = continue_periodic(q, omega_min, omega_max)
+    br = branch if branch is not None else continue_periodic(q, omega_min, omega_max)
     pts = [b for b in br.bifurcations if kind in (None, "first", b.kind)]
     if len(pts) <= which:
         raise ShootingError(

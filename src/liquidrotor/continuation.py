@@ -501,9 +501,9 @@ def continue_periodic(
     Examples
     --------
     >>> from liquidrotor import presets
-    >>> br = continue_periodic(presets.paper().variant("empty").replace(e_D=1e-8), 2.0, 3.0)
-    >>> br.status, [b.kind for b in br.bifurcations]
-    ('completed', ['NS'])
+    >>> br = continue_periodic(presets.paper().variant("equivalent_mass"), 2.0, 4.5)
+    >>> br.status, [(b.kind, round(b.omega, 1)) for b in br.bifurcations]
+    ('completed', [('PD', 3.9), ('PD', 4.2)])
     """
     if parameter == "omega_bar" and not omega_min > 0:
         raise ValueError(f"omega_min must be > 0, got {omega_min!r}")

@@ -141,3 +141,79 @@ class RunupAccessor:
         from .plots import plot_spectrogram
 
         return plot_spectrogram(self.spectrogram(var, **kw))
+
+
+# ------------------------------------------------ run-up measures used by the paper's comparison
+def whirl_onset(
+    ds: xr.Dataset, band: tuple[float, float] = (0.3, 0.7), level: float = 1.0,
+    var: str = "x_D_bar",
+) -> float | None:  # fmt: skip
+    """omega_bar of the first spectrogram window where sub-synchronous motion dominates.
+
+    The largest amplitude between ``band[0]`` and ``band[1]`` times the rotor frequency
+    must exceed ``level`` times the amplitude at the rotor frequency (1x). Returns None
+    when it never does.
+    """
+    sp = spectrogram(ds, var)
+    f = sp["frequency"].values
+    for j in range(sp.sizes["window"]):
+        fd = float(sp["f_D"].values[j])
+        col = sp.values[:, j]
+        sub = (f >= band[0] * fd) & (f <= band[1] * fd)
+        syn = np.abs(f - fd) <= max(0.03 * fd, 2.0 * (f[1] - f[0]))
+        if sub.any() and syn.any() and col[sub].max() > level * col[syn].max():
+            return float(sp["omega_bar"].values[j])
+    return None
+
+
+def _spread(ds: xr.Dataset) -> np.ndarray:
+    """Per-revolution orbit size max - min radius of the disk (removes the static sag)."""
+    return ds["disk_max"].values - ds["disk_min"].values
+
+
+def _spread_on(ds: xr.Dataset, w: np.ndarray) -> np.ndarray:
+    return np.interp(w, ds["rev_omega_bar"].values, _spread(ds), left=np.nan, right=np.nan)
+
+
+def departure_time(a: xr.Dataset, b: xr.Dataset, rel: float = 0.25) -> float | None:
+    """First time (s, of ``a``) at which the disk orbit sizes of two run-ups differ by ``rel``.
+
+    The orbit size is the per-revolution spread max - min of the disk radius, so that the
+    different static sag of rotors of different mass does not count. Both run-ups must
+    follow the same speed profile; they are compared at the revolution speeds of ``a``.
+    """
+    w = a["rev_omega_bar"].values
+    ea, eb = _spread(a), _spread_on(b, w)
+    ok = np.isfinite(eb)
+    diff = np.abs(eb[ok] - ea[ok]) > rel * np.maximum(ea[ok], eb[ok])
+    idx = np.flatnonzero(diff)
+    return None if idx.size == 0 else float(a["rev_t"].values[ok][idx[0]])
+
+
+def exceed_ratio_speed(a: xr.Dataset, b: xr.Dataset, factor: float = 2.0) -> float | None:
+    """First omega_bar where the disk orbit size of ``a`` exceeds ``factor`` times that of ``b``.
+
+    Orbit size as in :func:`departure_time`.
+    """
+    w = a["rev_omega_bar"].values
+    eb = _spread_on(b, w)
+    idx = np.flatnonzero(np.isfinite(eb) & (_spread(a) > factor * eb))
+    return None if idx.size == 0 else float(w[idx[0]])
+
+
+def orbit_radius(ds: xr.Dataset, omega_bar: float, tol: float = 1e-6) -> float | None:
+    """Largest distance of the disk from its mean position in the snapshot at omega_bar.
+
+    None when the run-up recorded no snapshot at that speed (e.g. it ended before).
+    """
+    if "snapshot" not in ds.coords:
+        return None
+    w = ds["snapshot"].values
+    i = np.flatnonzero(np.abs(w - omega_bar) <= tol)
+    if i.size == 0:
+        return None
+    o = ds.isel(snapshot=int(i[0]))
+    x, y = o["snap_x_D_bar"].values, o["snap_y_D_bar"].values
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        return None
+    return float(np.hypot(x - x.mean(), y - y.mean()).max())

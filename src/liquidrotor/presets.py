@@ -11,15 +11,25 @@ Pinned by the text
     m_R / m_D = 0.7515 and k_R C / (m_R g) = 171.35: the best joint fit of the
     filled (3.37, 17.58) and equivalent-mass (3.41) eigenfrequencies.
 
-Chosen (plausible, to be refined by calibration)
+Chosen (plausible)
     m_D = 1.0 kg (half disk), m_B = 0.1 kg (journal), R_B = 10 mm (C/R_B = 1e-3),
-    B_B = 5 mm (B/D = 1/4, a short bearing), eta_B chosen so that the empty
-    rotor's balanced onset of oil whirl lies near omega_bar 2.6 (2.66 with
-    eta_B = 0.01 Pa s, see ``liquidrotor linear``); e_D = 0.5 um (rho = 0.05,
-    balance quality about G 2.5 at 700 Hz); d_a = 1 % of critical damping of the
-    disk on the shaft; ring radius R_R = 50 mm with J_R = m_R R_R^2 (thin ring);
+    B_B = 5 mm (B/D = 1/4, a short bearing), eta_B = 0.01 Pa s (a light oil): the
+    empty rotor's balanced onset of oil whirl then lies at omega_bar 2.65 (paper:
+    whirl near 2.6); ring radius R_R = 50 mm with J_R = m_R R_R^2 (thin ring);
     R_F = 40 mm (inner liquid radius, sqrt(g/R_F) = 2.5 Hz below the 10 Hz start);
     xi gives the ring coupling 5 % of critical damping; zeta = xi / 2.
+
+Calibrated (``liquidrotor.calibrate``, free e_D and d_a; targets: first bifurcation
+of the forced periodic solution at 5.38 for the empty and 3.97 for the
+equivalent-mass rotor, issue 5)
+    e_D = 1.75 um (rho = 0.175; balance quality about G 6.3 at 600 Hz) and d_a =
+    0.25 % of critical damping of the disk on the shaft. They give 5.49 (empty) and
+    3.90 (equivalent mass), both just past the rotor's resonance as in the paper;
+    the filled rotor loses stability at 2.33 (paper 5.23) - see docs/reproduction.md
+    for the table of reported against reproduced numbers and why some conflict.
+
+The same rotor ships as a TOML file, :func:`paper_toml` (``liquidrotor preset`` writes
+a copy).
 """
 
 from __future__ import annotations
@@ -28,7 +38,7 @@ import math
 
 from .parameters import Dimensional
 
-__all__ = ["PAPER_FACTS", "paper"]
+__all__ = ["PAPER_FACTS", "paper", "paper_toml"]
 
 G = 9.81
 #: Numbers the text pins down (ERRATA.md), used by the preset and its tests.
@@ -64,8 +74,8 @@ def paper() -> Dimensional:
         m_B=m_B,
         m_D=m_D,
         k_D=k_D,
-        d_a=2.0 * 0.01 * math.sqrt(k_D * m_D),
-        e_D=0.5e-6,
+        d_a=2.0 * DAMPING_RATIO * math.sqrt(k_D * m_D),
+        e_D=E_D,
         R_B=0.01,
         B_B=0.005,
         C=C,
@@ -83,3 +93,14 @@ def paper() -> Dimensional:
 
 #: Oil viscosity of the default rotor, Pa s.
 ETA_B = 0.01
+#: Imbalance offset of the disk, m (calibrated, issue 5).
+E_D = 1.75e-6
+#: Damping ratio of the disk on the shaft, d_a = 2 DAMPING_RATIO sqrt(k_D m_D) (calibrated).
+DAMPING_RATIO = 0.0025
+
+
+def paper_toml():
+    """Path of the TOML file of :func:`paper` shipped with the package."""
+    from importlib.resources import files
+
+    return files("liquidrotor") / "data" / "paper.toml"
