@@ -51,10 +51,12 @@ def main() -> None:
         return s
 
     @nb.njit(cache=False)
-    def loop_rhs(n, z, minv, Cm, K0, K1, wk, fb, grav, imb, dz, jac, want):
+    def loop_rhs(n, z, minv, Cm, K0, K1, wk, fb, grav, imb, bc, bd, dz, jac, want):
         s = 0.0
         for i in range(n):
-            rhs_dimensionless(1e-9 * i, z, minv, Cm, K0, K1, wk, fb, grav, imb, dz, jac, want)
+            rhs_dimensionless(
+                1e-9 * i, z, minv, Cm, K0, K1, wk, fb, grav, imb, bc, bd, dz, jac, want
+            )
             s += dz[7]
         return s
 
@@ -71,7 +73,7 @@ def main() -> None:
     def py_kernel(x, y, u, v, w):
         return _bearing._kernel.py_func(x, y, u, v, w, True)
 
-    minv, Cm, K0, K1, wk, fb, grav, imb = args
+    minv, Cm, K0, K1, wk, fb, grav, imb, _bc, _bd = args
     K = K0 + wk * K1
 
     def numpy_rhs(tau, z):

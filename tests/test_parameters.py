@@ -3,6 +3,7 @@
 import dataclasses
 import math
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -80,14 +81,20 @@ def test_short_bearing_assumption_warns():
 
 
 def test_variants_dimensional_and_dimensionless_agree():
-    p = presets.paper()
+    lin = lr.LinearBearing(K=[[2e7, 1e6], [-3e6, 1e7]], D=[[2e3, 0.0], [0.0, 1e3]])
+    p = presets.paper().replace(bearing=lin)
     for name in ("empty", "filled", "equivalent_mass"):
         for imb in ("whole_disk", "liquid_on_axis"):
             a = p.variant(name, imbalance=imb).to_dimensionless()
             b = p.to_dimensionless().variant(name, imbalance=imb)
             for f in dataclasses.fields(a):
                 va, vb = getattr(a, f.name), getattr(b, f.name)
+                if f.name == "bearing":  # K C/(m g), D sqrt(C/g)/m rescale with the mass too
+                    np.testing.assert_allclose(va.K, vb.K, rtol=1e-12)
+                    np.testing.assert_allclose(va.D, vb.D, rtol=1e-12)
+                    continue
                 assert (va is None and vb is None) or va == pytest.approx(vb, rel=1e-12), f.name
+    p = presets.paper()
     eq = p.variant("equivalent_mass")
     assert eq.m_D == p.m_D + p.m_R and eq.m_R == 0 and eq.m == pytest.approx(p.m)
     assert eq.m_e == eq.m_D

@@ -7,6 +7,8 @@ from .bearing import (
     short_bearing_force,
     short_bearing_jacobian,
 )
+from .bearing_models import FiniteBearing, LinearBearing, RigidBearing, ShortBearing
+from .bearings import bearing_force
 from .calibrate import CalibrationResult, Target, calibrate
 from .codim2 import Codim2Curve, continue_bifurcation_curve, continue_ns_curve
 from .continuation import Bifurcation, Branch, ContinuationOptions, continue_periodic
@@ -46,17 +48,22 @@ __all__ = [
     "Dimensional",
     "DimensionalSystem",
     "Dimensionless",
+    "FiniteBearing",
+    "LinearBearing",
     "ParameterError",
     "PeriodicOrbit",
     "ReproduceOptions",
     "Reproduction",
+    "RigidBearing",
     "RunupOptions",
     "ShootingError",
+    "ShortBearing",
     "ShortBearingWarning",
     "SpeedProfile",
     "Target",
     "balanced_stability",
     "bearing_coefficients",
+    "bearing_force",
     "bearing_force_dimensional",
     "calibrate",
     "continue_bifurcation_curve",

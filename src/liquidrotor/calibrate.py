@@ -161,7 +161,7 @@ def calibrate(
     if not targets:
         raise ValueError("targets: give at least one target")
     names = list(free)
-    fields_ = {f.name for f in dataclasses.fields(type(rotor))}
+    fields_ = {f.name for f in dataclasses.fields(type(rotor))} - {"bearing"}
     lo, hi, x0 = [], [], []
     for n in names:
         if n not in fields_:

@@ -224,9 +224,9 @@ class Branch:
             monodromy_evaluations=self.monodromy_evaluations,
         )  # fmt: skip
         if self.p is not None:
-            for k, v in self.p.__dict__.items():
-                if v is not None:
-                    ds.attrs[f"rotor_{k}"] = v
+            from .io import rotor_attrs
+
+            ds.attrs.update(rotor_attrs(self.p))
         return ds
 
     def plot(self, ax=None, label=None, style=None, measure="max_disk"):

@@ -8,7 +8,9 @@ A rotor file holds exactly one of two tables::
     m_B = 0.1
     ...
 
-or ``[dimensionless]`` with the fields of :class:`~liquidrotor.Dimensionless`.
+or ``[dimensionless]`` with the fields of :class:`~liquidrotor.Dimensionless`, and
+optionally a ``[bearing]`` table (``model = "short" | "finite" | "linear" | "rigid"`` and
+the fields of that model, :mod:`liquidrotor.bearing_models`; short when absent).
 Unknown or missing keys are errors; floats are written with ``repr`` so that a
 round trip is exact. Result files are written to a temporary name and renamed
 when complete, so no half-written file is left behind.
@@ -24,15 +26,23 @@ from pathlib import Path
 
 import tomli_w
 
+from .bearing_models import ShortBearing, bearing_from_dict, bearing_to_dict
 from .parameters import Dimensional, Dimensionless, ParameterError
 
-__all__ = ["load_rotor", "rotor_from_dict", "rotor_to_dict", "save_rotor", "write_netcdf"]
+__all__ = [
+    "load_rotor",
+    "rotor_attrs",
+    "rotor_from_dict",
+    "rotor_to_dict",
+    "save_rotor",
+    "write_netcdf",
+]
 
 _TABLES = {"dimensional": Dimensional, "dimensionless": Dimensionless}
 
 
 def _field_names(cls) -> tuple[set[str], set[str]]:
-    names = {f.name for f in dataclasses.fields(cls)}
+    names = {f.name for f in dataclasses.fields(cls)} - {"bearing"}
     required = {
         f.name
         for f in dataclasses.fields(cls)
@@ -48,19 +58,33 @@ def rotor_to_dict(rotor: Dimensional | Dimensionless) -> dict:
             values = {
                 f.name: getattr(rotor, f.name)
                 for f in dataclasses.fields(cls)
-                if getattr(rotor, f.name) is not None
+                if getattr(rotor, f.name) is not None and f.name != "bearing"
             }
-            return {key: values}
+            out = {key: values}
+            if not isinstance(rotor.bearing, ShortBearing):
+                out["bearing"] = bearing_to_dict(rotor.bearing)
+            return out
     raise TypeError(f"expected Dimensional or Dimensionless, got {type(rotor).__name__}")
+
+
+def rotor_attrs(rotor: Dimensional | Dimensionless) -> dict:
+    """Flat ``rotor_<name>`` attributes for a result file (the bearing as a JSON string)."""
+    import json
+
+    d = rotor_to_dict(rotor)
+    (values,) = (v for k, v in d.items() if k in _TABLES)
+    out = {f"rotor_{k}": v for k, v in values.items()}
+    out["rotor_bearing"] = json.dumps(bearing_to_dict(rotor.bearing))
+    return out
 
 
 def rotor_from_dict(data: dict, source: str = "rotor") -> Dimensional | Dimensionless:
     """Build a rotor from the dictionary form of a rotor file, checking every key."""
-    extra = set(data) - set(_TABLES) - {"description"}
+    extra = set(data) - set(_TABLES) - {"description", "bearing"}
     if extra:
         raise ParameterError(
             f"{source}: unknown top-level key(s) {sorted(extra)}; expected one table "
-            "[dimensional] or [dimensionless] and optionally 'description'"
+            "[dimensional] or [dimensionless], optionally [bearing] and 'description'"
         )
     tables = [k for k in _TABLES if k in data]
     if len(tables) != 1:
@@ -85,7 +109,15 @@ def rotor_from_dict(data: dict, source: str = "rotor") -> Dimensional | Dimensio
     for k, v in table.items():
         if isinstance(v, bool) or not isinstance(v, (int, float)):
             raise ParameterError(f"{source}: [{key}] {k} must be a number, got {v!r}")
-    return cls(**{k: float(v) for k, v in table.items()})
+    kw = {k: float(v) for k, v in table.items()}
+    if "bearing" in data:
+        if not isinstance(data["bearing"], dict):
+            raise ParameterError(f"{source}: [bearing] must be a table")
+        try:
+            kw["bearing"] = bearing_from_dict(data["bearing"], source=f"{source}: [bearing]")
+        except (TypeError, ValueError) as exc:
+            raise ParameterError(str(exc)) from None
+    return cls(**kw)
 
 
 def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless:

@@ -15,7 +15,6 @@ import numpy as np
 import scipy.linalg
 from scipy.optimize import brentq
 
-from .bearing import bearing_kernel
 from .parameters import Dimensional, Dimensionless, as_dimensionless
 from .system import ConstantSpeedSystem, matrices
 
@@ -87,6 +86,40 @@ def _static_eccentricity(S_m: float) -> float:
     return brentq(resid, 0.0, 1.0 - 1e-15, xtol=1e-15, rtol=1e-15, maxiter=200)
 
 
+def _static_journal(b, S_m: float) -> tuple[float, float]:
+    """Journal position (clearance units) where the bearing carries the weight m g."""
+    from .bearing_models import FiniteBearing, LinearBearing, RigidBearing
+    from .bearings import bearing_force
+
+    if isinstance(b, RigidBearing):
+        return 0.0, 0.0
+    if isinstance(b, LinearBearing):  # -K x = (-1, 0) in units of m g
+        x = np.linalg.solve(np.array(b.K), [1.0, 0.0])
+        if math.hypot(*x) >= 1.0:
+            raise ValueError(
+                f"the linear bearing's static deflection {math.hypot(*x):.4g} C reaches the wall"
+            )
+        return float(x[0]), float(x[1])
+    if isinstance(b, FiniteBearing):
+
+        def force(e):
+            fx, fy = bearing_force(b, e, 0.0)
+            return float(fx), float(fy)
+
+        if S_m * math.hypot(*force(b.eps_max)) < 1.0:
+            raise ValueError(
+                f"the finite bearing cannot carry the load within its table (eps <= {b.eps_max}): "
+                f"S_m = {S_m:.4g} is too small; raise FiniteBearing.eps_max"
+            )
+        eps = brentq(lambda e: S_m * math.hypot(*force(e)) - 1.0, 0.0, b.eps_max, xtol=1e-14)
+        fr, ft = force(eps)
+    else:
+        eps = _static_eccentricity(S_m)
+        fr, ft = (float(v) for v in static_bearing_force(eps))
+    gamma = math.pi - math.atan2(ft, fr)
+    return eps * math.cos(gamma), eps * math.sin(gamma)
+
+
 @dataclass(frozen=True)
 class Equilibrium:
     """Static equilibrium of the balanced rotor at constant speed.
@@ -125,14 +158,12 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
     q = as_dimensionless(p)
     w = _check_speed("omega_bar", omega_bar)
     S_m = q.S_m(w)
-    eps = _static_eccentricity(S_m)
-    fr, ft = static_bearing_force(eps)
-    gamma = math.pi - math.atan2(float(ft), float(fr))
+    xb, yb = _static_journal(q.bearing, S_m)
+    eps, gamma = math.hypot(xb, yb), math.atan2(yb, xb)
     mats = matrices(q)
     n = mats.M.shape[0]
     x = np.zeros(n)
-    x[0] = eps * math.cos(gamma)
-    x[1] = eps * math.sin(gamma)
+    x[0], x[1] = xb, yb
     K = mats.K0 + w * mats.K1
     rhs = mats.gravity[2:] - K[2:, :2] @ x[:2]
     x[2:] = np.linalg.solve(K[2:, 2:], rhs)
@@ -282,12 +313,21 @@ class BearingCoefficients:
 
 def bearing_coefficients(p: Dimensional | Dimensionless, omega_bar: float) -> BearingCoefficients:
     """Linearised stiffness and damping of one bearing at the balanced rotor's equilibrium."""
+    from .bearing_models import LinearBearing, RigidBearing
+    from .bearings import bearing_force
+
     q = as_dimensionless(p)
+    if isinstance(q.bearing, RigidBearing):
+        raise ValueError("a rigid bearing has no finite stiffness and damping coefficients")
     eq = equilibrium(q, omega_bar)
-    r = bearing_kernel(eq.x[0], eq.x[1], 0.0, 0.0, 1.0)
-    jac = np.array(r[2:10]).reshape(2, 4)
-    K_bar = -eq.S_m * jac[:, :2]
-    D_bar = -eq.S_m * jac[:, 2:]
+    if isinstance(q.bearing, LinearBearing):
+        K_bar = np.array(q.bearing.K)
+        D_bar = np.array(q.bearing.D) * eq.omega_bar  # per dX/dtau, as for the film below
+    else:
+        r = bearing_force(q.bearing, eq.x[0], eq.x[1], with_jacobian=True)
+        jac = np.array(r[2:10]).reshape(2, 4)
+        K_bar = -eq.S_m * jac[:, :2]
+        D_bar = -eq.S_m * jac[:, 2:]
     K = D = None
     if isinstance(p, Dimensional):
         W = p.m * p.g

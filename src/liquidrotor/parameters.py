@@ -19,8 +19,10 @@ from __future__ import annotations
 import dataclasses
 import math
 import warnings
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 from typing import Literal
+
+from .bearing_models import BearingModel, FiniteBearing, LinearBearing, ShortBearing
 
 __all__ = [
     "Dimensional",
@@ -74,7 +76,7 @@ def _normalise_ring(obj, ring: tuple[str, ...], required: tuple[str, ...]) -> No
     """Coerce numbers; ring parameters are None/0 for an empty rotor, required when filled."""
     for f in fields(obj):
         v = getattr(obj, f.name)
-        if v is None:
+        if v is None or f.name == "bearing":
             continue
         object.__setattr__(obj, f.name, _finite(f.name, v))
     filled = obj.m_R > 0.0
@@ -138,6 +140,9 @@ class Dimensional:
     m_e : float, optional
         Mass that carries the imbalance offset e_D (default m_D); the imbalance
         force is m_e e_D omega^2. Set by the equivalent-mass variant.
+    bearing : BearingModel, optional
+        The journal bearing model (:mod:`liquidrotor.bearing_models`): the paper's
+        :class:`ShortBearing` by default, or FiniteBearing, LinearBearing, RigidBearing.
     """
 
     m_B: float
@@ -158,6 +163,7 @@ class Dimensional:
     R_F: float | None = None
     g: float = 9.81
     m_e: float | None = None
+    bearing: BearingModel = field(default_factory=ShortBearing)
 
     _RING = ("R_R", "J_R", "k_R", "xi", "zeta", "R_F")
 
@@ -173,7 +179,20 @@ class Dimensional:
         if self.m_e is None:
             object.__setattr__(self, "m_e", self.m_D)
         _nonnegative(self, "m_e")
-        if self.B_B >= self.R_B:
+        b = _check_bearing(self.bearing)
+        if isinstance(b, FiniteBearing):
+            ratio = self.B_B / self.R_B
+            if b.B_over_R is None:
+                b = dataclasses.replace(b, B_over_R=ratio)
+            elif not math.isclose(b.B_over_R, ratio, rel_tol=1e-9):
+                raise ParameterError(
+                    f"bearing: FiniteBearing.B_over_R = {b.B_over_R!r} differs from "
+                    f"B_B / R_B = {ratio!r}; leave it out for a Dimensional rotor"
+                )
+            object.__setattr__(self, "bearing", b)
+        elif isinstance(b, LinearBearing) and b.units != "SI":
+            raise ParameterError("bearing: a Dimensional rotor needs LinearBearing(units='SI')")
+        if self.B_B >= self.R_B and isinstance(b, ShortBearing):
             warnings.warn(
                 f"B_B = {self.B_B!r} m >= R_B = {self.R_B!r} m: the short-bearing "
                 "assumption (B_B < R_B, eq. 6) is questionable",
@@ -241,6 +260,11 @@ class Dimensional:
             rho=self.e_D / C,
             sigma=self.eta_B * self.R_B * self.B_B**3 / (2.0 * C**2 * m * math.sqrt(C * g)),
             m_e=self.m_e / m,
+            bearing=(
+                self.bearing.to_dimensionless(m, C, g)
+                if isinstance(self.bearing, LinearBearing)
+                else self.bearing
+            ),
         )
         if self.is_filled:
             kw.update(
@@ -299,6 +323,9 @@ class Dimensionless:
         Rotational damping xi L R_R / (m sqrt(C g)).
     m_e : float, optional
         Mass fraction carrying the imbalance (default m_D); imbalance force m_e rho omega_bar^2.
+    bearing : BearingModel, optional
+        As for :class:`Dimensional`; a FiniteBearing needs its B_over_R here and a
+        LinearBearing units="dimensionless".
     """
 
     m_B: float
@@ -314,6 +341,7 @@ class Dimensionless:
     J_R: float | None = None
     d_R: float | None = None
     m_e: float | None = None
+    bearing: BearingModel = field(default_factory=ShortBearing)
 
     _RING = ("k_R", "d_xi", "d_zeta", "J_R", "d_R")
 
@@ -332,6 +360,14 @@ class Dimensionless:
         if self.m_e is None:
             object.__setattr__(self, "m_e", self.m_D)
         _nonnegative(self, "m_e")
+        b = _check_bearing(self.bearing)
+        if isinstance(b, FiniteBearing) and b.B_over_R is None:
+            raise ParameterError("bearing: a Dimensionless rotor needs FiniteBearing(B_over_R=...)")
+        if isinstance(b, LinearBearing) and b.units != "dimensionless":
+            raise ParameterError(
+                "bearing: a Dimensionless rotor needs LinearBearing(units='dimensionless') "
+                "(K C/(m g), D sqrt(C/g)/m)"
+            )
 
     @property
     def is_filled(self) -> bool:
@@ -371,11 +407,31 @@ class Dimensionless:
                 d_a=self.d_a * s,
                 sigma=self.sigma * s,
                 m_e=self.m_e * s,
+                bearing=_rescaled(self.bearing, s),
                 **ring,
             )
         m_d = self.m_D + self.m_R
         m_e = m_d if imbalance == "whole_disk" else self.m_D
         return dataclasses.replace(self, m_D=m_d, m_R=0.0, m_e=m_e, **ring)
+
+
+def _check_bearing(b):
+    from .bearing_models import RigidBearing
+
+    if not isinstance(b, ShortBearing | FiniteBearing | LinearBearing | RigidBearing):
+        raise ParameterError(
+            f"bearing must be ShortBearing, FiniteBearing, LinearBearing or RigidBearing, got {b!r}"
+        )
+    return b
+
+
+def _rescaled(b, s: float):
+    """A dimensionless linear bearing for a rotor of mass m / s (groups scale with 1/m)."""
+    if isinstance(b, LinearBearing):
+        import numpy as np
+
+        return LinearBearing(np.array(b.K) * s, np.array(b.D) * s, "dimensionless")
+    return b
 
 
 def as_dimensionless(p) -> Dimensionless:
@@ -387,7 +443,7 @@ def as_dimensionless(p) -> Dimensionless:
 
 def check_field(p: Dimensionless, name: str) -> None:
     """Raise ValueError unless ``name`` is a parameter of the (dimensionless) rotor."""
-    if name not in {f.name for f in fields(p)}:
+    if name not in {f.name for f in fields(p)} - {"bearing"}:
         raise ValueError(f"unknown continuation parameter {name!r}")
 
 

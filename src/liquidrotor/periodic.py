@@ -53,8 +53,10 @@ class ShootingError(RuntimeError):
 @nb.njit(cache=True)
 def rotor_rhs(tau, z, args, dz, jac, want_jac):
     """The rotor's dimensionless right-hand side (a) in the generic signature of :func:`flow`."""
-    minv, Cm, K0, K1, wk, fb, grav, imb = args
-    return rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, dz, jac, want_jac)
+    minv, Cm, K0, K1, wk, fb, grav, imb, bcode, bdata = args
+    return rhs_dimensionless(
+        tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, bcode, bdata, dz, jac, want_jac
+    )
 
 
 # _stage and flow take the right-hand side as a first-class function argument; numba cannot cache
@@ -309,7 +311,8 @@ def shooting_residual(problem: ForcedProblem, zs, lam, nsteps, want_M=True):
         st = flow(problem.rhs, zs[j], t0, t1, seg, args, want_M, zout, Ms[j], meas, midx)
         if st != 0:
             raise ShootingError(
-                f"the journal reached the bearing wall (eps_B >= 1) while shooting at "
+                "the journal reached the bearing wall (eps_B >= 1, or left a finite-bearing "
+                f"table) while shooting at "
                 f"{problem.parameter} = {lam:.10g}"
             )
         F[j] = zout - zs[(j + 1) % m]

@@ -61,6 +61,44 @@ def _film(x, y, u, v, w, phi):
     return H, 6.0 * (w * H_phi + 2.0 * H_tau)
 
 
+def assemble_film(x: float, y: float, B_over_R: float, n_phi: int, n_z: int):
+    """Finite-volume matrix A of eq. (5b)'s left-hand side for the journal at (x, y).
+
+    Returns (A, phi, zbar): the sparse (n_z n_phi)^2 matrix, the cell centres in phi and
+    the interior nodes in zbar (Pi = 0 at zbar = +-1).
+    """
+    lam = (2.0 / B_over_R) ** 2
+    dphi = 2.0 * math.pi / n_phi
+    phi = (np.arange(n_phi) + 0.5) * dphi
+    dz = 2.0 / (n_z + 1)
+    zbar = -1.0 + dz * np.arange(1, n_z + 1)
+    H = 1.0 - x * np.cos(phi) - y * np.sin(phi)
+    H3 = H**3
+    Hp = (1.0 - x * np.cos(phi + 0.5 * dphi) - y * np.sin(phi + 0.5 * dphi)) ** 3  # at i + 1/2
+    Hm = np.roll(Hp, 1)  # at i - 1/2
+    N = n_phi * n_z
+    idx = np.arange(N).reshape(n_z, n_phi)
+    cphi_p = np.broadcast_to(Hp / dphi**2, (n_z, n_phi))
+    cphi_m = np.broadcast_to(Hm / dphi**2, (n_z, n_phi))
+    cz = np.broadcast_to(lam * H3 / dz**2, (n_z, n_phi))
+    diag = -(cphi_p + cphi_m + 2.0 * cz)
+    rows = [idx.ravel()]
+    cols = [idx.ravel()]
+    vals = [diag.ravel()]
+    for shift, coef in ((-1, cphi_p), (1, cphi_m)):  # phi neighbours (periodic)
+        rows.append(idx.ravel())
+        cols.append(np.roll(idx, shift, axis=1).ravel())
+        vals.append(coef.ravel())
+    for dj in (-1, 1):  # zbar neighbours; the ends hold Pi = 0
+        j = np.arange(n_z)
+        ok = (j + dj >= 0) & (j + dj < n_z)
+        rows.append(idx[ok].ravel())
+        cols.append(idx[j[ok] + dj].ravel())
+        vals.append(cz[ok].ravel())
+    A = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), (N, N))
+    return A, phi, zbar
+
+
 def solve_reynolds(
     x: float, y: float, u: float, v: float, *, B_over_R: float, w: float = 1.0,
     n_phi: int = 120, n_z: int = 31, cavitation: str = "gumbel",
@@ -88,35 +126,10 @@ def solve_reynolds(
         raise ValueError("need n_phi >= 8 and n_z >= 3")
     if cavitation not in ("gumbel", "reynolds"):
         raise ValueError(f"cavitation must be 'gumbel' or 'reynolds', got {cavitation!r}")
-    lam = (2.0 / B_over_R) ** 2
+    A, phi, zbar = assemble_film(x, y, B_over_R, n_phi, n_z)
     dphi = 2.0 * math.pi / n_phi
-    phi = (np.arange(n_phi) + 0.5) * dphi
     dz = 2.0 / (n_z + 1)
-    zbar = -1.0 + dz * np.arange(1, n_z + 1)
-    H, rhs_phi = _film(x, y, u, v, w, phi)
-    H3 = H**3
-    Hp = (1.0 - x * np.cos(phi + 0.5 * dphi) - y * np.sin(phi + 0.5 * dphi)) ** 3  # at i + 1/2
-    Hm = np.roll(Hp, 1)  # at i - 1/2
-    N = n_phi * n_z
-    idx = np.arange(N).reshape(n_z, n_phi)
-    cphi_p = np.broadcast_to(Hp / dphi**2, (n_z, n_phi))
-    cphi_m = np.broadcast_to(Hm / dphi**2, (n_z, n_phi))
-    cz = np.broadcast_to(lam * H3 / dz**2, (n_z, n_phi))
-    diag = -(cphi_p + cphi_m + 2.0 * cz)
-    rows = [idx.ravel()]
-    cols = [idx.ravel()]
-    vals = [diag.ravel()]
-    for shift, coef in ((-1, cphi_p), (1, cphi_m)):  # phi neighbours (periodic)
-        rows.append(idx.ravel())
-        cols.append(np.roll(idx, shift, axis=1).ravel())
-        vals.append(coef.ravel())
-    for dj in (-1, 1):  # zbar neighbours; the ends hold Pi = 0
-        j = np.arange(n_z)
-        ok = (j + dj >= 0) & (j + dj < n_z)
-        rows.append(idx[ok].ravel())
-        cols.append(idx[j[ok] + dj].ravel())
-        vals.append(cz[ok].ravel())
-    A = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), (N, N))
+    _H, rhs_phi = _film(x, y, u, v, w, phi)
     b = np.broadcast_to(rhs_phi, (n_z, n_phi)).ravel().copy()
     P = spla.spsolve(A.tocsc(), b)
     if cavitation == "reynolds":

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .io import rotor_to_dict
+from .io import rotor_attrs
 from .linear import equilibrium
 from .parameters import Dimensional
 from .profiles import SpeedProfile
@@ -260,6 +260,9 @@ def runup(
     t = 0.0
     h = min(1e-6, 0.01 / max(omega_max, 1.0))
     status = RUNNING
+    # a finite-bearing table ends before the wall: stop there like contact (and say so)
+    eps_table = getattr(rotor.bearing, "eps_max", None)
+    eps_stop = opts.eps_contact if eps_table is None else min(opts.eps_contact, eps_table)
     wall0 = time.perf_counter()
     interrupted = False
     try:
@@ -267,7 +270,7 @@ def runup(
             t_stop = min(t + opts.chunk, t_end)
             t, h, status = integrate_chunk(
                 t, y, h, t_stop, t_end, prof.breaks, prof.coefs, model, opts.rtol, atol_arr,
-                np.inf, opts.eps_contact,
+                np.inf, eps_stop,
                 s_t0, s_dt, s_n, s_next, s_off, s_buf, s_tbuf,
                 env_rev, env_t, env_f, env_vals, env_state, env_count, stats, ctrl,
             )  # fmt: skip
@@ -357,11 +360,17 @@ def _dataset(
     phi_end = float(prof.phi(t))
     f_end = float(prof.f_hz(t))
     w_end = rotor.omega_bar(f_end)
+    eps_table = getattr(rotor.bearing, "eps_max", None)
     msg = {
         "completed": f"reached t_end = {t:.6g} s at {f_end:.6g} Hz (omega_bar {w_end:.4g})",
         "contact": (
-            f"journal reached the bearing wall (eps_B = {opts.eps_contact:g}) at t = {t:.6g} s, "
-            f"{f_end:.6g} Hz (omega_bar {w_end:.4g}): the model does not hold beyond; stopped"
+            (
+                f"journal left the finite-bearing table (eps_B = eps_max = {eps_table:g})"
+                if eps_table is not None and eps_table < opts.eps_contact
+                else f"journal reached the bearing wall (eps_B = {opts.eps_contact:g})"
+            )
+            + f" at t = {t:.6g} s, {f_end:.6g} Hz (omega_bar {w_end:.4g}): the model does not "
+            "hold beyond; stopped"
         ),
         "interrupted": f"interrupted at t = {t:.6g} s, {f_end:.6g} Hz; results up to there kept",
         "step_size_collapse": (
@@ -398,8 +407,7 @@ def _dataset(
         attrs.update(contact_time=t, contact_f_D=f_end, contact_omega_bar=w_end)
     if skipped:
         attrs["snapshots_not_reached"] = np.array(skipped)
-    for k, v in rotor_to_dict(rotor)["dimensional"].items():
-        attrs[f"rotor_{k}"] = v
+    attrs.update(rotor_attrs(rotor))
     ds.attrs.update(attrs)
     if status in (DONE, CONTACT):
         log.info(msg)

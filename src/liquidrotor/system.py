@@ -26,7 +26,8 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
-from .bearing import bearing_force_kernel, bearing_kernel, bearing_scale
+from .bearing import bearing_scale
+from .bearings import bearing_eval, kernel_data, outside
 from .liquid import ring_blocks
 from .parameters import Dimensional, Dimensionless
 
@@ -117,22 +118,24 @@ def matrices(p: Dimensional | Dimensionless) -> Matrices:
 
 # ------------------------------------------------------------------ kernels
 @nb.njit(cache=True, inline="always")
-def eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, lscale, wb, fext, ex, ey, acc, jq, jqd, want_jac):
+def eom_kernel(
+    q, qd, minv, Cm, K0, K1, wk, fb, lscale, wb, bcode, bdata, fext, ex, ey, acc, jq, jqd, want_jac
+):
     """Accelerations M^-1 (f - C x' - (K0 + wk K1) x) and their Jacobian (compiled).
 
-    The bearing force fb * f(x_B/l, y_B/l, x_B'/l, y_B'/l; wb) acts on rows 0-1,
-    the constant force ``fext`` on all rows and the imbalance (ex, ey) on the disk rows 2-3.
-    Returns STATUS_CONTACT (and leaves the outputs unset) when eps_B >= 1.
+    The bearing force fb * f(x_B/l, y_B/l, x_B'/l, y_B'/l; wb) of the model (bcode, bdata)
+    (:func:`liquidrotor.bearings.bearing_eval`) acts on rows 0-1, the constant force
+    ``fext`` on all rows and the imbalance (ex, ey) on the disk rows 2-3. A rigid bearing
+    (code 3) pins the journal: x_B'' = -(x_B + 2 x_B'), which keeps x_B = 0 from rest.
+    Returns STATUS_CONTACT (and leaves the outputs unset) outside the model's domain
+    (eps_B >= 1, or beyond a finite-bearing table).
     """
     n = q.size
     X = q[0] / lscale
     Y = q[1] / lscale
-    if X * X + Y * Y >= 1.0:
+    if outside(bcode, bdata, X, Y):
         return 1
-    if want_jac:
-        r = bearing_kernel(X, Y, qd[0] / lscale, qd[1] / lscale, wb)
-    else:
-        r = bearing_force_kernel(X, Y, qd[0] / lscale, qd[1] / lscale, wb)
+    r = bearing_eval(bcode, bdata, X, Y, qd[0] / lscale, qd[1] / lscale, wb, want_jac)
     for i in range(n):
         s = fext[i]
         for j in range(n):
@@ -158,11 +161,20 @@ def eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, lscale, wb, fext, ex, ey, acc, j
         jq[1, 1] += minv[1] * sc * r[7]
         jqd[1, 0] += minv[1] * sc * r[8]
         jqd[1, 1] += minv[1] * sc * r[9]
+    if bcode == 3:
+        for i in range(2):
+            acc[i] = -(q[i] + 2.0 * qd[i])
+            if want_jac:
+                for j in range(n):
+                    jq[i, j] = 0.0
+                    jqd[i, j] = 0.0
+                jq[i, i] = -1.0
+                jqd[i, i] = -2.0
     return 0
 
 
 @nb.njit(cache=True)
-def rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, dz, jac, want_jac):
+def rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, bcode, bdata, dz, jac, want_jac):
     """First-order form (a): z = [x, x'] in clearance units, time tau (compiled).
 
     ``imb`` is the imbalance amplitude m_e rho omega_bar^2 / (m_D omega_bar^2) premultiplied;
@@ -176,7 +188,10 @@ def rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, dz, jac, want
     acc = dz[n:]
     jq = jac[n:, :n]
     jqd = jac[n:, n:]
-    st = eom_kernel(q, qd, minv, Cm, K0, K1, wk, fb, 1.0, 1.0, grav, ex, ey, acc, jq, jqd, want_jac)
+    st = eom_kernel(
+        q, qd, minv, Cm, K0, K1, wk, fb, 1.0, 1.0, bcode, bdata, grav, ex, ey, acc, jq, jqd,
+        want_jac,
+    )  # fmt: skip
     if st != 0:
         return st
     dz[:n] = qd
@@ -189,8 +204,9 @@ def rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, dz, jac, want
 
 @nb.njit(cache=True, inline="always")
 def rhs_dimensional(
-    t, z, phi, om, al, minv, Cm, K0, K1, fb, lscale, grav, imb, spin, dz, jac, want_jac
-):
+    t, z, phi, om, al, minv, Cm, K0, K1, fb, lscale, grav, imb, spin, bcode, bdata, dz, jac,
+    want_jac,
+):  # fmt: skip
     """First-order form (b): SI states [x, x', (phi_R, phi_R')], prescribed phi_D(t) (compiled).
 
     ``phi, om, al`` are the rotor angle (rad), speed (rad/s) and angular
@@ -208,8 +224,9 @@ def rhs_dimensional(
     jq = jac[n : 2 * n, :n]
     jqd = jac[n : 2 * n, n : 2 * n]
     st = eom_kernel(
-        q, qd, minv, Cm, K0, K1, om, fb, lscale, om, grav, ex, ey, acc, jq, jqd, want_jac
-    )
+        q, qd, minv, Cm, K0, K1, om, fb, lscale, om, bcode, bdata, grav, ex, ey, acc, jq, jqd,
+        want_jac,
+    )  # fmt: skip
     if st != 0:
         return st
     dz[:n] = qd
@@ -234,7 +251,7 @@ def rhs_dimensional(
 
 @nb.njit(cache=True, inline="always")
 def rhs_dimensional_dt(
-    t, z, phi, om, al, jerk, minv, Cm, K0, K1, fb, lscale, grav, imb, spin, dt_out
+    t, z, phi, om, al, jerk, minv, Cm, K0, K1, fb, lscale, grav, imb, spin, bcode, bdata, dt_out
 ):
     """Explicit time derivative d(dz/dt)/dt of :func:`rhs_dimensional` (compiled).
 
@@ -245,9 +262,9 @@ def rhs_dimensional_dt(
     n = minv.size
     X = z[0] / lscale
     Y = z[1] / lscale
-    if X * X + Y * Y >= 1.0:
+    if outside(bcode, bdata, X, Y):
         return 1
-    r = bearing_force_kernel(X, Y, z[n] / lscale, z[n + 1] / lscale, om)
+    r = bearing_eval(bcode, bdata, X, Y, z[n] / lscale, z[n + 1] / lscale, om, False)
     for i in range(z.size):
         dt_out[i] = 0.0
     for i in range(n):
@@ -336,7 +353,9 @@ class ConstantSpeedSystem:
         """Arguments of :func:`rhs_dimensionless` after (tau, z)."""
         imb = self.imbalance if rho is None else self.p.m_e * rho * self.omega_bar**2
         w = float(self.omega_bar)
-        return (self.minv, self.Cm, self.K0, self.K1, w, self.p.sigma * w, self.grav, imb)
+        fb = self.p.sigma * w
+        code, data = kernel_data(self.p.bearing, force_scale=fb, lscale=1.0, velocity_scale=w)
+        return (self.minv, self.Cm, self.K0, self.K1, w, fb, self.grav, imb, code, data)
 
     def _eval(self, tau, z, want_jac, rho=None):
         z = np.ascontiguousarray(z, dtype=float)
@@ -408,9 +427,10 @@ class DimensionalSystem:
         """Arguments of :func:`rhs_dimensional` after (t, z, phi, om, al)."""
         p = self.p
         fb = bearing_scale(p.R_B, p.B_B, p.C, p.eta_B)
+        code, data = kernel_data(p.bearing, force_scale=fb, lscale=p.C, velocity_scale=1.0)
         return (
             self.minv, self.Cm, self.K0, self.K1, fb, p.C, self.grav, p.m_e * p.e_D,
-            self.spin_rate,
+            self.spin_rate, code, data,
         )  # fmt: skip
 
     def _eval(self, t, z, phi, omega, alpha, want_jac):

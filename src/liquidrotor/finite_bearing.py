@@ -1,0 +1,199 @@
+"""Fast finite-length bearing for dynamics: a reduced basis of the Guembel solution in eps.
+
+With the journal turned onto the x axis (H = 1 - eps cos theta), the right-hand side of
+eq. (5b) is linear in two combinations of the journal's velocity,
+
+    6 (w dH/dtheta + 2 dH/dtau) = 6 a sin theta - 12 b cos theta,
+    a = w eps - 2 eps gamma',   b = eps',
+
+and the operator on the left depends on eps only. So the uncavitated pressure is exactly
+
+    Pi(theta, z) = a S(theta, z; eps) + b Q(theta, z; eps),
+    A(eps) S = 6 sin theta,   A(eps) Q = -12 cos theta,
+
+and the Guembel force is f' = -(R/B)^2 int int max(Pi, 0) (cos theta, sin theta), turned back
+by gamma. The two fields S and Q are solved by the finite-volume solver of :mod:`.reynolds`
+on a grid of s = -log(1 - eps) (uniform in s, which resolves the growth towards eps = 1) and
+interpolated by cubic splines in s; their s-derivatives give the Jacobian. The only
+approximation beyond the film grid is this interpolation in eps, measured against the direct
+solve in the tests (``FiniteBearing.max_interpolation_error``). Velocities are exact and
+unbounded; eccentricities above ``eps_max`` are outside the table and refused.
+
+The table is cached on disk (``$LIQUIDROTOR_CACHE`` or ``~/.cache/liquidrotor``) per
+B/R, grid and eps range: building one costs about a second.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import math
+import os
+from pathlib import Path
+
+import numba as nb
+import numpy as np
+from scipy.interpolate import CubicSpline
+
+log = logging.getLogger(__name__)
+
+HEADER = 8  # n_eps, n_phi, n_half, s_max, h_s, scale, eps_max, spare
+
+
+def cache_dir() -> Path:
+    """Folder of the cached tables (``$LIQUIDROTOR_CACHE`` or ``~/.cache/liquidrotor``)."""
+    return Path(os.environ.get("LIQUIDROTOR_CACHE", Path.home() / ".cache" / "liquidrotor"))
+
+
+def basis_fields(eps: float, B_over_R: float, n_phi: int, n_z: int):
+    """The fields S and Q (n_z, n_phi) at eccentricity eps (journal on the x axis)."""
+    import scipy.sparse.linalg as spla
+
+    from .reynolds import assemble_film
+
+    A, phi, _zbar = assemble_film(eps, 0.0, B_over_R, n_phi, n_z)
+    lu = spla.splu(A.tocsc())
+    S = lu.solve(np.broadcast_to(6.0 * np.sin(phi), (n_z, n_phi)).ravel().copy())
+    Q = lu.solve(np.broadcast_to(-12.0 * np.cos(phi), (n_z, n_phi)).ravel().copy())
+    return S.reshape(n_z, n_phi), Q.reshape(n_z, n_phi), phi
+
+
+def build_table(B_over_R: float, n_phi: int, n_z: int, eps_max: float, n_eps: int) -> np.ndarray:
+    """The flat table the compiled kernel reads (see the module docstring), cached on disk."""
+    key = f"v1-{B_over_R!r}-{n_phi}-{n_z}-{eps_max!r}-{n_eps}"
+    path = cache_dir() / f"finite_{hashlib.sha1(key.encode()).hexdigest()[:16]}.npy"
+    if path.is_file():
+        try:
+            return np.load(path)
+        except (OSError, ValueError):
+            log.warning("cached bearing table %s unreadable: rebuilding", path)
+    s_max = -math.log1p(-eps_max)
+    s = np.linspace(0.0, s_max, n_eps)
+    n_half = (n_z + 1) // 2
+    fields = np.empty((n_eps, 2, n_half, n_phi))
+    phi = None
+    for k, sk in enumerate(s):
+        S, Q, phi = basis_fields(-math.expm1(-sk), B_over_R, n_phi, n_z)
+        fields[k, 0] = S[:n_half]
+        fields[k, 1] = Q[:n_half]
+    coefs = CubicSpline(s, fields, axis=0).c  # (4, n_eps - 1, 2, n_half, n_phi)
+    weights = np.full(n_half, 2.0)
+    if n_z % 2 == 1:
+        weights[-1] = 1.0  # the mid-plane row is not mirrored
+    dphi = 2.0 * math.pi / n_phi
+    dz = 2.0 / (n_z + 1)
+    head = np.array([n_eps, n_phi, n_half, s_max, s[1] - s[0], dphi * dz / B_over_R**2, eps_max,
+                     0.0])  # fmt: skip
+    table = np.concatenate([head, np.cos(phi), np.sin(phi), weights, coefs.ravel()])
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.part.npy")
+        np.save(tmp, table)
+        os.replace(tmp, path)
+    except OSError as exc:  # a read-only home is no reason to fail
+        log.warning("could not cache the bearing table in %s: %s", path.parent, exc)
+    return table
+
+
+@nb.njit(cache=True, inline="always")
+def finite_kernel(d, x, y, u, v, w, want_jac):
+    """Guembel force of the tabulated finite bearing and its Jacobian (compiled).
+
+    Same arguments and 12 return values as :func:`liquidrotor.bearing._kernel`
+    (fx, fy, d/dx, d/dy, d/du, d/dv of fx then of fy, d/dw of fx and fy), in the short
+    bearing's units eta omega R B^3 / (2 C^2). The caller checks eps <= eps_max.
+    """
+    n_eps = int(d[0])
+    n_phi = int(d[1])
+    n_half = int(d[2])
+    h_s = d[4]
+    scale = d[5]
+    eps = math.sqrt(x * x + y * y)
+    if eps > 0.0:
+        cg = x / eps
+        sg = y / eps
+    else:
+        cg = 1.0
+        sg = 0.0
+    ur = cg * u + sg * v  # eps'
+    vt = -sg * u + cg * v  # eps gamma'
+    a = w * eps - 2.0 * vt
+    b = ur
+    s = -math.log1p(-eps)
+    k = min(int(s / h_s), n_eps - 2)
+    t = s - k * h_s
+    npts = n_half * n_phi
+    o_cos = 8
+    o_sin = o_cos + n_phi
+    o_w = o_sin + n_phi
+    o_c = o_w + n_half
+    c_stride = (n_eps - 1) * 2 * npts
+    base0 = o_c + k * 2 * npts
+    fr = 0.0
+    ft = 0.0
+    sc = 0.0
+    ss = 0.0
+    qc = 0.0
+    qs = 0.0
+    dc = 0.0
+    ds = 0.0
+    for r in range(n_half):
+        wr = d[o_w + r]
+        for j in range(n_phi):
+            i_s = base0 + r * n_phi + j
+            i_q = i_s + npts
+            S = ((d[i_s] * t + d[i_s + c_stride]) * t + d[i_s + 2 * c_stride]) * t + d[
+                i_s + 3 * c_stride
+            ]
+            Q = ((d[i_q] * t + d[i_q + c_stride]) * t + d[i_q + 2 * c_stride]) * t + d[
+                i_q + 3 * c_stride
+            ]
+            P = a * S + b * Q
+            if P > 0.0:
+                cw = wr * d[o_cos + j]
+                sw = wr * d[o_sin + j]
+                fr += P * cw
+                ft += P * sw
+                sc += S * cw
+                ss += S * sw
+                if want_jac:
+                    dS = (3.0 * d[i_s] * t + 2.0 * d[i_s + c_stride]) * t + d[i_s + 2 * c_stride]
+                    dQ = (3.0 * d[i_q] * t + 2.0 * d[i_q + c_stride]) * t + d[i_q + 2 * c_stride]
+                    dP = a * dS + b * dQ
+                    qc += Q * cw
+                    qs += Q * sw
+                    dc += dP * cw
+                    ds += dP * sw
+    fr *= -scale
+    ft *= -scale
+    fx = cg * fr - sg * ft
+    fy = sg * fr + cg * ft
+    # rotating-frame partials: by a, by b, by eps at fixed (a, b)
+    ar, at = -scale * sc, -scale * ss
+    fx_w = eps * (cg * ar - sg * at)
+    fy_w = eps * (sg * ar + cg * at)
+    if not want_jac:
+        return fx, fy, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, fx_w, fy_w
+    dsde = 1.0 / (1.0 - eps)
+    br, bt = -scale * qc, -scale * qs
+    er, et = -scale * dsde * dc, -scale * dsde * ds
+    # d/du, d/dv through a = w eps - 2 vt, b = ur
+    ur_, ut_ = 2.0 * sg * ar + cg * br, 2.0 * sg * at + cg * bt
+    vr_, vt_ = -2.0 * cg * ar + sg * br, -2.0 * cg * at + sg * bt
+    # d/deps (a moves with eps through w eps) and d/dgamma (the frame turns; a, b with it)
+    e_r, e_t = er + w * ar, et + w * at
+    g_r, g_t = 2.0 * ur * ar + vt * br, 2.0 * ur * at + vt * bt
+    gx = -fy + cg * g_r - sg * g_t
+    gy = fx + sg * g_r + cg * g_t
+    ex = cg * e_r - sg * e_t
+    ey = sg * e_r + cg * e_t
+    inv = 1.0 / max(eps, 1e-300)
+    fx_x = ex * cg - gx * sg * inv
+    fx_y = ex * sg + gx * cg * inv
+    fy_x = ey * cg - gy * sg * inv
+    fy_y = ey * sg + gy * cg * inv
+    fx_u = cg * ur_ - sg * ut_
+    fy_u = sg * ur_ + cg * ut_
+    fx_v = cg * vr_ - sg * vt_
+    fy_v = sg * vr_ + cg * vt_
+    return fx, fy, fx_x, fx_y, fx_u, fx_v, fy_x, fy_y, fy_u, fy_v, fx_w, fy_w
