@@ -107,7 +107,9 @@ def test_rotation_covariance(eps, gam, u, v, rot):
 
 @settings(max_examples=150, deadline=None)
 @given(
-    eps=st.floats(0.0, 0.9),
+    # eps >= 1e-4: a central difference of step 1e-6 across the centre straddles the point
+    # where the attitude angle flips; the force is only once differentiable there (O(h) error)
+    eps=st.floats(1e-4, 0.9),
     gam=st.floats(-math.pi, math.pi),
     u=st.floats(-2, 2),
     v=st.floats(-2, 2),

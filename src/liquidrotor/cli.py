@@ -28,14 +28,30 @@ log = logging.getLogger("liquidrotor")
 VARIANTS = ("empty", "filled", "equivalent_mass")
 
 
-def _rotor(path: Path | None):
-    if path is None:
-        return presets.paper()
+BEARINGS = ("short", "finite", "rigid")
+
+
+def _rotor(path: Path | None, bearing: str | None = None):
+    """The rotor of the file (or the default rotor), with ``--bearing`` applied."""
+    from .bearing_models import FiniteBearing, RigidBearing, ShortBearing
+
     try:
-        return load_rotor(path)
+        p = presets.paper() if path is None else load_rotor(path)
     except (FileNotFoundError, ParameterError) as exc:
         console.print(f"[red]error:[/red] {exc}")
         raise typer.Exit(2) from None
+    if bearing is None:
+        return p
+    if bearing not in BEARINGS:
+        console.print(f"[red]error:[/red] --bearing must be one of {BEARINGS}, got {bearing!r}")
+        raise typer.Exit(2)
+    model = {"short": ShortBearing, "finite": FiniteBearing, "rigid": RigidBearing}[bearing]()
+    if isinstance(model, FiniteBearing) and not isinstance(p, Dimensional):
+        model = FiniteBearing(B_over_R=getattr(p.bearing, "B_over_R", None))
+        if model.B_over_R is None:
+            console.print("[red]error:[/red] --bearing finite needs a dimensional rotor (B_B/R_B)")
+            raise typer.Exit(2)
+    return p.replace(bearing=model)
 
 
 def _variants(rotor, names: list[str] | None) -> list[str]:
@@ -60,11 +76,20 @@ VariantOpt = Annotated[
     ),
 ]
 OutOpt = Annotated[Path, typer.Option("--out", "-o", help="Output folder.")]
+BearingOpt = Annotated[
+    str | None,
+    typer.Option(
+        "--bearing",
+        help="Bearing model: short (closed form), finite (Reynolds eq. 5b, fast table) or rigid;"
+        " default the rotor file's ([bearing] table, short if absent).",
+    ),
+]
 
 
 @app.command()
 def linear(
     rotor: RotorArg = None,
+    bearing: BearingOpt = None,
     variant: VariantOpt = None,
     omega_min: Annotated[float, typer.Option(help="Lowest omega_bar of the scan.")] = 0.5,
     omega_max: Annotated[float, typer.Option(help="Highest omega_bar of the scan.")] = 10.0,
@@ -74,10 +99,10 @@ def linear(
     """Linear analysis: fixed-bearing eigenfrequencies, balanced-rotor onset of instability."""
     from .plots import VARIANT_STYLE, plot_balanced_stability, save_figure
 
-    p = _rotor(rotor)
+    p = _rotor(rotor, bearing)
     names = _variants(p, variant)
     out.mkdir(parents=True, exist_ok=True)
-    table = Table(title="Linear analysis of the balanced rotor")
+    table = Table(title=f"Linear analysis of the balanced rotor ({p.bearing.model} bearing)")
     for col in (
         "variant",
         "fixed-bearing omega_bar",
@@ -126,6 +151,7 @@ def linear(
 @app.command()
 def runup(
     rotor: RotorArg = None,
+    bearing: BearingOpt = None,
     variant: VariantOpt = None,
     t_end: Annotated[float, typer.Option("--t-end", help="End time in s.")] = 70.0,
     f0: Annotated[float, typer.Option(help="Start speed in Hz (eq. 19).")] = 10.0,
@@ -149,7 +175,7 @@ def runup(
     from .parallel import runup_variants
     from .plots import plot_envelopes, plot_orbits, plot_spectrogram, save_figure
 
-    p = _rotor(rotor)
+    p = _rotor(rotor, bearing)
     names = _variants(p, variant)
     if not isinstance(p, Dimensional):
         console.print("[red]error:[/red] a run-up needs a [dimensional] rotor (SI units)")
@@ -205,6 +231,7 @@ def runup(
 @app.command()
 def bifurcation(
     rotor: RotorArg = None,
+    bearing: BearingOpt = None,
     variant: VariantOpt = None,
     omega_min: Annotated[float, typer.Option(help="Start of the branch (omega_bar).")] = 2.0,
     omega_max: Annotated[float, typer.Option(help="End of the branch (omega_bar).")] = 7.0,
@@ -217,7 +244,7 @@ def bifurcation(
     from .continuation import continue_periodic
     from .plots import VARIANT_STYLE, plot_branch, save_figure
 
-    p = _rotor(rotor)
+    p = _rotor(rotor, bearing)
     names = _variants(p, variant)
     out.mkdir(parents=True, exist_ok=True)
     table = Table(
@@ -263,6 +290,7 @@ def bifurcation(
 @app.command("ns-curve")
 def ns_curve(
     rotor: RotorArg = None,
+    bearing: BearingOpt = None,
     variant: VariantOpt = None,
     kind: Annotated[
         str, typer.Option(help="NS, PD, LP or first (whatever comes first).")
@@ -282,7 +310,7 @@ def ns_curve(
     from .periodic import ShootingError
     from .plots import VARIANT_STYLE, plot_codim2, save_figure
 
-    p = _rotor(rotor)
+    p = _rotor(rotor, bearing)
     names = _variants(p, variant)
     out.mkdir(parents=True, exist_ok=True)
     fig = None
@@ -417,6 +445,7 @@ def bearing(
 @app.command()
 def reproduce(
     rotor: RotorArg = None,
+    bearing: BearingOpt = None,
     quick: Annotated[
         bool, typer.Option("--quick", help="Reduced version (run-up to 32 s), under a minute.")
     ] = False,
@@ -428,7 +457,7 @@ def reproduce(
     """Recompute figs. 2-4 and the eigenfrequencies; write the figures and report.md."""
     from .reproduce import reproduce as run
 
-    p = _rotor(rotor)
+    p = _rotor(rotor, bearing)
     if not isinstance(p, Dimensional) or not p.is_filled:
         console.print("[red]error:[/red] reproduce needs a filled [dimensional] rotor")
         raise typer.Exit(2)

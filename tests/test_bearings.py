@@ -1,0 +1,159 @@
+"""The bearing interface: fast finite-length model against the direct solver, rigid and linear
+bearings against closed forms, selection in Python, TOML and on the command line."""
+
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import liquidrotor as lr
+from liquidrotor import presets
+from liquidrotor.bearings import bearing_force
+from liquidrotor.cli import app
+from liquidrotor.parameters import ParameterError
+from liquidrotor.reynolds import solve_reynolds
+
+
+@pytest.fixture(autouse=True)
+def _cache(tmp_path_factory, monkeypatch):
+    monkeypatch.setenv("LIQUIDROTOR_CACHE", str(tmp_path_factory.getbasetemp() / "tables"))
+
+
+def _random_states(n, seed, eps_max=0.94):
+    rng = np.random.default_rng(seed)
+    e = rng.uniform(0.0, eps_max, n)
+    g = rng.uniform(0.0, 2 * np.pi, n)
+    return e, g, rng.normal(0.0, 0.3, (n, 2))
+
+
+def test_fast_model_interpolation_error_against_the_direct_solve_on_the_same_grid():
+    """The only approximation beyond the film grid: the spline in eps (bound 1e-4)."""
+    b = lr.FiniteBearing(B_over_R=0.8)
+    e, g, uv = _random_states(25, 1)
+    worst = 0.0
+    for k in range(e.size):
+        c, s = math.cos(g[k]), math.sin(g[k])
+        u, v = uv[k]
+        ur, vt = c * u + s * v, -s * u + c * v
+        # the direct solve in the journal's frame (its grid is aligned with the offset there)
+        fr, ft = solve_reynolds(e[k], 0.0, ur, vt, B_over_R=0.8, n_phi=72, n_z=15).f
+        ref = np.array([c * fr - s * ft, s * fr + c * ft])
+        got = np.array(bearing_force(b, e[k] * c, e[k] * s, u, v)).ravel()
+        worst = max(worst, np.abs(got - ref).max() / np.abs(ref).max())
+    assert worst < 1e-4
+
+
+def test_fast_model_against_a_fine_direct_solve():
+    """Film grid plus interpolation at the default grid: below 1 % of the force."""
+    b = lr.FiniteBearing(B_over_R=1.0)
+    e, g, uv = _random_states(8, 2)
+    for k in range(e.size):
+        x, y = e[k] * math.cos(g[k]), e[k] * math.sin(g[k])
+        ref = solve_reynolds(x, y, *uv[k], B_over_R=1.0, n_phi=240, n_z=41).f
+        got = np.array(bearing_force(b, x, y, *uv[k])).ravel()
+        assert np.abs(got - ref).max() < 0.01 * np.abs(ref).max()
+
+
+def test_fast_model_jacobian_against_central_differences():
+    b = lr.FiniteBearing(B_over_R=0.5)
+    e, g, uv = _random_states(10, 3, eps_max=0.9)
+    h = 1e-6
+    for k in range(e.size):
+        s = np.array([e[k] * math.cos(g[k]), e[k] * math.sin(g[k]), *uv[k], 1.3])
+        J = bearing_force(b, *s, with_jacobian=True)
+        ana = np.array([[J[2], J[3], J[4], J[5], J[10]], [J[6], J[7], J[8], J[9], J[11]]])
+        num = np.empty((2, 5))
+        for i in range(5):
+            d = np.zeros(5)
+            d[i] = h
+            num[:, i] = np.ravel(bearing_force(b, *(s + d))) - np.ravel(bearing_force(b, *(s - d)))
+            num[:, i] /= 2 * h
+        np.testing.assert_allclose(ana, num, atol=1e-6 * np.abs(num).max())
+
+
+def test_short_limit_and_refusal_outside_the_table():
+    b = lr.FiniteBearing(B_over_R=0.05, n_z=31)
+    for state in [(0.5, 0.0, 0.0, 0.0), (0.2, -0.3, 0.1, 0.05)]:
+        np.testing.assert_allclose(
+            np.ravel(bearing_force(b, *state)), np.ravel(lr.short_bearing_force(*state)),
+            rtol=0.01, atol=1e-3,
+        )  # fmt: skip
+    with pytest.raises(ValueError, match="outside the finite bearing's domain"):
+        bearing_force(b, 0.96, 0.0)
+    q = presets.paper().variant("empty").replace(bearing=lr.FiniteBearing()).to_dimensionless()
+    z = np.zeros(8)
+    z[0] = 0.96
+    with pytest.raises(lr.BearingContactError):
+        lr.ConstantSpeedSystem(q, 3.0).rhs(0.0, z)
+
+
+def test_rigid_bearing_gives_the_laval_rotor():
+    p = presets.paper().variant("empty").replace(bearing=lr.RigidBearing())
+    # fixed-bearing eigenfrequency as the balanced rotor's eigenvalue (undamped part)
+    lam = lr.linear_eigenvalues(p, 3.0)
+    wn = presets.PAPER_FACTS["omega_fixed_empty"]
+    assert np.min(np.abs(np.abs(lam) - wn)) < 0.01
+    # constant speed: the disk converges to the analytic unbalance response, journals stay put
+    q = p.to_dimensionless()
+    w = 3.0
+    orbit = lr.find_periodic_orbit(q, w)
+    k, c, m_D = q.k_D, q.d_a, q.m_D
+    amp = q.m_e * q.rho * w**2 / abs(k - m_D * w**2 + 1j * c * w)
+    zD = orbit.z0[0][2:4] - np.array([m_D / k, 0.0])  # minus the static sag m_D g / k_D
+    assert np.hypot(*zD) == pytest.approx(amp, rel=1e-6)
+    assert np.abs(orbit.z0[0][:2]).max() < 1e-12
+
+
+def test_linear_bearing_against_its_own_linear_system():
+    K = np.array([[4e7, 1e7], [-2e7, 3e7]])
+    D = np.array([[3e3, 5e2], [5e2, 2e3]])
+    p = presets.paper().variant("empty").replace(bearing=lr.LinearBearing(K, D))
+    eq = lr.equilibrium(p, 3.0)
+    W = p.m * p.g
+    np.testing.assert_allclose(eq.x[:2] * p.C, np.linalg.solve(K, [W, 0.0]), rtol=1e-12)
+    bc = lr.bearing_coefficients(p, 3.0)
+    np.testing.assert_allclose(bc.K, K, rtol=1e-12)
+    np.testing.assert_allclose(bc.D, D, rtol=1e-12)
+    # eigenvalues of the 4-DOF system assembled here by hand (SI), in units of sqrt(g/C)
+    m_B, m_D, k, d = p.m_B, p.m_D, p.k_D, p.d_a
+    Mm = np.diag([m_B, m_B, m_D, m_D])
+    Km = np.block([[K + k * np.eye(2), -k * np.eye(2)], [-k * np.eye(2), k * np.eye(2)]])
+    Dm = np.block([[D, np.zeros((2, 2))], [np.zeros((2, 2)), d * np.eye(2)]])
+    A = np.block(
+        [[np.zeros((4, 4)), np.eye(4)], [-np.linalg.solve(Mm, Km), -np.linalg.solve(Mm, Dm)]]
+    )
+    ref = np.linalg.eigvals(A) * math.sqrt(p.C / p.g)
+    lam = lr.linear_eigenvalues(p, 3.0)  # in units of sqrt(g/C)
+    for r in ref:
+        assert np.min(np.abs(lam - r)) < 1e-6 * np.abs(r)
+
+
+def test_bearing_in_toml_and_bad_input(tmp_path):
+    for b in (lr.FiniteBearing(n_phi=48, n_z=11), lr.LinearBearing([[1e7, 0], [0, 1e7]]),
+              lr.RigidBearing()):  # fmt: skip
+        p = presets.paper().replace(bearing=b)
+        back = lr.load_rotor(lr.save_rotor(p, tmp_path / "r.toml"))
+        assert back == p
+    assert lr.load_rotor(lr.save_rotor(presets.paper(), tmp_path / "s.toml")) == presets.paper()
+    (tmp_path / "bad.toml").write_text(
+        (tmp_path / "s.toml").read_text() + '\n[bearing]\nmodel = "magnetic"\n'
+    )
+    with pytest.raises(ParameterError, match="model must be one of"):
+        lr.load_rotor(tmp_path / "bad.toml")
+    with pytest.raises(ValueError, match="n_z"):
+        lr.FiniteBearing(n_z=10)
+    with pytest.raises(ValueError, match="singular"):
+        lr.LinearBearing(K=[[1.0, 2.0], [2.0, 4.0]])
+    with pytest.raises(ParameterError, match="differs from"):
+        presets.paper().replace(bearing=lr.FiniteBearing(B_over_R=2.0))
+    with pytest.raises(ParameterError, match="needs FiniteBearing"):
+        presets.paper().to_dimensionless().replace(bearing=lr.FiniteBearing())
+
+
+def test_bearing_on_the_command_line(tmp_path):
+    res = CliRunner().invoke(app, ["linear", "--bearing", "finite", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    assert "finite" in res.output
+    res = CliRunner().invoke(app, ["linear", "--bearing", "magnetic", "--out", str(tmp_path)])
+    assert res.exit_code == 2 and "--bearing" in res.output
