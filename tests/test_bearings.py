@@ -83,7 +83,7 @@ def test_short_limit_and_refusal_outside_the_table():
         bearing_force(b, 0.96, 0.0)
     q = presets.paper().variant("empty").replace(bearing=lr.FiniteBearing()).to_dimensionless()
     z = np.zeros(8)
-    z[0] = 0.96
+    z[0] = 0.97  # beyond the table's end (eps_max 0.95 plus the integrator's margin, 0.963)
     with pytest.raises(lr.BearingContactError):
         lr.ConstantSpeedSystem(q, 3.0).rhs(0.0, z)
 
@@ -157,3 +157,12 @@ def test_bearing_on_the_command_line(tmp_path):
     assert "finite" in res.output
     res = CliRunner().invoke(app, ["linear", "--bearing", "magnetic", "--out", str(tmp_path)])
     assert res.exit_code == 2 and "--bearing" in res.output
+
+
+def test_runup_with_the_finite_bearing_stops_at_the_table_end_and_says_so():
+    p = presets.paper().variant("empty").replace(bearing=lr.FiniteBearing(), e_D=2e-5)
+    ds = lr.runup(p, t_end=1.0, f0=705.0, rate=0.0)
+    assert ds.attrs["status"] == "contact"
+    assert "left the finite-bearing table (eps_B = eps_max = 0.95)" in ds.attrs["message"]
+    assert float(ds["eps_B"].max()) <= 0.95 + 1e-6
+    assert '"model": "finite"' in ds.attrs["rotor_bearing"]

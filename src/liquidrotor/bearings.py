@@ -70,7 +70,7 @@ def bearing_eval(code, data, x, y, u, v, w, want_jac):
 
 @nb.njit(cache=True, inline="always")
 def outside(code, data, x, y):
-    """True where the model does not hold: eps >= 1, or eps > eps_max of a finite table."""
+    """True where the kernel cannot evaluate: eps >= 1, or beyond a finite table's end."""
     e2 = x * x + y * y
     if code == 3:
         return False
@@ -99,7 +99,7 @@ def bearing_force(b: BearingModel, x, y, u=0.0, v=0.0, w=1.0, *, with_jacobian=F
     shape = arrs[0].shape
     flat = [np.ascontiguousarray(a.ravel()) for a in arrs]
     e = np.hypot(flat[0], flat[1])
-    lim = data[6] if code == FINITE else 1.0
+    lim = data[7] if code == FINITE else 1.0
     bad = e > lim if code == FINITE else e >= lim
     if np.any(bad) and code != RIGID:
         raise ValueError(

@@ -17,7 +17,9 @@ on a grid of s = -log(1 - eps) (uniform in s, which resolves the growth towards 
 interpolated by cubic splines in s; their s-derivatives give the Jacobian. The only
 approximation beyond the film grid is this interpolation in eps, measured against the direct
 solve in the tests (``FiniteBearing.max_interpolation_error``). Velocities are exact and
-unbounded; eccentricities above ``eps_max`` are outside the table and refused.
+unbounded; eccentricities above ``eps_max`` are outside the model's domain and refused (the
+table itself reaches a little further, so that a run-up's integrator stages may overshoot while
+the run stops at eps_max).
 
 The table is cached on disk (``$LIQUIDROTOR_CACHE`` or ``~/.cache/liquidrotor``) per
 B/R, grid and eps range: building one costs about a second.
@@ -37,7 +39,9 @@ from scipy.interpolate import CubicSpline
 
 log = logging.getLogger(__name__)
 
-HEADER = 8  # n_eps, n_phi, n_half, s_max, h_s, scale, eps_max, spare
+HEADER = 8  # n_eps, n_phi, n_half, s_max, h_s, scale, eps_table, eps_max
+#: The table extends this far beyond eps_max in s = -log(1 - eps) (eps 0.95 -> 0.963).
+MARGIN = 0.3
 
 
 def cache_dir() -> Path:
@@ -60,14 +64,16 @@ def basis_fields(eps: float, B_over_R: float, n_phi: int, n_z: int):
 
 def build_table(B_over_R: float, n_phi: int, n_z: int, eps_max: float, n_eps: int) -> np.ndarray:
     """The flat table the compiled kernel reads (see the module docstring), cached on disk."""
-    key = f"v1-{B_over_R!r}-{n_phi}-{n_z}-{eps_max!r}-{n_eps}"
+    key = f"v2-{B_over_R!r}-{n_phi}-{n_z}-{eps_max!r}-{n_eps}"
     path = cache_dir() / f"finite_{hashlib.sha1(key.encode()).hexdigest()[:16]}.npy"
     if path.is_file():
         try:
             return np.load(path)
         except (OSError, ValueError):
             log.warning("cached bearing table %s unreadable: rebuilding", path)
-    s_max = -math.log1p(-eps_max)
+    # the table reaches a little beyond eps_max (s + MARGIN) so that integrator stages may
+    # overshoot while a run stops at eps_max like contact
+    s_max = -math.log1p(-eps_max) + MARGIN
     s = np.linspace(0.0, s_max, n_eps)
     n_half = (n_z + 1) // 2
     fields = np.empty((n_eps, 2, n_half, n_phi))
@@ -82,8 +88,9 @@ def build_table(B_over_R: float, n_phi: int, n_z: int, eps_max: float, n_eps: in
         weights[-1] = 1.0  # the mid-plane row is not mirrored
     dphi = 2.0 * math.pi / n_phi
     dz = 2.0 / (n_z + 1)
-    head = np.array([n_eps, n_phi, n_half, s_max, s[1] - s[0], dphi * dz / B_over_R**2, eps_max,
-                     0.0])  # fmt: skip
+    eps_table = -math.expm1(-s_max)
+    head = np.array([n_eps, n_phi, n_half, s_max, s[1] - s[0], dphi * dz / B_over_R**2, eps_table,
+                     eps_max])  # fmt: skip
     table = np.concatenate([head, np.cos(phi), np.sin(phi), weights, coefs.ravel()])
     try:
         path.parent.mkdir(parents=True, exist_ok=True)

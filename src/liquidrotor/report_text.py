@@ -25,11 +25,13 @@ CONFLICTS = """\
   points only; its MATCONT run may not have flagged the PD points, or its parameters put
   the whirl away from 1/2 (heavier load: then the balanced onset moves far above 2.6).
 * **Filled against equivalent-mass rotor.** The paper has the filled rotor's first NS
-  (5.23) above the equivalent-mass one (3.97). In this model the liquid ring, coupled by
-  the stiff spring k_R that the eigenfrequency 17.58 fixes, makes the filled rotor lose
-  stability at least as early as the equivalent-mass one for every imbalance and damping
-  tried (docs/status.md lists the scans); the calibration fits the empty and
-  equivalent-mass values and leaves the filled one as a reported miss.
+  (5.23) above the equivalent-mass one (3.97). The ring spring k_R that the eigenfrequency
+  17.58 fixes is so stiff that the ring follows the disk: the filled rotor acts as the
+  equivalent-mass rotor with the imbalance on the disk only (ERRATA 9, "liquid_on_axis"),
+  and the smaller imbalance lets its forced orbit lose stability earlier; ring friction
+  (xi, zeta over 2.5 decades) changes that by less than 0.001. The calibration fits the
+  empty and equivalent-mass values and leaves the filled one as a reported miss
+  (docs/reproduction.md lists the scans).
 """
 
 
