@@ -28,6 +28,23 @@ RATIOS = (0.25, 0.5, 1.0)
 VARIANTS = ("empty", "filled", "equivalent_mass")
 
 
+FINDINGS = """## Findings
+
+* **B/D = 0.25 (the default rotor):** the short bearing holds. The finite-length model moves the
+  first bifurcations down by 1-2 % (5.42 against 5.49 empty, 3.83 against 3.90 equivalent mass) and
+  the run-up's whirl onset by 2 % (5.52 against 5.65); the envelopes lie on top of each other.
+* **B/D = 0.5:** still the same picture, shifted by 4-6 % (empty 5.27, equivalent mass 3.67,
+  filled 2.19 against 2.33; run-up whirl at 5.39), always earlier than the short bearing says.
+* **B/D = 1:** the short-bearing answer is wrong in kind. With the finite bearing all three variants
+  lose stability near omega_bar 2.05-2.11 (short: 5.49 / 2.33 / 3.90), and the empty rotor's run-up
+  shows a window of oil whirl between 2.2 and 3.0 that dies out again before whip sets in at 4.9
+  (short: no whirl before 5.6). A designer who relies on the short-bearing model at B/D = 1 would
+  put the whirl threshold more than twice too high.
+* Cost: the finite model is about 15-25 times the short bearing per revolution in a run-up; the
+  whole study runs in about ten minutes on two cores.
+"""
+
+
 def rotor(ratio: float, model: str) -> lr.Dimensional:
     p = lr.presets.paper()
     B = ratio * 2.0 * p.R_B
@@ -82,6 +99,7 @@ def main() -> None:
     lines += ["", "## Run-up of the empty rotor (eq. 19, stop at eps_B = 0.95)", "",
               "| B/D | model | status | whirl onset omega_bar | stop omega_bar | wall time s | "
               "us per revolution |", "|---|---|---|---|---|---|---|"]  # fmt: skip
+    figures = []
     for r in RATIOS:
         pair = {}
         for m in ("short", "finite"):
@@ -97,7 +115,9 @@ def main() -> None:
         fig = plot_envelopes(pair)
         fig.suptitle(f"B/D = {r:g}: short against finite-length bearing (empty rotor)", y=1.02)
         save_figure(fig, FIG / f"bearing_length_{r:g}.png")
-        lines += ["", f"![B/D = {r:g}](../figures/bearing_length_{r:g}.png)", ""]
+        figures += [f"![B/D = {r:g}](../figures/bearing_length_{r:g}.png)", ""]
+    lines += ["", "(Wall times with two studies sharing two cores; clean timings: "
+              "`bench/bench_bearing.py`.)", "", *figures, FINDINGS]  # fmt: skip
     (HERE / "bearing_length.md").write_text("\n".join(lines) + "\n")
 
 

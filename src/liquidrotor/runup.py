@@ -376,6 +376,12 @@ def _dataset(
         "step_size_collapse": (
             f"step size collapsed at t = {t:.6g} s, {f_end:.6g} Hz, eps_B = "
             f"{math.hypot(y[0], y[1]) / C:.6g}: the integrator cannot proceed"
+            + (
+                " (the journal is practically at the wall, where the film force is too stiff "
+                "to integrate; read it as contact)"
+                if math.hypot(y[0], y[1]) / C > 0.99
+                else ""
+            )
         ),
     }[status_name]
     attrs = {
