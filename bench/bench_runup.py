@@ -95,10 +95,13 @@ def compare_lsoda(name="empty", f_hz=600.0, t_seg=0.1):
     )
     best = None
     for rtol in (1e-6, 1e-7, 1e-8, 1e-9):
-        t0 = time.perf_counter()
-        sol = solve_ivp(fun, (0, t_seg), y0, method="LSODA", rtol=rtol, atol=rtol * scale,
-                        jac=jac, t_eval=t_eval)  # fmt: skip
-        tl = time.perf_counter() - t0
+        walls = []
+        for _ in range(3):  # median of 3: single timings on a shared machine vary by 30 %
+            t0 = time.perf_counter()
+            sol = solve_ivp(fun, (0, t_seg), y0, method="LSODA", rtol=rtol, atol=rtol * scale,
+                            jac=jac, t_eval=t_eval)  # fmt: skip
+            walls.append(time.perf_counter() - t0)
+        tl = float(np.median(walls))
         e = err(sol.y)
         print(
             f"  LSODA  rtol {rtol:.0e}: {tl / revs * 1e6:9.1f} us/rev, max position error {e:.2e} C"

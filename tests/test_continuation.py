@@ -152,3 +152,23 @@ def test_pd_and_fold_curves_follow_the_closed_form(rhs_name, start, lo, hi, kind
     l1, l2, _ = res.arrays()
     assert len(l1) > 5 and l2.max() > 0.6
     np.testing.assert_allclose(l1, curve(l2), atol=1e-7)
+
+
+def _unstable_count(pt):
+    return int(np.sum(np.abs(pt.multipliers) > 1.0))
+
+
+@pytest.mark.parametrize("rho", [1e-3, 1e-2])
+def test_every_change_of_stability_is_reported(rho):
+    """At the 1:2 resonance two PD points can fall into one step (their det(M + I) sign changes
+    cancel); the detection refines such steps. Independent reference: the balanced rotor's Hopf
+    point, which the first bifurcation approaches for a small imbalance."""
+    q = presets.paper().variant("empty").to_dimensionless().replace(rho=rho)
+    hopf = lr.balanced_stability(q, 2.0, 3.2, n=13).omega
+    br = lr.continue_periodic(q, 2.0, 3.2)
+    assert br.bifurcations, "a loss of stability went unreported"
+    assert abs(br.bifurcations[0].omega - hopf) < 0.06
+    for a, b in zip(br.points[:-1], br.points[1:], strict=True):
+        if _unstable_count(a) != _unstable_count(b):
+            lo, hi = sorted((a.param, b.param))
+            assert any(lo <= x.param <= hi for x in br.bifurcations), (a.param, b.param)

@@ -397,6 +397,14 @@ class PeriodicContinuation:
         self.status, self.message = "max_points", f"stopped after max_points = {o.max_points}"
 
     # ------------------------------------------------------------ location
+    def midpoint(self, a: BranchPoint, b: BranchPoint) -> BranchPoint:
+        """The branch point half-way (in arclength) between consecutive points a and b."""
+        Xa = np.concatenate([a.zs.ravel(), [a.param]])
+        Xb = np.concatenate([b.zs.ravel(), [b.param]])
+        t = a.tangent
+        X, Ms, meas, its, _ = self.correct(Xa + 0.5 * float(t @ (Xb - Xa)) * t, t)
+        return self._point(X, Ms, meas, t, its)
+
     def locate(self, a: BranchPoint, b: BranchPoint, fn: Callable[[BranchPoint], float]):
         """Zero of fn between consecutive points a and b (Illinois regula falsi, arclength)."""
         Xa = np.concatenate([a.zs.ravel(), [a.param]])
@@ -554,7 +562,41 @@ def continue_problem(
     return branch
 
 
-def _detect(cont, branch, a: BranchPoint, b: BranchPoint, index: int) -> None:
+def _unstable(pt: BranchPoint) -> int:
+    return int(np.sum(np.abs(pt.multipliers) > 1.0))
+
+
+#: Halvings of one step when the number of unstable multipliers changes more than the events found.
+MAX_REFINE = 6
+
+
+def _detect(cont, branch, a: BranchPoint, b: BranchPoint, index: int, depth: int = 0) -> None:
+    """Locate the LP/PD/NS points between consecutive points a and b.
+
+    Sign tests miss pairs of crossings inside one step (two PD points at the 1:2 resonance
+    cancel in det(M + I)). So the number of multipliers outside the unit circle is checked
+    too: if it changes by more than the events found explain (1 per LP or PD, 2 per NS), the
+    step is halved on the branch and both halves are searched again (``MAX_REFINE`` times).
+    """
+    found = _events(cont, a, b, index)
+    explained = sum(1 if bif.kind in ("LP", "PD") else 2 if bif.kind == "NS" else 0
+                    for _, bif in found)  # fmt: skip
+    if abs(_unstable(a) - _unstable(b)) > explained and depth < MAX_REFINE:
+        try:
+            m = cont.midpoint(a, b)
+        except (ShootingError, np.linalg.LinAlgError) as exc:
+            log.warning("could not refine between points %d and %d: %s", index, index + 1, exc)
+        else:
+            _detect(cont, branch, a, m, index, depth + 1)
+            _detect(cont, branch, m, b, index, depth + 1)
+            return
+    for _, bif in sorted(found, key=lambda x: x[0]):
+        (branch.neutral_saddles if bif.kind == "neutral_saddle" else branch.bifurcations).append(
+            bif
+        )
+
+
+def _events(cont, a: BranchPoint, b: BranchPoint, index: int) -> list:
     found = []
     for k, kind in enumerate(("LP", "PD", "NS")):
         if kind not in cont.opts.detect or np.sign(a.psi[k]) == np.sign(b.psi[k]):
@@ -581,7 +623,4 @@ def _detect(cont, branch, a: BranchPoint, b: BranchPoint, index: int) -> None:
             label, pt.omega_bar, pt.param, pt.multipliers, pt.zs[0].copy(), index, angle
         )
         found.append((abs(pt.param - a.param), bif))
-    for _, bif in sorted(found, key=lambda x: x[0]):
-        (branch.neutral_saddles if bif.kind == "neutral_saddle" else branch.bifurcations).append(
-            bif
-        )
+    return found
