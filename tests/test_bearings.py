@@ -166,3 +166,41 @@ def test_runup_with_the_finite_bearing_stops_at_the_table_end_and_says_so():
     assert "left the finite-bearing table (eps_B = eps_max = 0.95)" in ds.attrs["message"]
     assert float(ds["eps_B"].max()) <= 0.95 + 1e-6
     assert '"model": "finite"' in ds.attrs["rotor_bearing"]
+
+
+def _direct_reynolds(e, a, b, B_over_R):
+    """Journal-frame Reynolds-condition force of the direct solver for (a, b), w = 1."""
+    return solve_reynolds(e, 0.0, b, 0.5 * (e - a), B_over_R=B_over_R, n_phi=48, n_z=11,
+                          cavitation="reynolds").f  # fmt: skip
+
+
+def test_fast_reynolds_condition_model_against_the_direct_complementarity_solve():
+    """Error bound: 2 % of the largest force the same velocity magnitude gives in any direction
+    (table 24 x 32 here; the default 48 x 64 reaches 2.5e-4 above eps 0.3 and 4e-3 at 0.02)."""
+    b = lr.FiniteBearing(B_over_R=0.6, n_phi=48, n_z=11, cavitation="reynolds", n_eps=24,
+                         n_psi=32)  # fmt: skip
+    e_, g_, uv = _random_states(12, 5)
+    kappa_dirs = np.linspace(0.0, 2 * np.pi, 9)[:-1]
+    for k in range(e_.size):
+        e, c, s = e_[k], math.cos(g_[k]), math.sin(g_[k])
+        ur, vt = c * uv[k, 0] + s * uv[k, 1], -s * uv[k, 0] + c * uv[k, 1]
+        a, bb = e - 2.0 * vt, ur
+        fr, ft = _direct_reynolds(e, a, bb, 0.6)
+        ref = np.array([c * fr - s * ft, s * fr + c * ft])
+        got = np.ravel(bearing_force(b, e * c, e * s, *uv[k]))
+        r = math.hypot(a, bb)
+        scale = r * max(np.abs(_direct_reynolds(e, math.cos(p), math.sin(p), 0.6)).max()
+                        for p in kappa_dirs)  # fmt: skip
+        assert np.abs(got - ref).max() < 0.02 * scale, (e, a, bb)
+    # the analytic Jacobian of the table against central differences
+    J = bearing_force(b, 0.3, -0.4, 0.1, 0.2, 1.3, with_jacobian=True)
+    h = 1e-6
+    s0 = np.array([0.3, -0.4, 0.1, 0.2, 1.3])
+    for i in range(5):
+        d = np.zeros(5)
+        d[i] = h
+        num = (np.ravel(bearing_force(b, *(s0 + d))) - np.ravel(bearing_force(b, *(s0 - d)))) / (
+            2 * h
+        )
+        ana = np.array([J[2 + i], J[6 + i]]) if i < 4 else np.array([J[10], J[11]])
+        np.testing.assert_allclose(ana, num, atol=1e-6 * (1 + np.abs(num).max()))

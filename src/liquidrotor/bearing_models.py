@@ -30,7 +30,7 @@ __all__ = [
     "bearing_to_dict",
 ]
 
-SHORT, FINITE, LINEAR, RIGID = 0, 1, 2, 3
+SHORT, FINITE, LINEAR, RIGID, FINITE_REYNOLDS = 0, 1, 2, 3, 4
 
 
 @dataclass(frozen=True)
@@ -43,7 +43,7 @@ class ShortBearing:
 
 @dataclass(frozen=True)
 class FiniteBearing:
-    """Finite-length bearing, eq. (5b) with both terms, Guembel condition (fast table).
+    """Finite-length bearing, eq. (5b) with both terms (fast table).
 
     Parameters
     ----------
@@ -56,6 +56,13 @@ class FiniteBearing:
         Largest tabulated eccentricity; beyond it the model stops like contact does.
     n_eps : int
         Table nodes, uniform in s = -log(1 - eps).
+    cavitation : {"gumbel", "reynolds"}
+        Guembel (the paper's; exact in the velocities, :func:`~liquidrotor.finite_bearing.\
+finite_kernel`) or the Reynolds (Swift-Stieber) condition Pi >= 0 with a free boundary
+        (a table over eps and the direction of the velocity combination,
+        :func:`~liquidrotor.finite_bearing.reynolds_kernel`; ~n_eps x n_psi solves to build).
+    n_psi : int
+        Reynolds condition only: table nodes over the direction angle psi.
     """
 
     B_over_R: float | None = None
@@ -63,8 +70,13 @@ class FiniteBearing:
     n_z: int = 15
     eps_max: float = 0.95
     n_eps: int = 48
-    code = FINITE
+    cavitation: str = "gumbel"
+    n_psi: int = 64
     model = "finite"
+
+    @property
+    def code(self) -> int:
+        return FINITE if self.cavitation == "gumbel" else FINITE_REYNOLDS
 
     def __post_init__(self) -> None:
         if self.B_over_R is not None and not (math.isfinite(self.B_over_R) and self.B_over_R > 0):
@@ -80,7 +92,13 @@ class FiniteBearing:
             raise ValueError(f"FiniteBearing.eps_max must be in (0, 0.999), got {self.eps_max!r}")
         if int(self.n_eps) < 8:
             raise ValueError(f"FiniteBearing.n_eps must be >= 8, got {self.n_eps!r}")
-        for n in ("n_phi", "n_z", "n_eps"):
+        if self.cavitation not in ("gumbel", "reynolds"):
+            raise ValueError(
+                f"FiniteBearing.cavitation must be 'gumbel' or 'reynolds', got {self.cavitation!r}"
+            )
+        if int(self.n_psi) < 8:
+            raise ValueError(f"FiniteBearing.n_psi must be >= 8, got {self.n_psi!r}")
+        for n in ("n_phi", "n_z", "n_eps", "n_psi"):
             object.__setattr__(self, n, int(getattr(self, n)))
 
     def table(self) -> np.ndarray:
@@ -89,14 +107,20 @@ class FiniteBearing:
             raise ValueError(
                 "FiniteBearing.B_over_R is not set (give it, or use a Dimensional rotor)"
             )
-        return _table(self.B_over_R, self.n_phi, self.n_z, self.eps_max, self.n_eps)
+        return _table(
+            self.B_over_R, self.n_phi, self.n_z, self.eps_max, self.n_eps, self.cavitation,
+            self.n_psi,
+        )  # fmt: skip
 
 
 @lru_cache(maxsize=16)
-def _table(B_over_R, n_phi, n_z, eps_max, n_eps):
-    from .finite_bearing import build_table
+def _table(B_over_R, n_phi, n_z, eps_max, n_eps, cavitation, n_psi):
+    from .finite_bearing import build_reynolds_table, build_table
 
-    t = build_table(B_over_R, n_phi, n_z, eps_max, n_eps)
+    if cavitation == "gumbel":
+        t = build_table(B_over_R, n_phi, n_z, eps_max, n_eps)
+    else:
+        t = build_reynolds_table(B_over_R, n_phi, n_z, eps_max, n_eps, n_psi)
     t.setflags(write=False)
     return t
 

@@ -13,6 +13,7 @@ import numpy as np
 from .bearing import _kernel
 from .bearing_models import (
     FINITE,
+    FINITE_REYNOLDS,
     LINEAR,
     RIGID,
     SHORT,
@@ -22,7 +23,7 @@ from .bearing_models import (
     RigidBearing,
     ShortBearing,
 )
-from .finite_bearing import finite_kernel
+from .finite_bearing import finite_kernel, reynolds_kernel
 
 __all__ = ["bearing_eval", "bearing_force", "kernel_data", "outside"]
 
@@ -39,7 +40,7 @@ def kernel_data(
     if isinstance(b, ShortBearing):
         return SHORT, np.zeros(1)
     if isinstance(b, FiniteBearing):
-        return FINITE, b.table()
+        return b.code, b.table()
     if isinstance(b, LinearBearing):
         # r = F / fb with F = -K x - D x', x = lscale X, x' = lscale X'
         K = np.array(b.K) * lscale / force_scale
@@ -60,6 +61,8 @@ def bearing_eval(code, data, x, y, u, v, w, want_jac):
         return _kernel(x, y, u, v, w, want_jac)
     if code == 1:
         return finite_kernel(data, x, y, u, v, w, want_jac)
+    if code == 4:
+        return reynolds_kernel(data, x, y, u, v, w, want_jac)
     if code == 2:
         fx = -(data[0] * x + data[1] * y + data[4] * u + data[5] * v)
         fy = -(data[2] * x + data[3] * y + data[6] * u + data[7] * v)
@@ -74,7 +77,7 @@ def outside(code, data, x, y):
     e2 = x * x + y * y
     if code == 3:
         return False
-    if code == 1:
+    if code == 1 or code == 4:
         return e2 > data[6] * data[6]
     return e2 >= 1.0
 
@@ -99,12 +102,13 @@ def bearing_force(b: BearingModel, x, y, u=0.0, v=0.0, w=1.0, *, with_jacobian=F
     shape = arrs[0].shape
     flat = [np.ascontiguousarray(a.ravel()) for a in arrs]
     e = np.hypot(flat[0], flat[1])
-    lim = data[7] if code == FINITE else 1.0
-    bad = e > lim if code == FINITE else e >= lim
+    finite = code in (FINITE, FINITE_REYNOLDS)
+    lim = data[7] if finite else 1.0
+    bad = e > lim if finite else e >= lim
     if np.any(bad) and code != RIGID:
         raise ValueError(
             f"journal eccentricity {e[bad].max():.6g} outside the {b.model} bearing's domain "
-            f"(eps {'<=' if code == FINITE else '<'} {lim:g})"
+            f"(eps {'<=' if finite else '<'} {lim:g})"
         )
     out = np.empty((flat[0].size, 12))
     _eval_many(code, data, *flat, out)

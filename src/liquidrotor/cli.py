@@ -28,7 +28,7 @@ log = logging.getLogger("liquidrotor")
 VARIANTS = ("empty", "filled", "equivalent_mass")
 
 
-BEARINGS = ("short", "finite", "rigid")
+BEARINGS = ("short", "finite", "finite-reynolds", "rigid")
 
 
 def _rotor(path: Path | None, bearing: str | None = None):
@@ -45,9 +45,12 @@ def _rotor(path: Path | None, bearing: str | None = None):
     if bearing not in BEARINGS:
         console.print(f"[red]error:[/red] --bearing must be one of {BEARINGS}, got {bearing!r}")
         raise typer.Exit(2)
-    model = {"short": ShortBearing, "finite": FiniteBearing, "rigid": RigidBearing}[bearing]()
+    cav = "reynolds" if bearing == "finite-reynolds" else "gumbel"
+    model = {"short": ShortBearing(), "rigid": RigidBearing()}.get(
+        bearing, FiniteBearing(cavitation=cav)
+    )
     if isinstance(model, FiniteBearing) and not isinstance(p, Dimensional):
-        model = FiniteBearing(B_over_R=getattr(p.bearing, "B_over_R", None))
+        model = FiniteBearing(B_over_R=getattr(p.bearing, "B_over_R", None), cavitation=cav)
         if model.B_over_R is None:
             console.print("[red]error:[/red] --bearing finite needs a dimensional rotor (B_B/R_B)")
             raise typer.Exit(2)
@@ -80,8 +83,9 @@ BearingOpt = Annotated[
     str | None,
     typer.Option(
         "--bearing",
-        help="Bearing model: short (closed form), finite (Reynolds eq. 5b, fast table) or rigid;"
-        " default the rotor file's ([bearing] table, short if absent).",
+        help="Bearing model: short (closed form), finite (eq. 5b, Guembel, fast table), "
+        "finite-reynolds (eq. 5b, Swift-Stieber condition) or rigid; default the rotor file's "
+        "([bearing] table, short if absent).",
     ),
 ]
 

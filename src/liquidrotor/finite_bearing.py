@@ -92,6 +92,11 @@ def build_table(B_over_R: float, n_phi: int, n_z: int, eps_max: float, n_eps: in
     head = np.array([n_eps, n_phi, n_half, s_max, s[1] - s[0], dphi * dz / B_over_R**2, eps_table,
                      eps_max])  # fmt: skip
     table = np.concatenate([head, np.cos(phi), np.sin(phi), weights, coefs.ravel()])
+    _save(path, table)
+    return table
+
+
+def _save(path: Path, table: np.ndarray) -> None:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.part.npy")
@@ -99,7 +104,6 @@ def build_table(B_over_R: float, n_phi: int, n_z: int, eps_max: float, n_eps: in
         os.replace(tmp, path)
     except OSError as exc:  # a read-only home is no reason to fail
         log.warning("could not cache the bearing table in %s: %s", path.parent, exc)
-    return table
 
 
 @nb.njit(cache=True, inline="always")
@@ -177,14 +181,35 @@ def finite_kernel(d, x, y, u, v, w, want_jac):
     fy = sg * fr + cg * ft
     # rotating-frame partials: by a, by b, by eps at fixed (a, b)
     ar, at = -scale * sc, -scale * ss
-    fx_w = eps * (cg * ar - sg * at)
-    fy_w = eps * (sg * ar + cg * at)
     if not want_jac:
-        return fx, fy, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, fx_w, fy_w
+        return (
+            fx,
+            fy,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            eps * (cg * ar - sg * at),
+            eps * (sg * ar + cg * at),
+        )
     dsde = 1.0 / (1.0 - eps)
-    br, bt = -scale * qc, -scale * qs
-    er, et = -scale * dsde * dc, -scale * dsde * ds
-    # d/du, d/dv through a = w eps - 2 vt, b = ur
+    return _cartesian(
+        eps, cg, sg, w, ur, vt, fx, fy, ar, at, -scale * qc, -scale * qs, -scale * dsde * dc,
+        -scale * dsde * ds,
+    )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def _cartesian(eps, cg, sg, w, ur, vt, fx, fy, ar, at, br, bt, er, et):
+    """Cartesian force Jacobian from the journal-frame partials (12 values as ``_kernel``).
+
+    The journal-frame force f'(eps, a, b) with a = w eps - 2 vt, b = ur is turned by gamma;
+    (ar, at), (br, bt), (er, et) are its (radial, tangential) partials by a, by b and by eps.
+    """
     ur_, ut_ = 2.0 * sg * ar + cg * br, 2.0 * sg * at + cg * bt
     vr_, vt_ = -2.0 * cg * ar + sg * br, -2.0 * cg * at + sg * bt
     # d/deps (a moves with eps through w eps) and d/dgamma (the frame turns; a, b with it)
@@ -203,4 +228,167 @@ def finite_kernel(d, x, y, u, v, w, want_jac):
     fy_u = sg * ur_ + cg * ut_
     fx_v = cg * vr_ - sg * vt_
     fy_v = sg * vr_ + cg * vt_
+    fx_w = eps * (cg * ar - sg * at)
+    fy_w = eps * (sg * ar + cg * at)
     return fx, fy, fx_x, fx_y, fx_u, fx_v, fy_x, fy_y, fy_u, fy_v, fx_w, fy_w
+
+
+# ------------------------------------------------- Swift-Stieber (Reynolds) condition
+def build_reynolds_table(
+    B_over_R: float, n_phi: int, n_z: int, eps_max: float, n_eps: int, n_psi: int
+) -> np.ndarray:
+    """Table of the Reynolds-condition force for unit (a, b) = (cos psi, sin psi), cached.
+
+    The complementarity problem Pi >= 0, A Pi - rhs >= 0, Pi (A Pi - rhs) = 0 is positively
+    homogeneous in its right-hand side, so f'(eps, a, b) = r F(eps, psi) with
+    (a, kappa b) = r (cos psi, sin psi): a table over (s, psi), interpolated by Catmull-Rom
+    cubics (C1, derivatives for the Jacobian), is all the model needs. kappa(eps), the ratio
+    of the short bearing's squeeze to rotation force, spreads the direction: near the wall the
+    squeeze term is ~50 times stronger and F would otherwise change over a few degrees of psi.
+    """
+    from .bearing import _kernel
+    from .reynolds import solve_reynolds
+
+    key = f"r2-{B_over_R!r}-{n_phi}-{n_z}-{eps_max!r}-{n_eps}-{n_psi}"
+    path = cache_dir() / f"reynolds_{hashlib.sha1(key.encode()).hexdigest()[:16]}.npy"
+    if path.is_file():
+        try:
+            return np.load(path)
+        except (OSError, ValueError):
+            log.warning("cached bearing table %s unreadable: rebuilding", path)
+    s_max = -math.log1p(-eps_max) + MARGIN
+    s = np.linspace(0.0, s_max, n_eps)
+    psi = np.arange(n_psi) * (2.0 * math.pi / n_psi)
+    vals = np.empty((n_eps, n_psi, 2))
+    kappa = np.empty(n_eps)
+    for i, sk in enumerate(s):
+        e = -math.expm1(-sk)
+        rot = _kernel(e, 0.0, 0.0, 0.5 * (e - 1.0), 1.0, False)  # a = 1, b = 0
+        sq = _kernel(e, 0.0, 1.0, 0.5 * e, 1.0, False)  # a = 0, b = 1
+        kappa[i] = math.hypot(sq[0], sq[1]) / math.hypot(rot[0], rot[1])
+        for j, pj in enumerate(psi):
+            a, b = math.cos(pj), math.sin(pj) / kappa[i]
+            # journal on the x axis, w = 1: a = eps - 2 v, b = u
+            sol = solve_reynolds(e, 0.0, b, 0.5 * (e - a), B_over_R=B_over_R, n_phi=n_phi,
+                                 n_z=n_z, cavitation="reynolds")  # fmt: skip
+            vals[i, j] = sol.f
+    head = np.array([n_eps, n_psi, 0.0, s_max, s[1] - s[0], psi[1], -math.expm1(-s_max), eps_max])
+    table = np.concatenate([head, kappa, vals.ravel()])
+    _save(path, table)
+    return table
+
+
+@nb.njit(cache=True, inline="always")
+def _catmull_rom(t):
+    t2 = t * t
+    t3 = t2 * t
+    w = (0.5 * (-t3 + 2.0 * t2 - t), 0.5 * (3.0 * t3 - 5.0 * t2 + 2.0),
+         0.5 * (-3.0 * t3 + 4.0 * t2 + t), 0.5 * (t3 - t2))  # fmt: skip
+    dw = (0.5 * (-3.0 * t2 + 4.0 * t - 1.0), 0.5 * (9.0 * t2 - 10.0 * t),
+          0.5 * (-9.0 * t2 + 8.0 * t + 1.0), 0.5 * (3.0 * t2 - 2.0 * t))  # fmt: skip
+    return w, dw
+
+
+@nb.njit(cache=True, inline="always")
+def _node(d, base, i, n, stride):
+    """Table value at s-node i; ghost nodes beyond the ends by quadratic extrapolation."""
+    if i < 0:
+        return 3.0 * d[base] - 3.0 * d[base + stride] + d[base + 2 * stride]
+    if i > n - 1:
+        e = base + (n - 1) * stride
+        return 3.0 * d[e] - 3.0 * d[e - stride] + d[e - 2 * stride]
+    return d[base + i * stride]
+
+
+@nb.njit(cache=True, inline="always")
+def reynolds_kernel(d, x, y, u, v, w, want_jac):
+    """Reynolds-condition force of the tabulated finite bearing and its Jacobian (compiled).
+
+    Same arguments and return values as :func:`finite_kernel`.
+    """
+    n_eps = int(d[0])
+    n_psi = int(d[1])
+    h_s = d[4]
+    h_p = d[5]
+    eps = math.sqrt(x * x + y * y)
+    if eps > 0.0:
+        cg = x / eps
+        sg = y / eps
+    else:
+        cg = 1.0
+        sg = 0.0
+    ur = cg * u + sg * v
+    vt = -sg * u + cg * v
+    a = w * eps - 2.0 * vt
+    b = ur
+    sv = -math.log1p(-eps)
+    k = min(int(sv / h_s), n_eps - 2)
+    ts = sv / h_s - k
+    ws, dws = _catmull_rom(ts)
+    kap = 0.0
+    dkap = 0.0
+    for p in range(4):
+        kv = _node(d, 8, k - 1 + p, n_eps, 1)
+        kap += ws[p] * kv
+        dkap += dws[p] * kv
+    dkap /= h_s
+    bk = kap * b
+    r = math.hypot(a, bk)
+    psi = math.atan2(bk, a)
+    if psi < 0.0:
+        psi += 2.0 * math.pi
+    j = int(psi / h_p) % n_psi
+    tp = psi / h_p - int(psi / h_p)
+    wp, dwp = _catmull_rom(tp)
+    F0 = 0.0
+    F1 = 0.0
+    Fs0 = 0.0
+    Fs1 = 0.0
+    Fp0 = 0.0
+    Fp1 = 0.0
+    stride = 2 * n_psi
+    for p in range(4):
+        for q in range(4):
+            o = 8 + n_eps + 2 * ((j - 1 + q) % n_psi)
+            v0 = _node(d, o, k - 1 + p, n_eps, stride)
+            v1 = _node(d, o + 1, k - 1 + p, n_eps, stride)
+            c = ws[p] * wp[q]
+            F0 += c * v0
+            F1 += c * v1
+            cp = ws[p] * dwp[q]
+            Fp0 += cp * v0
+            Fp1 += cp * v1
+            if want_jac:
+                cs = dws[p] * wp[q]
+                Fs0 += cs * v0
+                Fs1 += cs * v1
+    fr = r * F0
+    ft = r * F1
+    fx = cg * fr - sg * ft
+    fy = sg * fr + cg * ft
+    cp_, sp_ = math.cos(psi), math.sin(psi)
+    Fp0 /= h_p
+    Fp1 /= h_p
+    ar = cp_ * F0 - sp_ * Fp0
+    at = cp_ * F1 - sp_ * Fp1
+    if not want_jac:
+        return (
+            fx,
+            fy,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            eps * (cg * ar - sg * at),
+            eps * (sg * ar + cg * at),
+        )
+    bkr = sp_ * F0 + cp_ * Fp0  # by kappa b
+    bkt = sp_ * F1 + cp_ * Fp1
+    dsde = 1.0 / (1.0 - eps)
+    er = dsde * (r * Fs0 / h_s + bkr * b * dkap)
+    et = dsde * (r * Fs1 / h_s + bkt * b * dkap)
+    return _cartesian(eps, cg, sg, w, ur, vt, fx, fy, ar, at, kap * bkr, kap * bkt, er, et)
