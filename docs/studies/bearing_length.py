@@ -3,8 +3,8 @@
 For each B/D the default rotor's bearing width is set to B = (B/D) 2 R_B and the viscosity
 scaled so that Table 1's sigma (the short bearing's only bearing group) stays that of the
 default rotor: the short-bearing answers are then the same for every B/D, and the
-finite-length model (Reynolds eq. 5b with both terms, Guembel condition) shows what the
-short-bearing assumption leaves out. Computed: the first bifurcation of the periodic solution
+finite-length model (Reynolds eq. 5b with both terms; Guembel condition as the paper, and the
+Reynolds/Swift-Stieber condition) shows what the short-bearing assumption leaves out. Computed: the first bifurcation of the periodic solution
 (omega_bar 2..7) of the three variants, and the run-up of eq. (19) of the empty rotor, both
 models stopping at eps_B = 0.95 (the finite table's end).
 
@@ -26,6 +26,7 @@ HERE = Path(__file__).resolve().parent
 FIG = HERE.parent / "figures"
 RATIOS = (0.25, 0.5, 1.0)
 VARIANTS = ("empty", "filled", "equivalent_mass")
+MODELS = ("short", "finite", "finite-reynolds")
 
 
 FINDINGS = """## Findings
@@ -49,7 +50,11 @@ def rotor(ratio: float, model: str) -> lr.Dimensional:
     p = lr.presets.paper()
     B = ratio * 2.0 * p.R_B
     eta = p.eta_B * (p.B_B / B) ** 3  # same sigma as the default rotor
-    bearing = lr.FiniteBearing() if model == "finite" else lr.ShortBearing()
+    bearing = {
+        "short": lr.ShortBearing(),
+        "finite": lr.FiniteBearing(),
+        "finite-reynolds": lr.FiniteBearing(cavitation="reynolds"),
+    }[model]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", lr.ShortBearingWarning)
         return p.replace(B_B=B, eta_B=eta, bearing=bearing)
@@ -75,7 +80,7 @@ def run_up(args):
 
 
 def main() -> None:
-    jobs = [(r, m) for r in RATIOS for m in ("short", "finite")]
+    jobs = [(r, m) for r in RATIOS for m in MODELS]
     with ProcessPoolExecutor(2) as pool:
         bif = {(r, m): out for r, m, out in pool.map(first_bifurcations, jobs)}
         runs = {(r, m): ds for r, m, ds in pool.map(run_up, jobs)}
@@ -90,7 +95,7 @@ def main() -> None:
         "|---|---|" + "---|" * len(VARIANTS),
     ]
     for r in RATIOS:
-        for m in ("short", "finite"):
+        for m in MODELS:
             cells = []
             for name in VARIANTS:
                 res, _dt = bif[(r, m)][name]
@@ -102,7 +107,7 @@ def main() -> None:
     figures = []
     for r in RATIOS:
         pair = {}
-        for m in ("short", "finite"):
+        for m in MODELS:
             ds = runs[(r, m)]
             pair[m] = ds
             w = lr.postprocess.whirl_onset(ds)
@@ -113,7 +118,7 @@ def main() -> None:
                 f"{us:.0f} |"
             )
         fig = plot_envelopes(pair)
-        fig.suptitle(f"B/D = {r:g}: short against finite-length bearing (empty rotor)", y=1.02)
+        fig.suptitle(f"B/D = {r:g}: short against finite-length bearings (empty rotor)", y=1.02)
         save_figure(fig, FIG / f"bearing_length_{r:g}.png")
         figures += [f"![B/D = {r:g}](../figures/bearing_length_{r:g}.png)", ""]
     lines += ["", "(Wall times with two studies sharing two cores; clean timings: "

@@ -18,9 +18,9 @@ The force is returned in the short bearing's units, F = eta omega R B^3 / (2 C^2
 f = -(R/B)^2 * integral of Pi (cos phi, sin phi) dphi dzbar, so that it can be compared with
 :func:`~liquidrotor.bearing.short_bearing_force` directly.
 
-Status: the direct solver (this module) exists and is tested against the short-bearing and the
-long-bearing (Sommerfeld) limits; the fast tabulated model, the bearing interface of the rotor and
-the study of issue 7 are not written yet (docs/status.md).
+The direct solver is tested against the short-bearing and the long-bearing (Sommerfeld) limits
+and Raimondi and Boyd's design tables; the fast models built on it for run-ups and continuation
+are in :mod:`.finite_bearing`.
 """
 
 from __future__ import annotations
