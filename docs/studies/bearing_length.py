@@ -32,17 +32,23 @@ MODELS = ("short", "finite", "finite-reynolds")
 FINDINGS = """## Findings
 
 * **B/D = 0.25 (the default rotor):** the short bearing holds. The finite-length model moves the
-  first bifurcations down by 1-2 % (5.42 against 5.49 empty, 3.83 against 3.90 equivalent mass) and
-  the run-up's whirl onset by 2 % (5.52 against 5.65); the envelopes lie on top of each other.
-* **B/D = 0.5:** still the same picture, shifted by 4-6 % (empty 5.27, equivalent mass 3.67,
-  filled 2.19 against 2.33; run-up whirl at 5.39), always earlier than the short bearing says.
-* **B/D = 1:** the short-bearing answer is wrong in kind. With the finite bearing all three variants
-  lose stability near omega_bar 2.05-2.11 (short: 5.49 / 2.33 / 3.90), and the empty rotor's run-up
-  shows a window of oil whirl between 2.2 and 3.0 that dies out again before whip sets in at 4.9
-  (short: no whirl before 5.6). A designer who relies on the short-bearing model at B/D = 1 would
-  put the whirl threshold more than twice too high.
-* Cost: the finite model is about 15-25 times the short bearing per revolution in a run-up; the
-  whole study runs in about ten minutes on two cores.
+  first bifurcations down by 1-2 % (Guembel: 5.42 against 5.49 empty, 3.83 against 3.90
+  equivalent mass; Swift-Stieber: 5.45, 3.86) and the run-up's whirl onset by 1-2 % (5.52 and
+  5.58 against 5.65); the envelopes lie on top of each other.
+* **B/D = 0.5:** the same picture, shifted by 3-6 % and always earlier than the short bearing says
+  (empty 5.27 Guembel / 5.35 Swift-Stieber, equivalent mass 3.67 / 3.74, filled 2.19 / 2.27
+  against 2.33; run-up whirl at 5.39 / 5.46 against 5.65).
+* **B/D = 1:** the short-bearing answer no longer holds. With the Guembel finite bearing all three
+  variants lose stability near omega_bar 2.05-2.11 (short: 5.49 / 2.33 / 3.90), and the empty
+  rotor's run-up shows a window of oil whirl between 2.2 and 3.0 that dies out again before whip
+  sets in at 4.9 (short: no whirl before 5.6). With the Swift-Stieber condition the continuation
+  still finds a first PD point at 2.30 (empty) and the equivalent-mass rotor goes at 3.26, but the
+  run-up shows no whirl window; whip starts at 5.08. At this width the cavitation condition matters
+  as much as the length: the paper's Guembel assumption and the short-bearing assumption both
+  become questionable together.
+* Cost per revolution of the run-up (clean timings in `bench/bench_bearing.py`): Guembel finite
+  ~20x the short bearing, Swift-Stieber table ~1.3x. The whole study runs in about six minutes
+  on two cores.
 """
 
 
