@@ -3,12 +3,12 @@
 For each B/D the default rotor's bearing width is set to B = (B/D) 2 R_B and the viscosity
 scaled so that Table 1's sigma (the short bearing's only bearing group) stays that of the
 default rotor: the short-bearing answers are then the same for every B/D, and the
-finite-length model (Reynolds eq. 5b with both terms; Guembel condition as the paper, and the
-Reynolds/Swift-Stieber condition) shows what the short-bearing assumption leaves out. Computed: the first bifurcation of the periodic solution
-(omega_bar 2..7) of the three variants, and the run-up of eq. (19) of the empty rotor, both
-models stopping at eps_B = 0.95 (the finite table's end).
+finite-length models (Reynolds eq. 5b with both terms; Guembel condition as the paper, and the
+Swift-Stieber condition) show what the short-bearing assumption leaves out. Computed: the first
+bifurcation of the periodic solution (omega_bar 2..7) of the three variants, and the run-up of
+eq. (19) of the empty rotor, all models stopping at eps_B = 0.95 (the finite tables' end).
 
-Run:  python docs/studies/bearing_length.py   (about 10 minutes on 2 cores)
+Run:  python docs/studies/bearing_length.py   (about 6 minutes on 2 cores)
 Writes docs/figures/bearing_length_*.png and docs/studies/bearing_length.md.
 """
 
