@@ -55,10 +55,17 @@ def kernel_data(
 def bearing_eval(code, data, x, y, u, v, w, want_jac):
     """Journal force of the model ``code`` and its Jacobian: 12 values as ``bearing._kernel``.
 
-    Returns all zeros for a rigid bearing (the equations pin the journal instead).
+    The short bearing (the hot path) is inlined; the other models are one out-of-line call
+    (inlining their loops into every integrator stage multiplied the compile time). Returns all
+    zeros for a rigid bearing (the equations pin the journal instead).
     """
     if code == 0:
         return _kernel(x, y, u, v, w, want_jac)
+    return _other_models(code, data, x, y, u, v, w, want_jac)
+
+
+@nb.njit(cache=True)
+def _other_models(code, data, x, y, u, v, w, want_jac):
     if code == 1:
         return finite_kernel(data, x, y, u, v, w, want_jac)
     if code == 4:

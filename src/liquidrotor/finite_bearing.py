@@ -106,7 +106,9 @@ def _save(path: Path, table: np.ndarray) -> None:
         log.warning("could not cache the bearing table in %s: %s", path.parent, exc)
 
 
-@nb.njit(cache=True, inline="always")
+# The two table kernels are not inlined: they cost microseconds anyway, and inlining their loops
+# into every stage of the integrator multiplied its compile time (140 s instead of 20 s).
+@nb.njit(cache=True)
 def finite_kernel(d, x, y, u, v, w, want_jac):
     """Guembel force of the tabulated finite bearing and its Jacobian (compiled).
 
@@ -300,7 +302,7 @@ def _node(d, base, i, n, stride):
     return d[base + i * stride]
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True)
 def reynolds_kernel(d, x, y, u, v, w, want_jac):
     """Reynolds-condition force of the tabulated finite bearing and its Jacobian (compiled).
 
