@@ -31,6 +31,9 @@ def _runup_worker(rotor, name, kw, queue, stop):
     """
     from .runup import runup as run
 
+    # the parent reports each run's outcome; keep the workers' warnings off the terminal
+    logging.getLogger("liquidrotor").addHandler(logging.NullHandler())
+
     def progress(t, f_hz):
         try:
             queue.put((name, t, f_hz))
