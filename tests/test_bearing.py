@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import quad
 
@@ -91,6 +91,7 @@ def test_centred_journal_limit_is_exact_and_continuous():
     v=st.floats(-3, 3),
     rot=st.floats(-math.pi, math.pi),
 )
+@example(eps=4.717505501824657e-158, gam=2.0, u=0.0, v=1.0, rot=0.00390625)  # x*x underflowed
 def test_rotation_covariance(eps, gam, u, v, rot):
     """Rotating the journal state by an angle rotates the force by the same angle."""
     c, s = math.cos(rot), math.sin(rot)

@@ -130,7 +130,7 @@ def _kernel(x, y, u, v, w, want_jac):
         (fx, fy, fx_x, fx_y, fx_u, fx_v, fy_x, fy_y, fy_u, fy_v, fx_w, fy_w):
         the force of the text above and its partial derivatives.
     """
-    eps = math.sqrt(x * x + y * y)
+    eps = math.hypot(x, y)  # no underflow of x*x for tiny offsets (the direction stays exact)
     if eps > 0.0:
         cg = x / eps
         sg = y / eps

@@ -121,7 +121,7 @@ def finite_kernel(d, x, y, u, v, w, want_jac):
     n_half = int(d[2])
     h_s = d[4]
     scale = d[5]
-    eps = math.sqrt(x * x + y * y)
+    eps = math.hypot(x, y)  # no underflow of x*x for tiny offsets (the direction stays exact)
     if eps > 0.0:
         cg = x / eps
         sg = y / eps
@@ -312,7 +312,7 @@ def reynolds_kernel(d, x, y, u, v, w, want_jac):
     n_psi = int(d[1])
     h_s = d[4]
     h_p = d[5]
-    eps = math.sqrt(x * x + y * y)
+    eps = math.hypot(x, y)  # no underflow of x*x for tiny offsets (the direction stays exact)
     if eps > 0.0:
         cg = x / eps
         sg = y / eps
