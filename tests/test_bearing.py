@@ -85,7 +85,8 @@ def test_centred_journal_limit_is_exact_and_continuous():
 
 @settings(max_examples=200, deadline=None)
 @given(
-    eps=st.floats(0.0, 0.97),
+    # no subnormal offsets: rotating a state of size 1e-313 in the test itself loses digits
+    eps=st.one_of(st.just(0.0), st.floats(1e-300, 0.97)),
     gam=st.floats(-math.pi, math.pi),
     u=st.floats(-3, 3),
     v=st.floats(-3, 3),
