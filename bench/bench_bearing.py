@@ -4,9 +4,9 @@ Measured in the same run (medians of repeated timings):
 
 * one direct finite-volume solve of eq. (5b) (``reynolds.solve_reynolds``, Guembel, the
   default grid 72 x 15 of the fast model and the fine 240 x 41);
-* one evaluation of the fast finite model with its Jacobian (compiled loop), Guembel and
-  Reynolds (Swift-Stieber) condition, and one direct complementarity (PSOR) solve;
-* one evaluation of the short-bearing closed form with its Jacobian (compiled loop);
+* one evaluation with the Jacobian of the short-bearing closed form and of the fast finite
+  models (Guembel and Reynolds/Swift-Stieber condition), each in a compiled loop through the
+  dispatcher the right-hand sides use, and one direct complementarity (PSOR) solve;
 * the paper's run-up of the empty rotor over 0 .. 20 s (10 -> 410 Hz) with the short and the
   finite-length bearing (B/D = 1/4 of the default rotor): time per rotor revolution.
 
@@ -21,34 +21,16 @@ import time
 import numba as nb
 
 import liquidrotor as lr
-from liquidrotor.bearing import bearing_kernel
-from liquidrotor.finite_bearing import finite_kernel, reynolds_kernel
+from liquidrotor.bearings import bearing_eval, kernel_data
 from liquidrotor.reynolds import solve_reynolds
 
 
 @nb.njit(cache=False)
-def _loop_short(n, x, y, u, v):
+def _loop(n, code, d, x, y, u, v):
+    """n evaluations of force + Jacobian through the dispatcher the right-hand sides use."""
     s = 0.0
     for i in range(n):
-        r = bearing_kernel(x + 1e-12 * i, y, u, v, 1.0)
-        s += r[0] + r[9]
-    return s
-
-
-@nb.njit(cache=False)
-def _loop_finite(n, d, x, y, u, v):
-    s = 0.0
-    for i in range(n):
-        r = finite_kernel(d, x + 1e-12 * i, y, u, v, 1.0, True)
-        s += r[0] + r[9]
-    return s
-
-
-@nb.njit(cache=False)
-def _loop_reynolds(n, d, x, y, u, v):
-    s = 0.0
-    for i in range(n):
-        r = reynolds_kernel(d, x + 1e-12 * i, y, u, v, 1.0, True)
+        r = bearing_eval(code, d, x + 1e-12 * i, y, u, v, 1.0, True)
         s += r[0] + r[9]
     return s
 
@@ -66,20 +48,19 @@ def main() -> None:
     x, y, u, v = 0.45, 0.3, 0.05, -0.08
     p = lr.presets.paper().variant("empty")
     fb = lr.FiniteBearing(B_over_R=p.B_B / p.R_B)
-    table = fb.table()
-    table_r = lr.FiniteBearing(B_over_R=p.B_B / p.R_B, cavitation="reynolds").table()
-    _loop_short(10, x, y, u, v)
-    _loop_finite(10, table, x, y, u, v)
-    _loop_reynolds(10, table_r, x, y, u, v)
-    n_s, n_f = 200_000, 20_000
-    t_short = median_time(lambda: _loop_short(n_s, x, y, u, v)) / n_s
-    t_fast = median_time(lambda: _loop_finite(n_f, table, x, y, u, v)) / n_f
-    t_rey = median_time(lambda: _loop_reynolds(n_s, table_r, x, y, u, v)) / n_s
+    fr = lr.FiniteBearing(B_over_R=p.B_B / p.R_B, cavitation="reynolds")
+    per_call = {}
+    for name, b, n in (("short", lr.ShortBearing(), 200_000), ("finite", fb, 20_000),
+                       ("reynolds", fr, 200_000)):  # fmt: skip
+        code, d = kernel_data(b, force_scale=1.0, lscale=1.0, velocity_scale=1.0)
+        _loop(10, code, d, x, y, u, v)  # compile once, then time
+        per_call[name] = median_time(lambda n=n, c=code, d=d: _loop(n, c, d, x, y, u, v)) / n
+    t_short, t_fast, t_rey = per_call["short"], per_call["finite"], per_call["reynolds"]
+    t_direct = median_time(lambda: solve_reynolds(x, y, u, v, B_over_R=0.5, n_phi=72, n_z=15), 5)
+    t_fine = median_time(lambda: solve_reynolds(x, y, u, v, B_over_R=0.5, n_phi=240, n_z=41), 3)
     t_rey_direct = median_time(
         lambda: solve_reynolds(x, y, u, v, B_over_R=0.5, n_phi=72, n_z=15, cavitation="reynolds"), 5
     )
-    t_direct = median_time(lambda: solve_reynolds(x, y, u, v, B_over_R=0.5, n_phi=72, n_z=15), 5)
-    t_fine = median_time(lambda: solve_reynolds(x, y, u, v, B_over_R=0.5, n_phi=240, n_z=41), 3)
     print("bearing force (+ Jacobian where compiled), median per call")
     print(f"  short closed form, compiled:          {t_short * 1e9:10.0f} ns")
     print(f"  fast finite model 72x15, compiled:    {t_fast * 1e6:10.2f} us"
@@ -94,7 +75,6 @@ def main() -> None:
 
     kw = dict(t_end=20.0, snapshots=(), fs_out=1024.0)
     res = {}
-    fr = lr.FiniteBearing(B_over_R=p.B_B / p.R_B, cavitation="reynolds")
     for name, b in (("short", lr.ShortBearing()), ("finite", fb), ("reynolds", fr)):
         rotor = p.replace(bearing=b)
         lr.runup(rotor, t_end=0.01)  # compile

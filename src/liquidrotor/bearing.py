@@ -97,6 +97,23 @@ def _antiderivatives(eps, s, c, sh, ch, want_d):
 
 
 @nb.njit(cache=True, inline="always")
+def journal_frame(x, y, u, v):
+    """Offset eps, its direction (cos gamma, sin gamma) and the velocity in the frame turned
+    by gamma: radial eps' and tangential eps gamma' (compiled; every film model starts here).
+
+    eps by hypot: for offsets ~1e-158, x*x underflows and the direction would lose digits.
+    """
+    eps = math.hypot(x, y)
+    if eps > 0.0:
+        cg = x / eps
+        sg = y / eps
+    else:
+        cg = 1.0
+        sg = 0.0
+    return eps, cg, sg, cg * u + sg * v, -sg * u + cg * v
+
+
+@nb.njit(cache=True, inline="always")
 def bearing_kernel(x, y, u, v, w):
     """Short-bearing force and Jacobian for one journal state (compiled).
 
@@ -130,16 +147,7 @@ def _kernel(x, y, u, v, w, want_jac):
         (fx, fy, fx_x, fx_y, fx_u, fx_v, fy_x, fy_y, fy_u, fy_v, fx_w, fy_w):
         the force of the text above and its partial derivatives.
     """
-    eps = math.hypot(x, y)  # no underflow of x*x for tiny offsets (the direction stays exact)
-    if eps > 0.0:
-        cg = x / eps
-        sg = y / eps
-    else:
-        cg = 1.0
-        sg = 0.0
-    # velocity in the frame turned by gamma: radial xi', tangential eta'
-    ur = cg * u + sg * v
-    vt = -sg * u + cg * v
+    eps, cg, sg, ur, vt = journal_frame(x, y, u, v)
     # g(theta) = A sin(theta) + Bc cos(theta) in that frame
     a_ = w * eps - 2.0 * vt
     bc = -2.0 * ur

@@ -39,6 +39,8 @@ class ShortBearing:
 
     code = SHORT
     model = "short"
+    #: Largest journal eccentricity the model holds for (a run-up stops there as contact).
+    eps_limit = 1.0
 
 
 @dataclass(frozen=True)
@@ -77,6 +79,11 @@ finite_kernel`) or the Reynolds (Swift-Stieber) condition Pi >= 0 with a free bo
     @property
     def code(self) -> int:
         return FINITE if self.cavitation == "gumbel" else FINITE_REYNOLDS
+
+    @property
+    def eps_limit(self) -> float:
+        """The table's end eps_max: a run-up stops there as contact."""
+        return self.eps_max
 
     def __post_init__(self) -> None:
         if self.B_over_R is not None and not (math.isfinite(self.B_over_R) and self.B_over_R > 0):
@@ -149,6 +156,7 @@ class LinearBearing:
     units: str = "SI"
     code = LINEAR
     model = "linear"
+    eps_limit = 1.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "K", _matrix("K", self.K))
@@ -167,6 +175,12 @@ class LinearBearing:
         D = np.array(self.D) * math.sqrt(C / g) / m
         return LinearBearing(K, D, "dimensionless")
 
+    def rescaled(self, s: float) -> LinearBearing:
+        """The dimensionless groups for a rotor of mass m / s (K C/(m g), D sqrt(C/g)/m times s)."""
+        if self.units != "dimensionless":
+            raise ValueError("LinearBearing.rescaled: only dimensionless coefficients scale with m")
+        return LinearBearing(np.array(self.K) * s, np.array(self.D) * s, "dimensionless")
+
 
 @dataclass(frozen=True)
 class RigidBearing:
@@ -174,6 +188,7 @@ class RigidBearing:
 
     code = RIGID
     model = "rigid"
+    eps_limit = 1.0
 
 
 BearingModel = ShortBearing | FiniteBearing | LinearBearing | RigidBearing

@@ -12,8 +12,6 @@ import numpy as np
 
 from .bearing import _kernel
 from .bearing_models import (
-    FINITE,
-    FINITE_REYNOLDS,
     LINEAR,
     RIGID,
     SHORT,
@@ -97,20 +95,25 @@ def _eval_many(code, data, X, Y, U, V, W, out):
             out[i, k] = r[k]
 
 
-def bearing_force(b: BearingModel, x, y, u=0.0, v=0.0, w=1.0, *, with_jacobian=False):
-    """A model's force in the short bearing's units (numpy entry point, broadcasting).
+def bearing_force(
+    b: BearingModel, x, y, u=0.0, v=0.0, w=1.0, *, with_jacobian=False, force_scale=1.0,
+    velocity_scale=1.0,
+):  # fmt: skip
+    """A model's force in the kernels' units (numpy entry point, broadcasting).
 
-    For a linear model the data must be in kernel units (use within the library);
-    for short and finite models this is f of ``short_bearing_force``.
+    For short and finite models this is f of ``short_bearing_force`` (the scales do not enter);
+    a linear model's force is divided by ``force_scale`` and its velocities multiplied by
+    ``velocity_scale`` as in :func:`kernel_data` (Table 1's units: S_m and omega_bar).
+    Returns (fx, fy), or the 12 values of the kernel on the last axis with ``with_jacobian``.
     Raises ValueError where the state is outside the model's domain.
     """
-    code, data = kernel_data(b, force_scale=1.0, lscale=1.0, velocity_scale=1.0)
+    code, data = kernel_data(b, force_scale=force_scale, lscale=1.0, velocity_scale=velocity_scale)
     arrs = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (x, y, u, v, w)))
     shape = arrs[0].shape
     flat = [np.ascontiguousarray(a.ravel()) for a in arrs]
     e = np.hypot(flat[0], flat[1])
-    finite = code in (FINITE, FINITE_REYNOLDS)
-    lim = data[7] if finite else 1.0
+    lim = b.eps_limit
+    finite = isinstance(b, FiniteBearing)  # the table includes its end; a film has no wall
     bad = e > lim if finite else e >= lim
     if np.any(bad) and code != RIGID:
         raise ValueError(

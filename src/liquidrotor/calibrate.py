@@ -17,14 +17,13 @@ the model, as the paper's four eigenfrequencies are (ERRATA.md: at best 0.0054 o
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import least_squares
 
-from .parameters import Dimensional, Dimensionless
+from .parameters import Dimensional, Dimensionless, numeric_fields
 
 __all__ = ["CalibrationResult", "Target", "calibrate", "evaluate_target"]
 
@@ -161,7 +160,7 @@ def calibrate(
     if not targets:
         raise ValueError("targets: give at least one target")
     names = list(free)
-    fields_ = {f.name for f in dataclasses.fields(type(rotor))} - {"bearing"}
+    fields_ = set(numeric_fields(rotor))
     lo, hi, x0 = [], [], []
     for n in names:
         if n not in fields_:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import logging
-import os
 from pathlib import Path
 from typing import Annotated
 
@@ -195,7 +194,6 @@ def runup(
         TextColumn("t = {task.completed:7.2f} / {task.total:g} s   {task.fields[speed]}"),
         TimeElapsedColumn(),
     )
-    jobs = max(1, min(jobs or (os.cpu_count() or 1), len(names)))
     with Progress(*columns, console=console) as bar:
         tasks = {name: bar.add_task(f"{name:16s}", total=t_end, speed="") for name in names}
 
@@ -471,10 +469,7 @@ def reproduce(
     for col in ("quantity", "paper", "reproduced", "residual", "agrees"):
         table.add_column(col)
     for r in res.rows:
-        rep = r.reproduced
-        rep_s = "n/a" if rep is None else (f"{rep:.4g}" if isinstance(rep, float) else str(rep))
-        rs = "" if r.residual is None else f"{r.residual:+.1%}"
-        table.add_row(r.quantity, str(r.reported), rep_s, rs, "yes" if r.agrees else "no")
+        table.add_row(*r.cells())
     console.print(table)
     console.print(f"written to {out}: report.md, comparison.json, figures and NetCDF files")
 

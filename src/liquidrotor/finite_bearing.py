@@ -37,9 +37,12 @@ import numba as nb
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from .bearing import journal_frame
+
 log = logging.getLogger(__name__)
 
-HEADER = 8  # n_eps, n_phi, n_half, s_max, h_s, scale, eps_table, eps_max
+# table header, 8 values: n_eps, n_phi (n_psi), n_half, s_max, h_s, scale (h_psi), eps_table,
+# eps_max
 #: The table extends this far beyond eps_max in s = -log(1 - eps) (eps 0.95 -> 0.963).
 MARGIN = 0.3
 
@@ -107,7 +110,7 @@ def _save(path: Path, table: np.ndarray) -> None:
 
 
 # The two table kernels are not inlined: they cost microseconds anyway, and inlining their loops
-# into every stage of the integrator multiplied its compile time (140 s instead of 20 s).
+# into every stage of the integrator nearly tripled its compile time (140 s instead of ~50 s).
 @nb.njit(cache=True)
 def finite_kernel(d, x, y, u, v, w, want_jac):
     """Guembel force of the tabulated finite bearing and its Jacobian (compiled).
@@ -121,15 +124,7 @@ def finite_kernel(d, x, y, u, v, w, want_jac):
     n_half = int(d[2])
     h_s = d[4]
     scale = d[5]
-    eps = math.hypot(x, y)  # no underflow of x*x for tiny offsets (the direction stays exact)
-    if eps > 0.0:
-        cg = x / eps
-        sg = y / eps
-    else:
-        cg = 1.0
-        sg = 0.0
-    ur = cg * u + sg * v  # eps'
-    vt = -sg * u + cg * v  # eps gamma'
+    eps, cg, sg, ur, vt = journal_frame(x, y, u, v)  # ur = eps', vt = eps gamma'
     a = w * eps - 2.0 * vt
     b = ur
     s = -math.log1p(-eps)
@@ -184,25 +179,19 @@ def finite_kernel(d, x, y, u, v, w, want_jac):
     # rotating-frame partials: by a, by b, by eps at fixed (a, b)
     ar, at = -scale * sc, -scale * ss
     if not want_jac:
-        return (
-            fx,
-            fy,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            eps * (cg * ar - sg * at),
-            eps * (sg * ar + cg * at),
-        )
+        return _force_only(eps, cg, sg, fx, fy, ar, at)
     dsde = 1.0 / (1.0 - eps)
     return _cartesian(
         eps, cg, sg, w, ur, vt, fx, fy, ar, at, -scale * qc, -scale * qs, -scale * dsde * dc,
         -scale * dsde * ds,
     )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def _force_only(eps, cg, sg, fx, fy, ar, at):
+    """The 12 kernel values without the Jacobian: force and d/dw = eps * d/da (turned)."""
+    z = 0.0
+    return fx, fy, z, z, z, z, z, z, z, z, eps * (cg * ar - sg * at), eps * (sg * ar + cg * at)
 
 
 @nb.njit(cache=True, inline="always")
@@ -312,15 +301,7 @@ def reynolds_kernel(d, x, y, u, v, w, want_jac):
     n_psi = int(d[1])
     h_s = d[4]
     h_p = d[5]
-    eps = math.hypot(x, y)  # no underflow of x*x for tiny offsets (the direction stays exact)
-    if eps > 0.0:
-        cg = x / eps
-        sg = y / eps
-    else:
-        cg = 1.0
-        sg = 0.0
-    ur = cg * u + sg * v
-    vt = -sg * u + cg * v
+    eps, cg, sg, ur, vt = journal_frame(x, y, u, v)  # ur = eps', vt = eps gamma'
     a = w * eps - 2.0 * vt
     b = ur
     sv = -math.log1p(-eps)
@@ -374,20 +355,7 @@ def reynolds_kernel(d, x, y, u, v, w, want_jac):
     ar = cp_ * F0 - sp_ * Fp0
     at = cp_ * F1 - sp_ * Fp1
     if not want_jac:
-        return (
-            fx,
-            fy,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            eps * (cg * ar - sg * at),
-            eps * (sg * ar + cg * at),
-        )
+        return _force_only(eps, cg, sg, fx, fy, ar, at)
     bkr = sp_ * F0 + cp_ * Fp0  # by kappa b
     bkt = sp_ * F1 + cp_ * Fp1
     dsde = 1.0 / (1.0 - eps)

@@ -27,7 +27,7 @@ from pathlib import Path
 import tomli_w
 
 from .bearing_models import ShortBearing, bearing_from_dict, bearing_to_dict
-from .parameters import Dimensional, Dimensionless, ParameterError
+from .parameters import Dimensional, Dimensionless, ParameterError, numeric_fields
 
 __all__ = [
     "load_rotor",
@@ -42,7 +42,7 @@ _TABLES = {"dimensional": Dimensional, "dimensionless": Dimensionless}
 
 
 def _field_names(cls) -> tuple[set[str], set[str]]:
-    names = {f.name for f in dataclasses.fields(cls)} - {"bearing"}
+    names = set(numeric_fields(cls))
     required = {
         f.name
         for f in dataclasses.fields(cls)
@@ -56,9 +56,7 @@ def rotor_to_dict(rotor: Dimensional | Dimensionless) -> dict:
     for key, cls in _TABLES.items():
         if isinstance(rotor, cls):
             values = {
-                f.name: getattr(rotor, f.name)
-                for f in dataclasses.fields(cls)
-                if getattr(rotor, f.name) is not None and f.name != "bearing"
+                n: getattr(rotor, n) for n in numeric_fields(cls) if getattr(rotor, n) is not None
             }
             out = {key: values}
             if not isinstance(rotor.bearing, ShortBearing):

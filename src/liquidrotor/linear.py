@@ -106,12 +106,13 @@ def _static_journal(b, S_m: float) -> tuple[float, float]:
             fx, fy = bearing_force(b, e, 0.0)
             return float(fx), float(fy)
 
-        if S_m * math.hypot(*force(b.eps_max)) < 1.0:
+        lim = b.eps_limit
+        if S_m * math.hypot(*force(lim)) < 1.0:
             raise ValueError(
-                f"the finite bearing cannot carry the load within its table (eps <= {b.eps_max}): "
+                f"the finite bearing cannot carry the load within its table (eps <= {lim}): "
                 f"S_m = {S_m:.4g} is too small; raise FiniteBearing.eps_max"
             )
-        eps = brentq(lambda e: S_m * math.hypot(*force(e)) - 1.0, 0.0, b.eps_max, xtol=1e-14)
+        eps = brentq(lambda e: S_m * math.hypot(*force(e)) - 1.0, 0.0, lim, xtol=1e-14)
         fr, ft = force(eps)
     else:
         eps = _static_eccentricity(S_m)
@@ -313,21 +314,21 @@ class BearingCoefficients:
 
 def bearing_coefficients(p: Dimensional | Dimensionless, omega_bar: float) -> BearingCoefficients:
     """Linearised stiffness and damping of one bearing at the balanced rotor's equilibrium."""
-    from .bearing_models import LinearBearing, RigidBearing
+    from .bearing_models import RigidBearing
     from .bearings import bearing_force
 
     q = as_dimensionless(p)
     if isinstance(q.bearing, RigidBearing):
         raise ValueError("a rigid bearing has no finite stiffness and damping coefficients")
     eq = equilibrium(q, omega_bar)
-    if isinstance(q.bearing, LinearBearing):
-        K_bar = np.array(q.bearing.K)
-        D_bar = np.array(q.bearing.D) * eq.omega_bar  # per dX/dtau, as for the film below
-    else:
-        r = bearing_force(q.bearing, eq.x[0], eq.x[1], with_jacobian=True)
-        jac = np.array(r[2:10]).reshape(2, 4)
-        K_bar = -eq.S_m * jac[:, :2]
-        D_bar = -eq.S_m * jac[:, 2:]
+    # in the units of ConstantSpeedSystem: F/(m g) = S_m f, velocities d/dtau
+    r = bearing_force(
+        q.bearing, eq.x[0], eq.x[1], with_jacobian=True, force_scale=eq.S_m,
+        velocity_scale=eq.omega_bar,
+    )  # fmt: skip
+    jac = np.array(r[2:10]).reshape(2, 4)
+    K_bar = -eq.S_m * jac[:, :2]
+    D_bar = -eq.S_m * jac[:, 2:]
     K = D = None
     if isinstance(p, Dimensional):
         W = p.m * p.g

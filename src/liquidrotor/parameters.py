@@ -22,7 +22,13 @@ import warnings
 from dataclasses import dataclass, field, fields
 from typing import Literal
 
-from .bearing_models import BearingModel, FiniteBearing, LinearBearing, ShortBearing
+from .bearing_models import (
+    BearingModel,
+    FiniteBearing,
+    LinearBearing,
+    RigidBearing,
+    ShortBearing,
+)
 
 __all__ = [
     "Dimensional",
@@ -31,6 +37,7 @@ __all__ = [
     "ShortBearingWarning",
     "Variant",
     "hz_to_omega_bar",
+    "numeric_fields",
     "omega_bar_to_hz",
     "omega_bar_to_rad_s",
     "rad_s_to_omega_bar",
@@ -72,13 +79,18 @@ def _nonnegative(obj, *names: str) -> None:
             raise ParameterError(f"{n} must be >= 0, got {getattr(obj, n)!r}")
 
 
+def numeric_fields(cls_or_rotor) -> tuple[str, ...]:
+    """The number-valued parameters of a rotor class (all fields but the bearing model)."""
+    return tuple(f.name for f in fields(cls_or_rotor) if f.name != "bearing")
+
+
 def _normalise_ring(obj, ring: tuple[str, ...], required: tuple[str, ...]) -> None:
     """Coerce numbers; ring parameters are None/0 for an empty rotor, required when filled."""
-    for f in fields(obj):
-        v = getattr(obj, f.name)
-        if v is None or f.name == "bearing":
+    for name in numeric_fields(obj):
+        v = getattr(obj, name)
+        if v is None:
             continue
-        object.__setattr__(obj, f.name, _finite(f.name, v))
+        object.__setattr__(obj, name, _finite(name, v))
     filled = obj.m_R > 0.0
     for n in ring:
         v = getattr(obj, n)
@@ -407,7 +419,11 @@ class Dimensionless:
                 d_a=self.d_a * s,
                 sigma=self.sigma * s,
                 m_e=self.m_e * s,
-                bearing=_rescaled(self.bearing, s),
+                bearing=(
+                    self.bearing.rescaled(s)
+                    if isinstance(self.bearing, LinearBearing)
+                    else self.bearing
+                ),
                 **ring,
             )
         m_d = self.m_D + self.m_R
@@ -416,21 +432,10 @@ class Dimensionless:
 
 
 def _check_bearing(b):
-    from .bearing_models import RigidBearing
-
     if not isinstance(b, ShortBearing | FiniteBearing | LinearBearing | RigidBearing):
         raise ParameterError(
             f"bearing must be ShortBearing, FiniteBearing, LinearBearing or RigidBearing, got {b!r}"
         )
-    return b
-
-
-def _rescaled(b, s: float):
-    """A dimensionless linear bearing for a rotor of mass m / s (groups scale with 1/m)."""
-    if isinstance(b, LinearBearing):
-        import numpy as np
-
-        return LinearBearing(np.array(b.K) * s, np.array(b.D) * s, "dimensionless")
     return b
 
 
@@ -443,7 +448,7 @@ def as_dimensionless(p) -> Dimensionless:
 
 def check_field(p: Dimensionless, name: str) -> None:
     """Raise ValueError unless ``name`` is a parameter of the (dimensionless) rotor."""
-    if name not in {f.name for f in fields(p)} - {"bearing"}:
+    if name not in numeric_fields(p):
         raise ValueError(f"unknown continuation parameter {name!r}")
 
 

@@ -117,13 +117,19 @@ class Comparison:
         r = self.residual
         return r is not None and abs(r) <= self.tolerance
 
-    def row(self) -> str:
+    def cells(self) -> tuple[str, str, str, str, str]:
+        """(quantity, paper, reproduced, residual, agrees) as text."""
         rep = self.reproduced
         rep_s = "n/a" if rep is None else (f"{rep:.4g}" if isinstance(rep, float) else str(rep))
         rs = "" if self.residual is None else f"{self.residual:+.1%}"
-        ok = "yes" if self.agrees else "**no**"
         reported = self.reported if isinstance(self.reported, str) else f"{self.reported:g}"
-        return f"| {self.quantity} | {reported} | {rep_s} | {rs} | {ok} | {self.how} |"
+        return self.quantity, reported, rep_s, rs, "yes" if self.agrees else "no"
+
+    def row(self) -> str:
+        """The Markdown table row (a miss in bold)."""
+        q, paper, rep, res, ok = self.cells()
+        ok = ok if self.agrees else "**no**"
+        return f"| {q} | {paper} | {rep} | {res} | {ok} | {self.how} |"
 
 
 @dataclass

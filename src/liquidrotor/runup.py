@@ -261,8 +261,7 @@ def runup(
     h = min(1e-6, 0.01 / max(omega_max, 1.0))
     status = RUNNING
     # a finite-bearing table ends before the wall: stop there like contact (and say so)
-    eps_table = getattr(rotor.bearing, "eps_max", None)
-    eps_stop = opts.eps_contact if eps_table is None else min(opts.eps_contact, eps_table)
+    eps_stop = min(opts.eps_contact, rotor.bearing.eps_limit)
     wall0 = time.perf_counter()
     interrupted = False
     try:
@@ -360,13 +359,13 @@ def _dataset(
     phi_end = float(prof.phi(t))
     f_end = float(prof.f_hz(t))
     w_end = rotor.omega_bar(f_end)
-    eps_table = getattr(rotor.bearing, "eps_max", None)
+    eps_table = rotor.bearing.eps_limit
     msg = {
         "completed": f"reached t_end = {t:.6g} s at {f_end:.6g} Hz (omega_bar {w_end:.4g})",
         "contact": (
             (
                 f"journal left the finite-bearing table (eps_B = eps_max = {eps_table:g})"
-                if eps_table is not None and eps_table < opts.eps_contact
+                if eps_table < opts.eps_contact
                 else f"journal reached the bearing wall (eps_B = {opts.eps_contact:g})"
             )
             + f" at t = {t:.6g} s, {f_end:.6g} Hz (omega_bar {w_end:.4g}): the model does not "

@@ -48,7 +48,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .parameters import Dimensional, Dimensionless
+from .parameters import Dimensional, Dimensionless, numeric_fields
 
 __all__ = ["ANALYSES", "SweepSpec", "evaluate_point", "load_spec", "sweep"]
 
@@ -109,7 +109,7 @@ class SweepSpec:
         for v in self.variants:
             if v not in _VARIANTS:
                 raise ValueError(f"variants: {v!r} is not one of {_VARIANTS}")
-        fields_ = {f.name for f in dataclasses.fields(Dimensionless)} - {"bearing"} | {"mass_ratio"}
+        fields_ = {*numeric_fields(Dimensionless), "mass_ratio"}
         for name, values in self.parameters.items():
             if name not in fields_:
                 raise ValueError(
