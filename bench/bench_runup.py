@@ -4,7 +4,8 @@ Prints, in one run (medians; the targets of issue 18 beside the figures):
 
 1. the paper's run-up (eq. 19, 10 -> 1410 Hz in 70 s, rtol 1e-6) of the three variants on two
    worker processes as ``liquidrotor runup`` runs them: wall time, status, steps, rejected
-   steps, us per revolution; target: the three under 10 s wall on 2 cores;
+   steps, us per revolution; target: the three under 10 s wall on 2 cores; then the same
+   with the wall (``ContactBearing`` around the film, issue 15): all three must reach 70 s;
 2. a constant-speed segment (empty rotor, 600 Hz from the equilibrium, 0.1 s, oil whirl
    building up; error = max position error against scipy Radau rtol 1e-10) for the compiled
    Rosenbrock integrator against
@@ -48,8 +49,10 @@ REVS = F_SEG * T_SEG
 
 
 def full_runup(args):
-    name, t_end, method = args
+    name, t_end, method, contact = args
     rotor = lr.presets.paper().variant(name)
+    if contact:  # the wall of issue 15 around the paper's film, the README's settings
+        rotor = rotor.replace(bearing=lr.ContactBearing(film=rotor.bearing))
     lr.runup(rotor, t_end=0.01, f0=100.0, rate=0.0, method=method)  # compile / load cache
     t0 = time.perf_counter()
     ds = lr.runup(rotor, t_end=t_end, rtol=1e-6, fs_out=1024, method=method)
@@ -58,19 +61,25 @@ def full_runup(args):
             a["revolutions"], a["t_final"])  # fmt: skip
 
 
-def print_full(t_end: float, method: str) -> None:
+def print_full(t_end: float, method: str, contact: bool = False) -> None:
     t0 = time.perf_counter()
     with ProcessPoolExecutor(max_workers=2) as pool:
-        rows = list(pool.map(full_runup, [(v, t_end, method) for v in VARIANTS]))
+        rows = list(pool.map(full_runup, [(v, t_end, method, contact) for v in VARIANTS]))
     total = time.perf_counter() - t0
-    print(f"1. paper run-up, 10 Hz + 20 Hz/s * t to t = {t_end:g} s, rtol 1e-6, {method}")
+    head = "1b. the same with the wall (ContactBearing defaults)" if contact else "1. paper run-up"
+    print(f"\n{head}, 10 Hz + 20 Hz/s * t to t = {t_end:g} s, rtol 1e-6, {method}")
     print(f"{'variant':16s}{'wall [s]':>9s}{'status':>20s}{'steps':>10s}{'rejected':>10s}"
           f"{'t_end':>8s}{'revs':>8s}{'us/rev':>9s}")  # fmt: skip
     for name, wall, status, steps, rej, revs, t in rows:
         print(f"{name:16s}{wall:9.1f}{status:>20s}{steps:10d}{rej:10d}{t:8.2f}{revs:8.0f}"
               f"{wall / revs * 1e6:9.1f}")  # fmt: skip
-    print(f"   three run-ups on 2 worker processes: {total:.1f} s wall (target < 10 s; "
-          "started after the workers compiled)")
+    if contact:
+        reached = sum(r[2] == "completed" for r in rows)
+        print(f"   three run-ups through contact: {total:.1f} s wall; {reached} of 3 reach "
+              f"t = {t_end:g} s (issue 15: all three)")  # fmt: skip
+    else:
+        print(f"   three run-ups on 2 worker processes: {total:.1f} s wall (target < 10 s; "
+              "started after the workers compiled)")
 
 
 def segment():
@@ -282,11 +291,14 @@ def main() -> None:
     ap.add_argument("--skip-full", action="store_true")
     ap.add_argument("--skip-growth", action="store_true")
     ap.add_argument("--skip-compile", action="store_true")
+    ap.add_argument("--skip-contact", action="store_true")
     args = ap.parse_args()
     if not args.skip_compile:
         print_compile(args.method)
     if not args.skip_full:
         print_full(args.t_end, args.method)
+    if not args.skip_contact:
+        print_full(args.t_end, args.method, contact=True)
     print_segment(args.method)
     if not args.skip_growth:
         print_growth()

@@ -11,7 +11,8 @@ problems share the record (one compiled engine for both), chosen by ``kind``:
 * kind 1, Prothero-Robinson's y' = lam (y - g(t)) + g'(t), g = cos(t), exact y = g (nd = 0,
   dense LU): stiff for lam << 0.
 
-Phase: t (rad), so a "period" is 2 pi of time. Measures: |q| and |e|. Event value: q.
+Phase: t (rad), so a "period" is 2 pi of time. Measures: |q| and q - 3 (negative all the
+time, as a backward whirl's swirl is). Event value: q.
 Channels: the energy 0.5 q'^2 + 0.5 w^2 q^2 (one column), to test output channels.
 
 Edits here are not seen by a cached engine (numba checks only the engine's own files): clear
@@ -142,7 +143,7 @@ def _measures(p, t, y, out):
 
         def impl(p, t, y, out):
             out[0] = abs(y[0])
-            out[1] = abs(y[y.size - 1])
+            out[1] = y[0] - 3.0
 
         return impl
     return None

@@ -157,3 +157,40 @@ def fold2_rhs(tau, z, args, dz, jac, want):
     """:func:`fold_rhs` with lam replaced by lam - c: a curve of folds lam = c."""
     lam, c = args
     return fold_rhs(tau, z, (lam - c,), dz, jac, want)
+
+
+@nb.njit
+def adler_rhs(tau, z, args, dz, jac, want):
+    """z' = (mu + i w) z - |z|^2 z - i eps z Im(z^5 e^{-i tau}), z = u + i v: a forced Hopf
+    oscillator whose circle r = sqrt(mu) carries Adler's equation for phi = 5 theta - tau.
+
+    The forcing term is normal to z, so r' = mu r - r^3 exactly and the circle r^2 = mu is
+    invariant; on it theta' = w - eps mu^(5/2) sin(phi), i.e. phi' = D - A sin(phi) with the
+    detuning D = 5 w - 1 and A = 5 eps mu^(5/2) (Adler 1946). For |D| < A phi locks: theta
+    advances 2 pi / 5 per forcing period, the stroboscopic section is a period-5 orbit with
+    rotation number exactly 1/5. For |D| > A phi drifts at the mean rate sign(D)
+    sqrt(D^2 - A^2) and the rotation number of the section is (1 + sign(D) sqrt(D^2 - A^2)) / 5.
+    The origin is the forced periodic orbit, with multipliers exp(2 pi (mu +- i w)).
+    """
+    mu, w, eps = args
+    u, v = z[0], z[1]
+    zc = complex(u, v)
+    z4 = zc * zc * zc * zc
+    rot = complex(math.cos(tau), -math.sin(tau))
+    S = (z4 * zc * rot).imag
+    r2 = u * u + v * v
+    dz[0] = mu * u - w * v - r2 * u + eps * v * S
+    dz[1] = w * u + mu * v - r2 * v - eps * u * S
+    if want:
+        h = 5.0 * z4 * rot  # d(z^5 e^{-i tau})/dz: dS/du = Im h, dS/dv = Re h
+        jac[0, 0] = mu - r2 - 2 * u * u + eps * v * h.imag
+        jac[0, 1] = -w - 2 * u * v + eps * S + eps * v * h.real
+        jac[1, 0] = w - 2 * u * v - eps * S - eps * u * h.imag
+        jac[1, 1] = mu - r2 - 2 * v * v - eps * u * h.real
+    return 0
+
+
+def adler(mu=0.04, eps=0.0):
+    """:func:`adler_rhs` in the parameter w (the oscillator's frequency)."""
+    return ForcedProblem(adler_rhs, 2, lambda w: (mu, w, eps), "w", (0, 1, 0, 1), None,
+                         lambda w: np.zeros(2))  # fmt: skip

@@ -70,3 +70,64 @@ def test_campbell_file_and_figure(tmp_path):
     for fmt in ("png", "svg"):
         save_figure(cd.plot(units="SI", speed=3.0, threshold=0.1), tmp_path / f"c.{fmt}")
         assert (tmp_path / f"c.{fmt}").stat().st_size > 10_000
+
+
+def _rings(ax):
+    """Offsets of the hollow black rings that mark unstable modes (no face colour)."""
+    rings = [c for c in ax.collections if len(c.get_facecolor()) == 0]
+    return np.concatenate([c.get_offsets() for c in rings]) if rings else np.empty((0, 2))
+
+
+def test_campbell_figure_draws_the_speed_lines_and_rings_the_unstable_modes():
+    """A tiny scan of the empty rotor (100..800 Hz, oil whirl from ~470 Hz). Independent of the
+    Campbell code: the unstable modes are the eigenvalues of lr.linear_eigenvalues (compiled
+    Jacobian) with Re > 0, Im > 0, drawn at Im / (2 pi sqrt(C/g)) Hz and, in the lower panel,
+    at the log decrement -2 pi Re / Im."""
+    p = lr.presets.paper().variant("empty")
+    hz = np.linspace(100.0, 800.0, 8)
+    cd = lr.campbell(p, lr.Q_(hz, "Hz"))
+    fig = cd.plot(units="SI")
+    top, low = fig.axes[0], fig.axes[1]
+    t_scale = math.sqrt(p.C / p.g)
+    want_f, want_ld = [], []
+    for f in hz:
+        lam = lr.linear_eigenvalues(p, 2 * math.pi * f * t_scale)
+        for x in lam[(lam.real > 0) & (lam.imag > 0)]:
+            want_f.append((f, x.imag / (2 * math.pi * t_scale)))
+            want_ld.append((f, -2 * math.pi * x.real / x.imag))
+    assert 0 < len(want_f) < len(hz)  # stable at the low end, oil whirl at the high end
+    for ax, want in ((top, want_f), (low, want_ld)):
+        got = _rings(ax)
+        assert len(got) == len(want)
+        np.testing.assert_allclose(got[np.lexsort(got.T[::-1])], sorted(want), rtol=1e-6)
+    # oil whirl: the ringed modes are forward whirl (triangles up) near half the speed
+    fwd = np.concatenate([c.get_offsets() for c in top.collections
+                          if c.get_paths() and len(c.get_facecolor())
+                          and np.allclose(c.get_paths()[0].vertices,
+                                          _marker_path("^").vertices)])  # fmt: skip
+    for f, w in want_f:
+        assert np.min(np.hypot(*(fwd - [f, w]).T)) < 1e-6 * w
+        assert 0.45 < w / f < 0.5
+    # the 1x and 0.5x speed lines over the scan, with their labels
+    dotted = [ln for ln in top.lines if ln.get_linestyle() == ":"]
+    slopes = sorted(float(np.mean(ln.get_ydata() / ln.get_xdata())) for ln in dotted)
+    assert slopes == pytest.approx([0.5, 1.0], rel=1e-12)
+    for ln in dotted:
+        np.testing.assert_allclose(ln.get_xdata(), hz, rtol=1e-12)
+    assert sorted(t.get_text() for t in top.texts) == ["0.5x", "1x"]
+    legend = [t.get_text() for t in top.get_legend().get_texts()]
+    assert "unstable (log dec < 0)" in legend and "speed lines (1x, 0.5x)" in legend
+    assert "forward whirl" in legend and "backward whirl" in legend
+    assert top.get_title() == "Campbell diagram (short bearing)"
+    # on rigid supports the Laval rotor is stable everywhere: nothing is ringed
+    stable = lr.campbell(laval(), np.linspace(0.5, 12.0, 8)).plot()
+    assert len(_rings(stable.axes[0])) == 0 == len(_rings(stable.axes[1]))
+    legend = [t.get_text() for t in stable.axes[0].get_legend().get_texts()]
+    assert "unstable (log dec < 0)" not in legend  # no key for what is not drawn
+
+
+def _marker_path(marker):
+    from matplotlib.markers import MarkerStyle
+
+    m = MarkerStyle(marker)
+    return m.get_path().transformed(m.get_transform())

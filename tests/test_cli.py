@@ -4,6 +4,7 @@ Exit codes: 0 done, 2 bad usage or input (nothing computed, no output folder mad
 computation, 130 Ctrl-C. Messages are text: square brackets print as they are.
 """
 
+import re
 import time
 
 import pytest
@@ -169,6 +170,10 @@ def test_bifurcation_and_ns_curve_cli(tmp_path):
     res = run("bifurcation", "-v", "filled", "--omega-max", "3.0", "--out", tmp_path)
     assert res.exit_code == 0, res.output
     assert "PD" in res.stdout and "completed" in res.stdout
+    # the table's row: variant, our kind, MATCONT's label (PD for a period doubling)
+    assert re.search(r"│ filled\s*│ PD\s*│ PD\s*│ 2\.3\d*\s*│", res.stdout), res.stdout
+    # written to a pipe the table keeps its words whole (rich's 80 columns cut them)
+    assert "…" not in res.stdout and re.search(r"supercritical \(c = [\d.]+\)", res.stdout)
     with xr.open_dataset(tmp_path / "branch_filled.nc") as ds:
         assert ds.attrs["status"] == "completed" and "bif_kind" in ds and "bif_f_D" in ds
     assert (tmp_path / "branches.png").stat().st_size > 10_000
@@ -278,7 +283,7 @@ def test_liquid_cli_writes_chart_ring_rotor_and_report(tmp_path):
         "[liquid]\nradius = 0.05\nlength = 0.25\nfilling_ratio = 0.8\nviscosity = 0.0\n"
         "mass = 0.7515\n"
     )
-    res = run("liquid", fill, "--n", "16", "--factor", "1.0", "--evaluations", "30", "--out",
+    res = run("liquid", fill, "--n", "16", "--factor", "1.0", "--evaluations", "60", "--out",
               tmp_path / "o")  # fmt: skip
     assert res.exit_code == 0, res.output
     for name in ("chart.png", "stability.png", "continuum.nc", "ring_rotor.toml", "report.md"):
@@ -292,3 +297,37 @@ def test_liquid_cli_writes_chart_ring_rotor_and_report(tmp_path):
                    "viscosity = 0.0\nmass = 1.0\n")  # fmt: skip
     res = runner.invoke(app, ["liquid", str(bad), "--out", str(tmp_path / "o2")])
     assert res.exit_code == 2 and "filling_ratio" in res.output
+
+
+def test_first_run_says_it_compiles_and_how_long_it_took(tmp_path, monkeypatch):
+    """With an empty kernel cache the command says so before the wait and gives the compile
+    time once the first variant reports (patched: the cache here is warm)."""
+    from liquidrotor.cli import runup_commands
+
+    monkeypatch.setattr(runup_commands, "kernels_cached", lambda *a: False)
+    res = run("runup", "-v", "empty", "--t-end", "0.05", "--jobs", "1", "--out", tmp_path)
+    assert res.exit_code == 0, res.output
+    out = flat(res.output)
+    assert "first run: compiling the run-up kernels (numba), once per installation" in out
+    assert "kernels compiled in" in out
+    assert out.index("first run: compiling") < out.index("kernels compiled in")
+    monkeypatch.setattr(runup_commands, "kernels_cached", lambda *a: True)
+    res = run("runup", "-v", "empty", "--t-end", "0.05", "--jobs", "1", "--out", tmp_path / "b")
+    assert res.exit_code == 0 and "compiling" not in res.output
+
+
+def test_runup_summary_names_the_variants_that_ended_early(tmp_path):
+    """At 950 Hz the filled rotor whips into eps_B = 0.99 within 0.2 s (contact), the empty one
+    is still off it at 0.25 s: the summary line names the filled variant only, with its speed
+    and its reason, as its file does."""
+    res = run("runup", "-v", "filled", "-v", "empty", "--f0", "950", "--rate", "0", "--t-end",
+              "0.25", "--fs-out", "2048", "--eps-contact", "0.99", "--jobs", "1", "--out",
+              tmp_path)  # fmt: skip
+    assert res.exit_code == 0, res.output
+    lines = [ln.strip() for ln in res.stdout.splitlines() if ln.startswith("ended before")]
+    assert lines == ["ended before t_end = 0.25 s: filled at 950 Hz (contact)"], res.stdout
+    with xr.open_dataset(tmp_path / "runup_filled.nc") as ds:
+        assert ds.attrs["status"] == "contact" and float(ds["eps_B"].max()) >= 0.99 - 1e-3
+        assert float(ds["t"][-1]) < 0.25
+    with xr.open_dataset(tmp_path / "runup_empty.nc") as ds:
+        assert ds.attrs["status"] == "completed" and float(ds["eps_B"].max()) < 0.99

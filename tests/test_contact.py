@@ -278,3 +278,80 @@ def test_contact_on_the_command_line_and_in_a_rotor_file(tmp_path):
     assert (
         res.exit_code == 2 and "[contact]" in res.output and "did you mean 'friction'" in res.output
     )
+
+
+# ------------------------------------------------------------------ contact state per revolution
+def _envelope_of(motion, C, revs=3, n=4000):
+    """Per-revolution max/min of the journal radius / C and of its swirl (x y' - y x') / C^2 =
+    r^2 theta' / C^2 of a motion given as t -> (r, theta'), computed here from the motion
+    (revolutions of length 1)."""
+    rows = []
+    for k in range(revs):
+        r, thd = motion(np.linspace(k, k + 1, n, endpoint=False))
+        swirl = r * r * thd / C**2
+        rows.append([(r / C).max(), (r / C).min(), swirl.max(), swirl.min()])
+    a = np.array(rows)
+    names = ("journal_max", "journal_min", "journal_swirl_max", "journal_swirl_min")
+    return xr.Dataset({n_: ("revolution", a[:, j]) for j, n_ in enumerate(names)})
+
+
+def test_contact_states_of_synthetic_journal_motions():
+    """Known answers: whirling on the wall with or against the rotation, rocking on it, bouncing
+    radially without whirl, an orbit that touches once per cycle, and one inside the clearance."""
+    from liquidrotor.analyses.runup_dataset import CONTACT_STATES, _contact_states
+
+    C, w = 1e-5, 2 * math.pi * 7.0
+    z0, a = 0.2 * C, 0.85 * C  # a forward orbit about 0.2 C: |z| from 0.65 C to 1.05 C
+
+    def offset(t):
+        z = z0 + a * np.exp(1j * w * t)
+        return np.abs(z), (np.conj(z) * 1j * w * (z - z0)).imag / np.abs(z) ** 2
+
+    def const(v, t):
+        return np.full(t.size, v)
+
+    motions = {
+        "forward_whirl": lambda t: (const(1.03 * C, t), const(w, t)),
+        "backward_whirl": lambda t: (const(1.03 * C, t), const(-w, t)),
+        "mixed": lambda t: (const(1.02 * C, t), 1.2 * w * np.cos(3 * w * t)),  # rocking on it
+        "bouncing": lambda t: (C * (1 + 0.05 * np.sin(11 * w * t)), const(0.0, t)),  # radial
+        "none": lambda t: (const(0.5 * C, t), const(w, t)),
+    }
+    for want, motion in motions.items():
+        states = _contact_states(_envelope_of(motion, C))
+        assert [CONTACT_STATES[s] for s in states] == [want] * 3, want
+    states = _contact_states(_envelope_of(offset, C))
+    assert [CONTACT_STATES[s] for s in states] == ["bouncing"] * 3
+
+
+def test_dry_runup_kicked_into_the_wall_whirls_backward():
+    """A dry clearance with friction 0.5 at 0.5 Hz, the journal thrown at the wall: Black's dry
+    whirl, rolling backwards at gamma' = -(R_B / C) omega / eps (rolling without slip on the
+    penalty wall, closed form). Every revolution after the first impact is backward_whirl, and
+    the series agree: on the wall all the revolution, the swirl negative (from the samples)."""
+    from liquidrotor.analyses.runup_dataset import CONTACT_STATES
+
+    p = lr.presets.paper().variant("empty")
+    p = p.replace(bearing=ContactBearing(film=None, stiffness=1e8, damping=50.0, friction=0.5,
+                                         v_slip=1e-4))  # fmt: skip
+
+    kick = np.zeros(8)  # journal and disk at 0.9 C, moving towards the wall
+    kick[0] = kick[2] = 0.9 * p.C
+    kick[4] = kick[6] = 0.05
+    f0 = 0.5
+    ds = lr.runup(p, t_end=4.2, f0=f0, rate=0.0, fs_out=20000.0, snapshots=(), state0=kick)
+    assert ds.attrs["status"] == "completed", ds.attrs["message"]
+    states = [CONTACT_STATES[s] for s in ds["rev_contact"].values]
+    assert states[0] == "bouncing" and states[1:] == ["backward_whirl"] * (len(states) - 1)
+    assert len(states) == 3
+    t, x, y = ds["t"].values, ds["x_B"].values, ds["y_B"].values
+    eps = ds["eps_B"].values
+    rev = np.floor(ds["phi_D"].values / (2 * math.pi)).astype(int)
+    swirl = x * np.gradient(y, t) - y * np.gradient(x, t)
+    for k in (1, 2):
+        sel = (rev == k)[2:-2]
+        assert np.all(eps[2:-2][sel] > 1.0) and np.all(swirl[2:-2][sel] < 0.0)
+    late = t > 2.0
+    rate = np.polyfit(t[late], np.unwrap(np.arctan2(y[late], x[late])), 1)[0]
+    black = -(p.R_B / p.C) * 2 * math.pi * f0
+    assert rate == pytest.approx(black / eps[late].mean(), rel=0.01)

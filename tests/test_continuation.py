@@ -1,6 +1,7 @@
 """Continuation, detection and location of bifurcations: known answers, and the rotor."""
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -11,8 +12,12 @@ from liquidrotor import presets
 from liquidrotor.analyses.branches import rotor_problem2
 from liquidrotor.continuation import (
     Classified,
+    Continuation,
     ContinuationOptions,
+    ContinuationProblem,
+    Evaluation,
     Event,
+    ShootingError,
     bialternate,
     continue_bifurcation_curve,
     continue_problem,
@@ -37,18 +42,58 @@ def test_neimark_sacker_located_on_known_problem():
     assert len(ns) == 1
     assert abs(ns[0].param) < 1e-8
     assert ns[0].frequency_ratio == pytest.approx(0.3, abs=1e-6)
+    assert ns[0].matcont == "NS"  # a true NS point: MATCONT's label is ours
     assert br.status == "completed"
     # stability changes at the NS point
     assert br.stable[br.param < -1e-3].all() and not br.stable[br.param > 1e-3].any()
 
 
 def test_neutral_saddle_is_not_a_neimark_sacker_point():
+    """Multipliers exp(2 pi mu), exp(2 pi (mu - 1)), exp(-2 pi): a real pair with product 1 at
+    mu = 1/2 (closed form). det(M (.) M - I) vanishes there; it is no NS point, but MATCONT's
+    cycle test function is the same and labels it "NS"."""
     br = continue_problem(saddle(), 0.1, 0.9, start=np.array([0.0, 0.0, 0.5]))
     assert not [b for b in br.bifurcations if b.kind == "NS"]
     assert len(br.neutral_saddles) == 1 and abs(br.neutral_saddles[0].param - 0.5) < 1e-8
     assert [
         b.kind for b in br.bifurcations
     ] == []  # the LP test function of u' = mu u vanishes at 0
+    (ns,) = br.neutral_saddles
+    assert np.abs(ns.multipliers.imag).max() < 1e-12
+    mu = np.sort(ns.multipliers.real)[::-1]
+    np.testing.assert_allclose(mu, np.exp([math.pi, -math.pi, -2 * math.pi]), rtol=1e-6)
+    assert ns.kind == "neutral_saddle" and ns.matcont == "NS"
+    ds = br.to_dataset()
+    assert list(ds["bif_kind"].values) == ["neutral_saddle"]
+    assert list(ds["bif_matcont"].values) == ["NS"]
+
+
+def test_report_table_gives_our_label_and_matcont_s_for_every_kind():
+    """The reproduction report's special-point table (studies.report_text.special_points) on
+    branches with known points (closed forms): a period doubling at mu = 0 ("PD", MATCONT
+    "PD"), a fold at lam = 0 ("LP", "LPC") and, on the fold's unstable half x = -sqrt(lam), a
+    neutral saddle ("neutral_saddle", MATCONT "NS") where its multiplier exp(4 pi sqrt(lam))
+    times that of y' = -y, exp(-2 pi), is 1: lam = 1/4."""
+    from types import SimpleNamespace
+
+    from liquidrotor.studies.report_text import special_points
+
+    branches = {
+        "flip": continue_problem(flip(), -0.3, 0.3, start=np.array([0.0, 0.0, 0.5])),
+        "fold": continue_problem(fold(), -0.5, 1.0, start=np.array([1.0, 0.5]), direction=-1),
+    }
+    lines = special_points(SimpleNamespace(branches=branches))
+    head = next(line for line in lines if line.startswith("| variant"))
+    cols = [c.strip() for c in head.strip("|").split("|")]
+    assert cols[:4] == ["variant", "omega_bar", "ours", "MATCONT"]
+    rows = [[c.strip() for c in line.strip("|").split("|")] for line in lines
+            if line.startswith("| ") and not line.startswith("| variant")]  # fmt: skip
+    got = {(r[0], r[2], r[3]): float(r[1]) for r in rows}
+    assert set(got) == {("flip", "PD", "PD"), ("fold", "LP", "LPC"),
+                        ("fold", "neutral_saddle", "NS")}  # fmt: skip
+    assert got["fold", "neutral_saddle", "NS"] == pytest.approx(0.25, abs=1e-4)
+    assert got["flip", "PD", "PD"] == pytest.approx(0.0, abs=1e-4)
+    assert got["fold", "LP", "LPC"] == pytest.approx(0.0, abs=1e-4)
 
 
 def test_period_doubling_located_on_known_problem():
@@ -221,3 +266,91 @@ def test_every_change_of_stability_is_reported(rho):
         if _unstable_count(a) != _unstable_count(b):
             lo, hi = sorted((a.param, b.param))
             assert any(lo <= x.param <= hi for x in br.bifurcations), (a.param, b.param)
+
+
+class _BadJacobian(ContinuationProblem):
+    """The curve G(X) = x - lam^2 + 0.01 [lam > 1/2] = 0, X = (x, lam), whose Jacobian is
+    reported 1e12 times too large for lam > 1/2: there Newton's steps are tiny (its step
+    criterion |dX| < tol holds at once) while the residual stays near 0.01."""
+
+    bounds = ((1, -1.0, 1.0),)
+
+    def evaluate(self, X, jacobian=True):
+        x, lam = X
+        bad = lam > 0.5
+        J = np.array([[1.0, -2.0 * lam]]) * (1e12 if bad else 1.0)
+        return Evaluation(np.array([x - lam * lam + 0.01 * bad]), J if jacobian else None)
+
+    def point(self, X, ev, tangent, iterations):
+        return SimpleNamespace(X=X.copy(), tangent=tangent, residual=float(abs(ev.G[0])))
+
+    def describe(self, X):
+        return f"lam = {X[1]:.6g}"
+
+
+def test_corrector_does_not_accept_a_tiny_step_that_leaves_a_residual(monkeypatch):
+    """Past lam = 1/2 no step of the corrector solves G = 0: the continuation must not report
+    points there. Every point it yields lies on x = lam^2 (closed form), none beyond 1/2, and
+    the branch ends failed with the step-size collapse at lam = 0.5. Without the residual guard
+    the same run accepts the predictors as "converged" points 0.01 off the curve."""
+    from liquidrotor.continuation import iterator as it
+
+    opts = ContinuationOptions(detect=(), ds=0.05, ds_max=0.05)
+
+    def run_it():
+        cont = Continuation(_BadJacobian(), np.zeros(2), np.array([0.0, 1.0]), 1, opts)
+        return cont, list(cont)
+
+    cont, pts = run_it()
+    lam = np.array([q.X[1] for q in pts])
+    np.testing.assert_allclose([q.X[0] for q in pts], lam**2, atol=1e-9)
+    assert max(q.residual for q in pts) <= it.RESIDUAL_MAX
+    assert lam.max() <= 0.5 and lam.max() > 0.49
+    assert cont.status == "failed" and "step size collapsed" in cont.message
+    assert "lam = 0.5" in cont.message
+    # started in the bad region the branch cannot start at all
+    bad = Continuation(_BadJacobian(), np.array([0.3, 0.7]), np.array([0.0, 1.0]), 1, opts)
+    with pytest.raises(ShootingError, match=r"could not start the branch at lam = 0\.7"):
+        bad.start()
+    monkeypatch.setattr(it, "_solved", lambda G, X: True)  # the guard removed
+    _, pts = run_it()
+    assert max(q.residual for q in pts) > 1e-3 and max(q.X[1] for q in pts) > 0.5
+
+
+class _Circle(ContinuationProblem):
+    """The circle (x - 0.3)^2 + (lam - 0.2)^2 = 1, X = (x, lam): lam turns at x = 0.3 (its
+    extremes 1.2 and -0.8), x turns at lam = 0.2."""
+
+    bounds = ((1, -5.0, 5.0),)
+
+    def evaluate(self, X, jacobian=True):
+        x, lam = X
+        J = np.array([[2.0 * (x - 0.3), 2.0 * (lam - 0.2)]])
+        return Evaluation(np.array([(x - 0.3) ** 2 + (lam - 0.2) ** 2 - 1.0]),
+                          J if jacobian else None)  # fmt: skip
+
+    def point(self, X, ev, tangent, iterations):
+        return SimpleNamespace(X=X.copy(), tangent=tangent.copy())
+
+    def describe(self, X):
+        return f"x = {X[0]:.6g}, lam = {X[1]:.6g}"
+
+
+def test_turns_of_a_curve_are_located_at_the_extremes_of_the_parameter():
+    """Turn events (the codim-2 curves' "turn") on a circle continued with coarse steps: each
+    located where that coordinate is extreme (closed form), to the locating tolerance, not at
+    the next point (steps of 0.3 along a circle of radius 1)."""
+    from liquidrotor.continuation.codim2 import Turn
+
+    opts = ContinuationOptions(detect=(Turn(0, "x"), Turn(1, "lam")), ds=0.3, ds_max=0.3,
+                               max_points=22)  # fmt: skip
+    cont = Continuation(_Circle(), np.array([1.3, 0.2]), np.array([0.0, 1.0]), 1, opts)
+    list(cont)
+    turns = [(x.event.name, x.point.X) for x in cont.located]
+    assert len(turns) >= 4  # once round: two turns in each coordinate
+    # the extreme value to ~1e-10 (flat there), where it is to the turn's arclength tolerance
+    for name, X in turns:
+        if name == "x":  # x extreme: x at 0.3 -/+ 1, lam at the centre's 0.2
+            assert abs(abs(X[0] - 0.3) - 1) < 1e-9 and X[1] == pytest.approx(0.2, abs=2e-5)
+        else:
+            assert abs(abs(X[1] - 0.2) - 1) < 1e-9 and X[0] == pytest.approx(0.3, abs=2e-5)

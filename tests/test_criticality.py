@@ -11,7 +11,7 @@ from liquidrotor.analyses.periodic import rotor_problem
 from liquidrotor.continuation import ShootingError, continue_problem
 from liquidrotor.continuation.normal_forms import Derivatives, hopf_coefficient
 from liquidrotor.continuation.shooting import simulate_periods
-from model_problems import flip, fold, torus
+from model_problems import adler, flip, fold, torus
 
 # --------------------------------------------------------------------------- closed forms
 
@@ -286,3 +286,35 @@ def test_supercritical_period_doubling_of_the_rotor_settles_on_the_predicted_orb
         assert amp.mean() == pytest.approx(predicted, rel=0.03)
         sizes.append(amp.mean())
     assert sizes[1] / sizes[0] == pytest.approx(2.0, rel=0.05)
+
+
+def _model_section(problem, w, **kw):
+    """The section of a model problem: the generic part of torus_section, its own orbit."""
+    from liquidrotor.analyses.torus import section_of_orbit
+    from liquidrotor.continuation.shooting import solve_periodic
+
+    return section_of_orbit(problem, solve_periodic(problem, w), w, **kw)
+
+
+def test_torus_section_tells_phase_locked_from_quasi_periodic_on_adlers_equation():
+    """A forced Hopf oscillator whose invariant circle carries Adler's equation
+    phi' = D - A sin(phi), phi = 5 theta - tau, D = 5 w - 1, A = 5 eps mu^(5/2) (closed form,
+    model_problems.adler_rhs): locked (|D| < A) the section is a period-5 orbit, rotation number
+    exactly 1/5; drifting (|D| > A) its rotation number is (1 + sqrt(D^2 - A^2)) / 5; unforced
+    (eps = 0) it is w itself. Radius sqrt(mu) on the circle, |w| = r / sqrt(2) (|q| = 1)."""
+    mu, A = 0.04, 0.05
+    eps = A / (5 * mu**2.5)
+    locked = _model_section(adler(mu, eps), 0.2 + 0.02 / 5, periods=200, settle=400)
+    assert locked.kind == "phase-locked 1/5" and locked.locked
+    assert locked.rotation_number == pytest.approx(0.2, abs=1e-9)
+    np.testing.assert_allclose(np.abs(locked.points[5:] - locked.points[:-5]), 0.0, atol=1e-9)
+    np.testing.assert_allclose(np.hypot(*locked.points.T), math.sqrt(mu), rtol=1e-6)
+    assert locked.radius == pytest.approx(math.sqrt(mu / 2), rel=1e-6)
+    D = 0.1  # outside the locking range: phi drifts
+    drift = _model_section(adler(mu, eps), (1 + D) / 5, periods=2000, settle=400)
+    assert drift.kind == "quasi-periodic" and not drift.locked
+    assert drift.rotation_number == pytest.approx((1 + math.sqrt(D * D - A * A)) / 5, abs=2e-5)
+    w = (math.sqrt(5) - 1) / 4  # golden: no period up to 40 repeats the section
+    free = _model_section(adler(mu, 0.0), w, periods=500, settle=400)
+    assert free.kind == "quasi-periodic"
+    assert free.rotation_number == pytest.approx(w, abs=1e-8)

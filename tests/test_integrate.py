@@ -108,6 +108,10 @@ def test_envelope_per_period_holds_the_extrema_of_the_exact_solution():
         # (a kink at q = 0, |q'| <= 2) by at most half a spacing times 2
         assert env.vals[k, 0] == pytest.approx(q.max(), abs=3e-4)
         assert q.min() <= env.vals[k, 1] <= q.min() + 2 * math.pi / 256
+        # a measure below zero all the period (q - 3 < 0): its max is not clipped at 0
+        s = exact(p, ts)[0] - 3.0
+        assert env.vals[k, 2] == pytest.approx(s.max(), abs=3e-4)
+        assert env.vals[k, 3] == pytest.approx(s.min(), abs=3e-4)
         assert env.t[k] == pytest.approx(2 * math.pi * (k + 1), abs=0.05)
 
 

@@ -178,6 +178,54 @@ def test_exact_ring_reproduces_the_inviscid_continuum():
             np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-9)
 
 
+def _inviscid_quartic(m_D, k, mu, d, W):
+    """Roots lambda of the disk on a spring with the inviscid liquid, derived here from (C2) and
+    (C4) of model/continuum.py: with z, u ~ exp(lambda t), (C4) gives
+    u = -c kappa lambda^2 z / P(lambda), P = lambda^2 - 2 i W (1 + kappa) lambda
+    - W^2 (1 + kappa), and m_D z'' + k z = -m_F (z'' + u'') becomes the quartic
+    ((m_D + m_F) lambda^2 + k) P(lambda) - m_F c kappa lambda^4 = 0 (complex z = x + i y:
+    Im lambda > 0 whirls forward)."""
+    kap = (1 - d * d) / (1 + d * d)
+    ck = d * d / (1 + d * d)
+    poly = np.polymul([m_D + mu, 0.0, k], [1.0, -2j * W * (1 + kap), -W * W * (1 + kap)])
+    poly[0] -= mu * ck
+    return np.roots(poly)
+
+
+def test_whirl_ratio_in_the_unstable_band_is_the_inviscid_closed_form_s():
+    """Rigid supports, inviscid liquid: inside the band the growing mode is the rotor's forward
+    whirl merged with the slow surface wave; its growth and whirl ratio are those of the root of
+    the quartic with the largest real part, and the band's edges are where that root's real part
+    leaves zero (Brent on the quartic). The fixed-cavity slow wave's ratio
+    1 + kappa - sqrt(kappa (1 + kappa)) lies inside the range of the band's whirl ratios."""
+    from scipy.optimize import brentq
+
+    q, d, mu = rotor(), 0.6, 0.3
+    res = lr.continuum_stability(q, lr.DimensionlessFill(d, mu, 0.0), 3.0, 8.0, n=21,
+                                 unit="omega_bar", model="inviscid")  # fmt: skip
+    ((lo, hi),) = res.bands
+    lead = [max(_inviscid_quartic(q.m_D, q.k_D, mu, d, W), key=lambda x: x.real)
+            for W in res.omega_bar]  # fmt: skip
+    inside = (res.omega_bar > lo) & (res.omega_bar < hi)
+    assert inside.sum() >= 8
+    for W, g, r, x in zip(res.omega_bar[inside], res.growth[inside], res.whirl_ratio[inside],
+                          np.array(lead)[inside], strict=True):  # fmt: skip
+        assert g == pytest.approx(x.real, rel=1e-9) and g > 0
+        assert r == pytest.approx(x.imag / W, rel=1e-9)
+        assert 0 < r < 1  # forward, subsynchronous
+    assert np.all(np.abs(res.growth[~inside]) < 1e-8)  # neutral outside
+
+    def growth(W):
+        return max(_inviscid_quartic(q.m_D, q.k_D, mu, d, W).real) - 1e-7
+
+    mid = 0.5 * (lo + hi)
+    assert brentq(growth, 3.0, mid, xtol=1e-12) == pytest.approx(lo, abs=1e-5)
+    assert brentq(growth, mid, 8.0, xtol=1e-12) == pytest.approx(hi, abs=1e-5)
+    kap = (1 - d * d) / (1 + d * d)
+    slow = 1 + kap - math.sqrt(kap * (1 + kap))
+    assert res.whirl_ratio[inside].min() < slow < res.whirl_ratio[inside].max()
+
+
 # --------------------------------------------------------------------------- viscous model
 def _bessel_conditions(sigma, nu, W, d):
     """5 x 5 matrix of the exact solution psi = A r + B/r + C I1(kr) + D K1(kr), surface H,
@@ -301,20 +349,42 @@ def test_fitted_ring_reproduces_the_band_edges_within_its_residual(water_fit):
     cont = lr.continuum_stability(p, fit.fill, 250.0, 1600.0, n=30, min_growth=1e-3)
     filled = fit.filled.replace(bearing=RIGID)
     assert filled.k_R2 > 0.0 and math.isclose(filled.m_D + filled.m_R, p.m_D + fit.fill.mass)
+    _assert_ring_edges_match(filled, cont, fit.residual, 250.0, 1600.0)
+
+
+def _assert_ring_edges_match(filled, cont, residual, f_min, f_max):
+    """Each band edge of the continuum inside (f_min, f_max) has a sign change of the ring
+    rotor's growth (minus the fit's floor 1e-3 omega_bar) within residual * f_max."""
+    from scipy.optimize import brentq
+
     ring_edges = []
     for lo, hi in cont.bands:
         for e in (lo, hi):
-            if 250.0 < e < 1600.0:
-                # growth floor as the fit's: the ring's growth minus 1e-3 omega_bar changes sign
+            if f_min < e < f_max:
                 w = filled.omega_bar(e)
                 g = lambda x: lr.linear_eigenvalues(filled, x)[0].real - 1e-3 * x  # noqa: E731
-                a, b = w * 0.9, w * 1.1
-                from scipy.optimize import brentq
-
-                ring_edges.append((e, filled.hz(brentq(g, a, b, xtol=1e-10))))
+                ring_edges.append((e, filled.hz(brentq(g, w * 0.9, w * 1.1, xtol=1e-10))))
     assert ring_edges
     for e_cont, e_ring in ring_edges:
-        assert abs(e_ring - e_cont) <= fit.residual * 1600.0 + 1e-6
+        assert abs(e_ring - e_cont) <= residual * f_max + 1e-6
+
+
+def test_one_ring_fitted_over_a_range_of_rotors_matches_each_of_them():
+    """Section 2.3's fit over a range of rotor parameters (shaft stiffness x 0.7 and x 1.4): the
+    one ring found reproduces the continuum's band edges of each fitting rotor, computed
+    independently for each (continuum_stability, then the ring rotor's eigenvalues)."""
+    p = lr.presets.paper()
+    fill = lr.LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=0.0,
+                         mass=0.7515)  # fmt: skip
+    fit = lr.fit_ring(p, fill, 250.0, 1600.0, stiffness_factors=(0.7, 1.4), n=20,
+                      max_evaluations=400)  # fmt: skip
+    assert fit.status == "ok" and fit.residual < 0.01, fit.message
+    assert [row["factor"] for row in fit.points] == [0.7, 1.4]
+    for factor in (0.7, 1.4):
+        rigid = fit.rotor.replace(bearing=RIGID, k_D=fit.rotor.k_D * factor)
+        cont = lr.continuum_stability(rigid, fill, 250.0, 1600.0, n=20, min_growth=1e-3)
+        filled = fit.filled.replace(bearing=RIGID, k_D=fit.filled.k_D * factor)
+        _assert_ring_edges_match(filled, cont, fit.residual, 250.0, 1600.0)
 
 
 def test_fit_report_figure_and_rotor_file(water_fit, tmp_path):

@@ -169,6 +169,18 @@ def test_a_resumed_sweep_with_a_changed_spec_is_refused(tmp_path):
     np.testing.assert_array_equal(ok["fixed_omega_bar"], ds["fixed_omega_bar"])
 
 
+def test_a_sweep_is_not_resumed_with_edited_analysis_code(tmp_path, monkeypatch):
+    """The fingerprint holds a digest of the analysis layers' source, not only the version."""
+    from liquidrotor.studies import sweeps as sw
+
+    sweep(_spec(tmp_path, (20.0, 30.0)), n_workers=1)
+    digest = sw.analysis_code_digest()
+    assert len(digest) == 16 and digest == sw.analysis_code_digest()
+    monkeypatch.setattr(sw, "analysis_code_digest", lambda: "0" * 16)  # as after an edit
+    with pytest.raises(ParameterError, match=r"different spec .*analysis_code"):
+        sweep(_spec(tmp_path, (20.0, 30.0)), resume=True, n_workers=1)
+
+
 def test_a_store_cut_short_while_it_was_created_can_be_started_again(tmp_path):
     leftover = tmp_path / f".s.zarr.creating.{2**22 + 12345}"  # a pid that does not exist
     (leftover / "status").mkdir(parents=True)
@@ -257,6 +269,57 @@ def test_sigkill_of_the_parent_alone_leaves_no_worker_behind(tmp_path):
             parent.kill()
 
 
+_HEAD = """import time
+import liquidrotor as lr
+
+def progress(pt, seen=[]):
+    seen.append(pt)
+    if len(seen) == 1:
+        print("READY", flush=True)
+"""
+_TAIL = 'print("STATUS", res.status, n, time.monotonic(), res.message, flush=True)\n'
+_BRANCH = """
+res = lr.continue_periodic(lr.presets.paper().variant("empty"), 2.0, 7.0, progress=progress,
+                           ds=0.0025, ds_max=0.0025)
+n = len(res.points)
+"""
+_CURVE = """
+from liquidrotor.analyses.branches import continue_ns_curve
+res = continue_ns_curve(lr.presets.paper().variant("filled"), 2.0, 3.0, kind="PD",
+                        both_directions=False, ds=0.001, ds_max=0.001, max_points=1000,
+                        progress=progress)
+n = len(res.l1)
+"""
+
+
+@pytest.mark.parametrize(("call", "total"), [(_BRANCH, 2000), (_CURVE, 1000)],
+                         ids=["branch", "pd_curve"])  # fmt: skip
+def test_ctrl_c_stops_a_continuation_within_two_seconds_keeping_its_points(tmp_path, call, total):
+    """A real SIGINT (the default handler: KeyboardInterrupt) to a process continuing, in small
+    steps, the default empty rotor's branch over omega_bar 2..7 (2000 points, ~10 s of work) or
+    the filled rotor's PD curve in (omega_bar, sigma) (1000 points, ~10 s), 1.5 s after the
+    first point: the result comes back within 2 s with status "interrupted" and the points so
+    far."""
+    script = tmp_path / "continuation.py"
+    script.write_text(_HEAD + call + _TAIL)
+    child = subprocess.Popen([sys.executable, str(script)], cwd=tmp_path, text=True,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)  # fmt: skip
+    try:
+        assert child.stdout.readline().strip() == "READY", child.stderr.read()
+        time.sleep(1.5)
+        sent = time.monotonic()  # CLOCK_MONOTONIC: one clock for both processes
+        child.send_signal(signal.SIGINT)
+        out, err = child.communicate(timeout=30)
+    finally:
+        if child.poll() is None:
+            child.kill()
+    assert child.returncode == 0, err
+    _, status, n, stamp, message = out.split(maxsplit=4)
+    assert status == "interrupted" and message.strip() == "interrupted; points so far kept"
+    assert 1 <= int(n) < 0.9 * total
+    assert float(stamp) - sent < 2.0
+
+
 # ------------------------------------------------------------------ property tests
 _CLI = CliRunner()
 _VALID = lr.io.rotor_to_dict(presets.paper())
@@ -314,9 +377,11 @@ def test_mutated_rotor_files_load_or_raise_parameter_error(tmp_path_factory, d, 
     folder = tmp_path_factory.mktemp("fuzz")
     path = folder / "rotor.toml"
     path.write_bytes(raw)
+    t0 = time.perf_counter()
     try:
         p = lr.load_rotor(path)
     except ParameterError as exc:
+        assert time.perf_counter() - t0 < 2.0  # refused at once, whatever the file holds
         # the command line says the same on stderr, exits 2 and makes no output folder
         res = _CLI.invoke(app, ["linear", str(path), "--out", str(folder / "out")])
         assert res.exit_code == 2, res.output
@@ -325,6 +390,7 @@ def test_mutated_rotor_files_load_or_raise_parameter_error(tmp_path_factory, d, 
         )  # fmt: skip
         assert not (folder / "out").exists()
         return
+    assert time.perf_counter() - t0 < 2.0
     _valid_rotor(p)
 
 
@@ -378,8 +444,16 @@ def test_mutated_sweep_specs_load_or_raise_parameter_error(tmp_path_factory, d, 
     t0 = time.perf_counter()
     try:
         spec = load_spec(path)
-    except ParameterError:
+    except ParameterError as exc:
         assert time.perf_counter() - t0 < 2.0
+        # the command line refuses it too: exit 2, the message on stderr, no output folder
+        out = path.parent / "out"
+        res = _CLI.invoke(app, ["sweep", str(path), "--out", str(out)])
+        assert res.exit_code == 2, res.output
+        assert "Traceback" not in res.output and str(exc).split(":")[-1].strip()[:30] in (
+            " ".join(res.stderr.split())
+        )  # fmt: skip
+        assert not out.exists()
         return
     _coords, points = spec.points()
     assert 1 <= len(points) * len(spec.variants) <= 1_000_000
@@ -412,3 +486,28 @@ def test_runaway_work_is_refused_before_it_starts():
     with pytest.raises(ParameterError, match=r"nsteps must be in 1\.\.200000"):
         lr.ContinuationOptions(nsteps=0)  # the defect: "journal reached the bearing wall"
     assert time.perf_counter() - t0 < 10.0
+
+
+def test_option_records_and_analyses_refuse_bad_input_with_a_parameter_error():
+    """Issue 16: a misspelt option gets a did-you-mean; bad values name the option."""
+    p = lr.presets.paper()
+    hint = r"unknown option 'rtoll' \(did you mean 'rtol'\?\)"
+    with pytest.raises(lr.ParameterError, match=hint):
+        lr.runup(p, t_end=0.1, rtoll=1e-6)
+    with pytest.raises(lr.ParameterError, match=r"quikc.*did you mean 'quick'"):
+        lr.reproduce(out="unused", quikc=True)
+    with pytest.raises(lr.ParameterError, match="t_end"):
+        lr.runup(p, t_end=float("nan"))
+    with pytest.raises(lr.ParameterError, match="rtol"):
+        lr.RunupOptions(rtol=-1.0)
+    with pytest.raises(lr.ParameterError, match="fs_out"):
+        lr.runup(p, t_end=0.1, fs_out=0.0)
+    with pytest.raises(lr.ParameterError, match="omega_bar"):
+        lr.equilibrium(p, -1.0)
+    with pytest.raises(lr.ParameterError, match="table"):
+        lr.SpeedProfile.table([0.0, 1.0], [-5.0, -5.0])
+    fill = lr.LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=0.0, mass=0.75)
+    with pytest.raises(lr.ParameterError, match="max_evaluations"):
+        lr.fit_ring(p, fill, 300.0, 1500.0, max_evaluations=0)
+    with pytest.raises(lr.ParameterError, match="n must be"):
+        lr.fit_ring(p, fill, 300.0, 1500.0, n=2)

@@ -12,9 +12,9 @@ from liquidrotor import presets
 from liquidrotor.analyses.runup import initial_state
 
 
-def _scipy_reference(rotor, prof, t_end, t_eval, rtol=1e-10):
+def _scipy_reference(rotor, prof, t_end, t_eval, rtol=1e-10, y0=None):
     sys = lr.DimensionalSystem(rotor)
-    y0 = initial_state(rotor, float(prof.omega(0.0)))
+    y0 = initial_state(rotor, float(prof.omega(0.0))) if y0 is None else np.asarray(y0)
 
     def args(t):
         return float(prof.phi(t)), float(prof.omega(t)), float(prof.alpha(t))
@@ -42,6 +42,31 @@ def test_short_run_agrees_with_scipy_radau(name):
         # global error within the requested tolerance: atol = rtol C on positions
         assert err < 2.0 * rtol * rotor.C, (v, err / rotor.C)
     assert ds.attrs["status"] == "completed"
+
+
+@pytest.mark.parametrize("name", ["empty", "filled"])
+def test_a_run_from_a_given_state_agrees_with_scipy_radau_from_it(name):
+    """state0: a kick (journal and disk displaced and moving, the ring turned) integrated by
+    the package and by scipy Radau from the same state."""
+    rotor = presets.paper().variant(name)
+    labels = lr.DimensionalSystem(rotor).state_labels
+    kick = {"x_B": 0.3 * rotor.C, "y_B": -0.2 * rotor.C, "x_D": 0.5 * rotor.C,
+            "y_D": 0.1 * rotor.C, "x_R": 0.5 * rotor.C, "y_R": 0.1 * rotor.C,
+            "x_B'": 0.02, "y_B'": 0.01, "x_D'": -0.03, "x_R'": -0.03,
+            "phi_R": 0.4, "phi_R'": 2 * math.pi * 300.0}  # fmt: skip
+    y0 = np.array([kick.get(name, 0.0) for name in labels])
+    rtol = 1e-6
+    ds = lr.runup(rotor, t_end=0.02, f0=300.0, rate=20.0, rtol=rtol, fs_out=20000,
+                  snapshots=(), state0=y0)  # fmt: skip
+    assert ds.attrs["start"] == "state0" and ds["x_B"].values[0] == y0[0]
+    ref = _scipy_reference(rotor, lr.SpeedProfile.ramp(300.0, 20.0), 0.02, ds["t"].values,
+                           y0=y0)  # fmt: skip
+    for k, v in enumerate(("x_B", "y_B", "x_D", "y_D")):
+        assert np.abs(ds[v].values - ref.y[k]).max() < 2.0 * rtol * rotor.C, v
+    with pytest.raises(lr.ParameterError, match="state0 must have"):
+        lr.runup(rotor, t_end=0.01, state0=y0[:4])
+    with pytest.raises(lr.ParameterError, match="outside the short bearing's domain"):
+        lr.runup(rotor, t_end=0.01, state0=np.r_[[1.2 * rotor.C], y0[1:]])
 
 
 def test_constant_speed_converges_to_laval_unbalance_response():
@@ -162,3 +187,14 @@ def test_tolerances_from_options_are_kept_unless_given_explicitly():
     both = lr.runup(rotor, rtol=1e-5, options=lr.RunupOptions(rtol=1e-8), **kw)
     assert both.attrs["rtol"] == 1e-5
     assert lr.runup(rotor, **kw).attrs["rtol"] == 1e-6
+
+
+def test_every_variable_of_a_runup_file_says_what_it_is():
+    """Long names on every variable and coordinate (the result-file reference lists them)."""
+    p = lr.presets.paper()
+    ds = lr.runup(p, t_end=0.2, f0=410.0, rate=0.0, snapshots=(2.6,))
+    assert "snap_x_D_bar" in ds
+    missing = [v for v in ds.variables if v != "sample" and not ds[v].attrs.get("long_name")]
+    assert missing == []
+    want = {"units": "m", "long_name": "journal displacement x (down, along gravity)"}
+    assert ds["x_B"].attrs == want

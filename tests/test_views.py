@@ -5,6 +5,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 import xarray as xr
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 
 import liquidrotor as lr
 from liquidrotor.plots import (
@@ -94,12 +95,25 @@ def test_runup_view_figures_and_the_truncation_mark(tmp_path):
         save_figure(fig, tmp_path / f"{name}.png")
         assert (tmp_path / f"{name}.png").stat().st_size > 10_000
     texts = [t.get_text() for a in figs["envelopes"].axes for t in a.texts]
-    assert any(t.startswith("contact: journal reached the bearing wall") for t in texts)
+    assert any(t.startswith("synthetic: journal reached the bearing wall") for t in texts)
     labels = [t.get_text() for t in figs["envelopes"].axes[0].get_legend().get_texts()]
     assert {"max per revolution", "min per revolution", "end of a truncated run"} <= set(labels)
     assert figs["envelopes"].axes[0].get_xlabel() == "rotor speed f [Hz]"
     with pytest.raises(lr.ParameterError, match="format"):
         save_figure(figs["full"], tmp_path / "full.jpg")
+
+
+def test_notes_of_several_truncated_runs_do_not_overlap():
+    ds = constant_speed_run(t_end=2.0, fs=1024.0, status="contact")
+    fig = plot_envelopes({"one": ds, "two": ds, "three": ds})
+    r = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(r)
+    for a in fig.axes:
+        boxes = [t.get_bbox_patch().get_window_extent(r) for t in a.texts]
+        assert len(boxes) == 3
+        for i in range(3):
+            for j in range(i):
+                assert not boxes[i].overlaps(boxes[j]), (a.get_ylabel(), i, j)
 
 
 def test_branch_figure_explains_its_line_styles_and_markers():
@@ -115,3 +129,34 @@ def test_branch_figure_explains_its_line_styles_and_markers():
     assert fig.axes[0].get_ylabel() == "max |x_D| on the orbit [µm]"
     styles = {ln.get_linestyle() for ln in fig.axes[0].get_lines() if ln.get_xdata().size > 1}
     assert styles == {"-", "--"}
+
+
+def test_envelopes_shade_the_contact_intervals_and_say_so():
+    """A synthetic ramp of 400 revolutions in contact in revolutions 100..199 (forward whirl on
+    the wall) and 300..349 (bouncing): the shaded speed spans cover exactly those revolutions,
+    on both axes, and the legend says "in contact with the wall"; a run that never touched the
+    wall has neither."""
+    n = 400
+    w = np.linspace(0.5, 1.5, n)
+    state = np.zeros(n, dtype=np.int8)
+    state[100:200], state[300:350] = 2, 1
+    levels = {"disk_max": 0.6, "disk_min": 0.1, "journal_max": 1.02, "journal_min": 0.5}
+    env = {name: ("revolution", np.full(n, v)) for name, v in levels.items()}
+    ds = constant_speed_run(t_end=1.0, fs=512.0).drop_dims("revolution")
+    ds = ds.assign(rev_omega_bar=("revolution", w), rev_contact=("revolution", state), **env)
+    fig = plot_envelopes({"synthetic": ds})
+    for a in fig.axes[:2]:
+        labels = [t.get_text() for t in a.get_legend().get_texts()]
+        assert "in contact with the wall" in labels
+        spans = sorted((p.get_x(), p.get_x() + p.get_width()) for p in a.patches)
+        assert len(spans) == 2
+        inside = np.array([any(lo <= x <= hi for lo, hi in spans) for x in w])
+        np.testing.assert_array_equal(inside[state > 0], True)
+        far = np.ones(n, dtype=bool)  # a span may end at the next revolution's speed
+        far[[200, 350]] = False
+        np.testing.assert_array_equal(inside[(state == 0) & far], False)
+    dry = ds.assign(rev_contact=("revolution", np.zeros(n, dtype=np.int8)))
+    fig = plot_envelopes({"synthetic": dry})
+    for a in fig.axes[:2]:
+        assert not a.patches
+        assert "in contact with the wall" not in [t.get_text() for t in a.get_legend().get_texts()]

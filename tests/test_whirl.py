@@ -74,6 +74,23 @@ def test_whirl_cycle_agrees_with_a_long_constant_speed_run(rotor, whirl, f):
     assert period == pytest.approx(_stable_part(whirl, w, "period"), rel=2e-4)
 
 
+def test_whirl_cycle_ends_where_its_orbit_reaches_the_wall(rotor):
+    """With eps_wall = 0.8 (on the stable part, past the fold) the branch stops at the located
+    "wall" event, and a long run at that speed settles on an orbit whose largest journal
+    eccentricity is 0.8 (direct simulation)."""
+    br = lr.continue_whirl_cycle(rotor, 2.4, 2.9, eps_wall=0.8)
+    (wall,) = [b for b in br.events if b.kind == "wall"]
+    assert br.status == "completed" and br.message.startswith("wall at omega_bar")
+    assert br.max_eps[-2] < 0.8 <= br.max_eps[-1]  # the last step crossed it, nothing after
+    assert br.stable[-1] and [b.kind for b in br.bifurcations] == ["LP", "wall"]
+    f = rotor.hz(wall.omega)  # below the Hopf speed: start on the cycle, above it, then slow down
+    prof = lr.SpeedProfile.piecewise_linear([0.0, 6.0, 7.0, 16.0], [445.0, 445.0, f, f])
+    ds = lr.runup(rotor.replace(e_D=1e-4 * rotor.C), t_end=16.0, profile=prof, snapshots=(),
+                  fs_out=16 * f)  # fmt: skip
+    assert ds.attrs["status"] == "completed"
+    assert float(ds["journal_max"].values[-40:].max()) == pytest.approx(0.8, rel=5e-3)
+
+
 def test_fold_speed_is_the_limit_of_slow_run_down_jumps(rotor, whirl):
     """Run-downs through the fold of the whirl cycle at 8 and 2 Hz/s: the whirl collapses late
     by a drift that scales like rate^(2/3) (slow passage through a saddle-node of cycles); the

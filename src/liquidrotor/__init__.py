@@ -37,6 +37,7 @@ from .analyses.unbalance import UnbalanceResponse, order_tracking, unbalance_res
 from .analyses.whirl import continue_whirl_cycle
 from .bearings import (
     BearingModel,
+    ContactBearing,
     FiniteBearing,
     LinearBearing,
     RigidBearing,
@@ -92,6 +93,7 @@ __all__ = [
     "Codim2Curve",
     "CoefficientTable",
     "ConstantSpeedSystem",
+    "ContactBearing",
     "ContinuationOptions",
     "ContinuumStability",
     "Dimensional",

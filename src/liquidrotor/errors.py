@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 from collections.abc import Iterable
 
@@ -21,6 +22,7 @@ __all__ = [
     "ParameterError",
     "ShortBearingWarning",
     "check_keys",
+    "replace_options",
 ]
 
 
@@ -82,7 +84,11 @@ class OutputLocationError(ParameterError):
 
 
 def check_keys(
-    where: str, given: Iterable, allowed: Iterable[str], required: Iterable[str] = ()
+    where: str,
+    given: Iterable,
+    allowed: Iterable[str],
+    required: Iterable[str] = (),
+    noun: str = "key",
 ) -> None:
     """Refuse unknown keys (with a "did you mean") and missing required keys.
 
@@ -92,6 +98,8 @@ def check_keys(
         Where the keys are, for the message (e.g. ``"rotor.toml: [dimensional]"``).
     given, allowed, required : iterables of str
         The keys present, the keys allowed and the keys that must be present.
+    noun : str, optional
+        What a key is called in the message ("key", "option").
 
     Raises
     ------
@@ -111,7 +119,50 @@ def check_keys(
         if not isinstance(k, str) or k not in allowed:
             near = difflib.get_close_matches(str(k), allowed, n=1)
             hint = f" (did you mean {near[0]!r}?)" if near else ""
-            raise ParameterError(f"{where}: unknown key {k!r}{hint}; allowed: {', '.join(allowed)}")
+            raise ParameterError(
+                f"{where}: unknown {noun} {k!r}{hint}; allowed: {', '.join(allowed)}"
+            )
     missing = sorted(set(required) - set(given))
     if missing:
         raise ParameterError(f"{where}: missing key(s) {', '.join(missing)}")
+
+
+def replace_options(options, where: str, **changes):
+    """``dataclasses.replace(options, **changes)``, refusing unknown option names first.
+
+    Parameters
+    ----------
+    options : dataclass instance
+        The option record (e.g. ``RunupOptions()``).
+    where : str
+        Where the options were given, for the message (e.g. ``"runup"``).
+    **changes
+        New values of its fields (the record's own validation checks them).
+
+    Returns
+    -------
+    dataclass instance
+        The new record.
+
+    Raises
+    ------
+    ParameterError
+        For a name that is not a field, with the closest field ("did you mean").
+
+    Examples
+    --------
+    >>> from dataclasses import dataclass
+    >>> @dataclass(frozen=True)
+    ... class Opts:
+    ...     rtol: float = 1e-6
+    >>> replace_options(Opts(), "runup", rtol=1e-8)
+    Opts(rtol=1e-08)
+    >>> try:
+    ...     replace_options(Opts(), "runup", rtoll=1e-8)
+    ... except ParameterError as exc:
+    ...     print(exc)
+    runup: unknown option 'rtoll' (did you mean 'rtol'?); allowed: rtol
+    """
+    check_keys(where, changes, (f.name for f in dataclasses.fields(options) if f.init),
+               noun="option")  # fmt: skip
+    return dataclasses.replace(options, **changes)

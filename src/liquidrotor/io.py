@@ -243,13 +243,6 @@ def read_toml(path: str | os.PathLike, what: str = "file") -> dict:
 def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless:
     """Read a rotor from a TOML file.
 
-    Raises
-    ------
-    FileNotFoundError
-        If the file does not exist.
-    ParameterError
-        On a TOML syntax error, an unknown or missing key, or an invalid value.
-
     Parameters
     ----------
     path : str or path
@@ -258,6 +251,13 @@ def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless:
     Returns
     -------
     Dimensional or Dimensionless
+
+    Raises
+    ------
+    FileNotFoundError
+        If the file does not exist.
+    ParameterError
+        On a TOML syntax error, an unknown or missing key, or an invalid value.
 
     Examples
     --------
@@ -481,7 +481,30 @@ def write_netcdf(ds, path: str | os.PathLike, complevel: int = 4) -> Path:
 
 
 def write_csv(path: str | os.PathLike, header: list[str], rows) -> Path:
-    """Write a table as CSV atomically (a header line, then one line per row; 15 digits)."""
+    """Write a table as CSV atomically (a header line, then one line per row; 15 digits).
+
+    Parameters
+    ----------
+    path : str or path
+        The file; written to a temporary file beside it and renamed when complete.
+    header : list of str
+        Column names (with units, e.g. ``"K_xx [N/m]"``).
+    rows : iterable of sequence
+        One sequence of values per row; floats are written with 15 significant digits.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> p = write_csv(pathlib.Path(tempfile.mkdtemp()) / "t.csv", ["f [Hz]", "eps"],
+    ...               [(100.0, 0.25), (200.0, 0.125)])
+    >>> p.read_text().splitlines()
+    ['f [Hz],eps', '100,0.25', '200,0.125']
+    """
     import csv
 
     path = Path(path)
@@ -502,8 +525,31 @@ _FILL_TABLES = {"liquid": LiquidFill, "liquid_dimensionless": DimensionlessFill}
 
 
 def fill_to_dict(fill: LiquidFill | DimensionlessFill) -> dict:
-    """The filling as ``{"liquid": {...}}`` or ``{"liquid_dimensionless": {...}}`` (no None);
-    a LiquidFill with its mass and density (consistent: the round trip is exact)."""
+    """The filling as ``{"liquid": {...}}`` or ``{"liquid_dimensionless": {...}}`` (no None).
+
+    A LiquidFill is written with its mass and density (consistent: the round trip is exact).
+
+    Parameters
+    ----------
+    fill : LiquidFill or DimensionlessFill
+        The filling.
+
+    Returns
+    -------
+    dict
+        One table named by the filling's class, its fields without the None ones.
+
+    Raises
+    ------
+    TypeError
+        For anything but a filling.
+
+    Examples
+    --------
+    >>> from liquidrotor import DimensionlessFill
+    >>> fill_to_dict(DimensionlessFill(filling_ratio=0.5, mass=0.3, viscosity=0.0))
+    {'liquid_dimensionless': {'filling_ratio': 0.5, 'mass': 0.3, 'viscosity': 0.0}}
+    """
     for key, cls in _FILL_TABLES.items():
         if isinstance(fill, cls):
             d = {f.name: getattr(fill, f.name) for f in dataclasses.fields(cls)}
@@ -514,10 +560,32 @@ def fill_to_dict(fill: LiquidFill | DimensionlessFill) -> dict:
 def fill_from_dict(data: dict, source: str = "fill") -> LiquidFill | DimensionlessFill:
     """Build a filling from the dictionary form of a fill file, checking every key.
 
+    Parameters
+    ----------
+    data : dict
+        The parsed file: one table ``liquid`` or ``liquid_dimensionless``, optionally
+        ``description``.
+    source : str, optional
+        Where the data came from, for messages (the file's name).
+
+    Returns
+    -------
+    LiquidFill or DimensionlessFill
+
     Raises
     ------
     ParameterError
         Naming the file, the table and the key (unknown keys with a "did you mean").
+
+    Examples
+    --------
+    >>> fill_from_dict({"liquid_dimensionless": {"filling_ratio": 0.5, "mass": 0.3,
+    ...                                          "viscosity": 0.0}}).mass
+    0.3
+    >>> fill_from_dict({"liquid": {"radius": 0.05}}, "water.toml")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    liquidrotor.errors.ParameterError: water.toml: [liquid]: missing key(s) filling_ratio, ...y
     """
     if not isinstance(data, dict):
         raise ParameterError(f"{source}: a fill file holds tables, got {type(data).__name__}")
@@ -541,8 +609,19 @@ def fill_from_dict(data: dict, source: str = "fill") -> LiquidFill | Dimensionle
 
 
 def load_fill(path: str | os.PathLike) -> LiquidFill | DimensionlessFill:
-    """Read a liquid filling from a TOML file: a table ``[liquid]`` (SI, the fields of
-    :class:`~liquidrotor.LiquidFill`) or ``[liquid_dimensionless]``, optionally ``description``.
+    """Read a liquid filling from a TOML file.
+
+    The file has a table ``[liquid]`` (SI, the fields of :class:`~liquidrotor.LiquidFill`)
+    or ``[liquid_dimensionless]``, optionally ``description``.
+
+    Parameters
+    ----------
+    path : str or path
+        The TOML file (at most 1 MB).
+
+    Returns
+    -------
+    LiquidFill or DimensionlessFill
 
     Raises
     ------
@@ -551,6 +630,15 @@ def load_fill(path: str | os.PathLike) -> LiquidFill | DimensionlessFill:
     ParameterError
         On a TOML syntax error, an unknown or missing key, or an invalid value (naming the
         field).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "oil.toml"
+    >>> _ = path.write_text("[liquid]\\nradius = 0.05\\nlength = 0.25\\nfilling_ratio = 0.8\\n"
+    ...                     "viscosity = 0.05\\ndensity = 900.0\\n")
+    >>> round(load_fill(path).mass, 4)  # kg, from the density
+    0.6362
     """
     return fill_from_dict(read_toml(path, "fill file"), source=str(path))
 
@@ -558,6 +646,25 @@ def load_fill(path: str | os.PathLike) -> LiquidFill | DimensionlessFill:
 def save_fill(fill: LiquidFill | DimensionlessFill, path: str | os.PathLike,
               description: str = "") -> Path:  # fmt: skip
     """Write a liquid filling to a TOML file (exact round trip with :func:`load_fill`).
+
+    Parameters
+    ----------
+    fill : LiquidFill or DimensionlessFill
+        The filling.
+    path : str or path
+        The file (written atomically).
+    description : str, optional
+        A line of text stored as the file's ``description``.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Raises
+    ------
+    TypeError
+        For anything but a filling.
 
     Examples
     --------

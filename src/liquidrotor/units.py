@@ -172,7 +172,24 @@ def rad_s_to_omega_bar(omega: float, C: float, g: float = 9.81) -> float:
 
 # ----------------------------------------------------------------- quantities in
 def is_quantity(value) -> bool:
-    """True for a pint quantity (of any registry)."""
+    """True for a pint quantity (of any registry).
+
+    Parameters
+    ----------
+    value : object
+        Anything.
+
+    Returns
+    -------
+    bool
+        Whether ``value`` has a magnitude and units (duck-typed, so quantities of another
+        pint registry count too).
+
+    Examples
+    --------
+    >>> is_quantity(Q_(3.0, "Hz")), is_quantity(3.0)
+    (True, False)
+    """
     return hasattr(value, "magnitude") and hasattr(value, "units") and hasattr(value, "to")
 
 
@@ -258,6 +275,23 @@ def speed_to_omega_bar(value, C: float | None, g: float | None = 9.81, name: str
 def speed_to_hz(value, name: str = "speed") -> float:
     """A speed quantity (Hz, rpm, rad/s) in revolutions per second; a plain number is Hz.
 
+    Parameters
+    ----------
+    value : float, array_like or pint.Quantity
+        A speed: a plain number is taken as Hz; rpm counts revolutions (60 rpm = 1 Hz).
+    name : str, optional
+        The argument's name, used in error messages.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The speed in Hz.
+
+    Raises
+    ------
+    ParameterError
+        For a quantity that is not a speed, or a non-finite value.
+
     Examples
     --------
     >>> speed_to_hz(Q_(600, "rpm"))
@@ -270,6 +304,25 @@ def speed_to_hz(value, name: str = "speed") -> float:
 
 def parse_rate(text: str, default: str = "Hz/s", name: str = "rate") -> float:
     """A speed change per time from text (``"20"`` in ``default``, ``"1200rpm/s"``), in Hz/s.
+
+    Parameters
+    ----------
+    text : str
+        A number with an optional unit of speed per time (Hz/s, rpm/s, rad/s**2).
+    default : str, optional
+        The unit of a plain number (default "Hz/s").
+    name : str, optional
+        The option's name, used in error messages.
+
+    Returns
+    -------
+    float
+        The rate in Hz/s.
+
+    Raises
+    ------
+    ParameterError
+        For text that is not a number with a unit of speed per time.
 
     Examples
     --------
@@ -293,6 +346,25 @@ def omega_bar_range(rotor, lo, hi, names=("omega_min", "omega_max")) -> tuple[fl
     A one-line conversion for the edges of the analyses: the ends may be omega_bar numbers
     or pint speeds; the rotor gives C and g.
 
+    Parameters
+    ----------
+    rotor : Dimensional or Dimensionless
+        The rotor whose C and g convert SI speeds (a Dimensionless one accepts omega_bar only).
+    lo, hi : float or pint.Quantity
+        The ends of the range: omega_bar = omega sqrt(C/g), or speeds in Hz, rpm, rad/s.
+    names : tuple of str, optional
+        The arguments' names, used in error messages.
+
+    Returns
+    -------
+    tuple of float
+        (lo, hi) in omega_bar.
+
+    Raises
+    ------
+    ParameterError
+        For a quantity that is not a speed, or an SI speed with a Dimensionless rotor.
+
     Examples
     --------
     >>> from liquidrotor import presets
@@ -306,6 +378,25 @@ def omega_bar_range(rotor, lo, hi, names=("omega_min", "omega_max")) -> tuple[fl
 
 def length_to_m(value, name: str = "length", default: str = "m"):
     """A length in metres: a number in ``default`` units, or a pint length.
+
+    Parameters
+    ----------
+    value : float, array_like or pint.Quantity
+        The length.
+    name : str, optional
+        The argument's name, used in error messages.
+    default : str, optional
+        Unit of a plain number (default "m").
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The length in m.
+
+    Raises
+    ------
+    ParameterError
+        For a quantity that is not a length, or a non-finite value.
 
     Examples
     --------
@@ -369,6 +460,7 @@ def parse_speed(text: str, default: str = "omega_bar", name: str = "speed"):
     text : str
         A number with an optional unit; without a unit the number is in ``default``.
     default : {"omega_bar", "Hz", "rpm", "rad/s"}
+        The unit of a plain number (default omega_bar).
     name : str
         The option's name for messages (e.g. ``"--speed-min"``).
 
@@ -377,6 +469,11 @@ def parse_speed(text: str, default: str = "omega_bar", name: str = "speed"):
     float or pint.Quantity
         omega_bar as a float, or a quantity in the given unit (convert it with the rotor:
         :func:`speed_to_omega_bar`).
+
+    Raises
+    ------
+    ParameterError
+        For text that is not a number with a unit of speed.
 
     Examples
     --------
@@ -403,9 +500,24 @@ def parse_speed(text: str, default: str = "omega_bar", name: str = "speed"):
 def parse_length(text: str, default: str = "m", name: str = "length"):
     """A length from command-line text (``"5um"``, ``"0.01 mm"``, ``"1e-6"`` in ``default``).
 
+    Parameters
+    ----------
+    text : str
+        A number with an optional length unit (m, mm, um or µm).
+    default : str, optional
+        The unit of a plain number (default "m").
+    name : str, optional
+        The option's name, used in error messages.
+
     Returns
     -------
     pint.Quantity
+        The length.
+
+    Raises
+    ------
+    ParameterError
+        For text that is not a number with a length unit.
 
     Examples
     --------
@@ -494,8 +606,33 @@ class Scales:
     def of(cls, rotor_or_attrs, units: str = "dimensionless", speed=None, length=None) -> Scales:
         """Scales of a rotor or a result's ``attrs`` (``rotor_C``, ``rotor_g``).
 
-        ``units`` "SI" picks Hz and um, "dimensionless" omega_bar and C; ``speed`` and
-        ``length`` override either.
+        Parameters
+        ----------
+        rotor_or_attrs : Dimensional, Dimensionless or dict
+            The rotor, or a result's attributes (a Dimensionless rotor and attributes without
+            ``rotor_C`` allow only omega_bar and C).
+        units : {"dimensionless", "SI"}, optional
+            "SI" picks Hz and um, "dimensionless" (default) omega_bar and C.
+        speed : str, optional
+            Speed unit of :data:`SPEED_UNITS` overriding ``units``' choice.
+        length : str, optional
+            Length unit of :data:`LENGTH_UNITS` overriding ``units``' choice.
+
+        Returns
+        -------
+        Scales
+
+        Raises
+        ------
+        ParameterError
+            For unknown units, or SI units without a clearance.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> sc = Scales.of(presets.paper(), "SI", speed="rpm")
+        >>> sc.speed_unit, sc.length_unit, round(float(sc.speed(2.6)))
+        ('rpm', 'um', 24591)
         """
         if isinstance(rotor_or_attrs, dict):
             C, g = rotor_or_attrs.get("rotor_C"), rotor_or_attrs.get("rotor_g", 9.81)
@@ -508,10 +645,27 @@ class Scales:
 
     @property
     def is_si(self) -> bool:
+        """True unless both units are the dimensionless ones (omega_bar and C)."""
         return self.speed_unit != "omega_bar" or self.length_unit != "C"
 
     def speed(self, omega_bar):
-        """omega_bar in the display speed unit."""
+        """omega_bar in the display speed unit.
+
+        Parameters
+        ----------
+        omega_bar : float or array_like
+            Speeds omega sqrt(C/g).
+
+        Returns
+        -------
+        numpy.ndarray
+            The speeds in :attr:`speed_unit` (rpm counts revolutions: 60 rpm = 1 Hz).
+
+        Examples
+        --------
+        >>> float(Scales(C=9.81e-6, speed="rad/s").speed(1.0))
+        1000.0
+        """
         w = np.asarray(omega_bar, dtype=float)
         if self.speed_unit == "omega_bar":
             return w
@@ -521,47 +675,177 @@ class Scales:
         ]
 
     def rate(self, lam_bar):
-        """A growth rate or frequency in units of sqrt(g/C) in 1/s (SI) or unchanged."""
+        """A growth rate or frequency in units of sqrt(g/C) in 1/s (SI) or unchanged.
+
+        Parameters
+        ----------
+        lam_bar : float or array_like
+            Rates in units of sqrt(g/C) (e.g. real parts of the eigenvalues of
+            :func:`liquidrotor.linear_eigenvalues`).
+
+        Returns
+        -------
+        numpy.ndarray
+            In 1/s with an SI speed unit, else unchanged.
+
+        Examples
+        --------
+        >>> float(Scales(C=9.81e-6, speed="Hz").rate(-0.5))
+        -500.0
+        """
         x = np.asarray(lam_bar, dtype=float)
         return x / math.sqrt(self.C / self.g) if self.speed_unit != "omega_bar" else x
 
     def rate_label(self, what: str) -> str:
-        """Axis label of a growth rate: "[1/s]" (SI) or "[√(g/C)]"."""
+        """Axis label of a growth rate: "[1/s]" (SI) or "[√(g/C)]".
+
+        Parameters
+        ----------
+        what : str
+            The quantity's name.
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> Scales().rate_label("growth rate")
+        'growth rate [√(g/C)]'
+        """
         return f"{what} [{'1/s' if self.speed_unit != 'omega_bar' else '√(g/C)'}]"
 
     def length(self, x_bar):
-        """A length in clearances C in the display length unit."""
+        """A length in clearances C in the display length unit.
+
+        Parameters
+        ----------
+        x_bar : float or array_like
+            Lengths in clearances C.
+
+        Returns
+        -------
+        numpy.ndarray
+            The lengths in :attr:`length_unit`.
+
+        Examples
+        --------
+        >>> round(float(Scales(C=1e-5, length="um").length(0.5)), 12)
+        5.0
+        """
         x = np.asarray(x_bar, dtype=float)
         if self.length_unit == "C":
             return x
         return x * self.C / LENGTH_UNITS[self.length_unit]
 
     def speed_label(self, what: str | None = None) -> str:
-        """Axis label of a speed, "rotor speed ω̄ [-]", "rotor speed n [rpm]" (or ``what``)."""
+        """Axis label of a speed, "rotor speed ω̄ [-]", "rotor speed n [rpm]" (or ``what``).
+
+        Parameters
+        ----------
+        what : str, optional
+            The label's text before the unit (default "rotor speed" and the symbol).
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> Scales(C=1e-5, speed="Hz").speed_label("onset")
+        'onset [Hz]'
+        """
         sym = what or f"rotor speed {_SPEED_SYMBOL[self.speed_unit]}"
         return f"{sym} [{_UNIT_TEXT[self.speed_unit]}]"
 
     def speed_symbol(self) -> str:
-        """The speed's symbol and unit for a table header, e.g. "ω̄ [-]", "n [rpm]"."""
+        """The speed's symbol and unit for a table header, e.g. "ω̄ [-]", "n [rpm]".
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> Scales(C=1e-5, speed="rpm").speed_symbol()
+        'n [rpm]'
+        """
         return f"{_SPEED_SYMBOL[self.speed_unit]} [{_UNIT_TEXT[self.speed_unit]}]"
 
     def speed_text(self, omega_bar: float) -> str:
-        """A speed as text, e.g. "ω̄ = 3.87" or "f = 616 Hz"."""
+        """A speed as text, e.g. "ω̄ = 3.87" or "f = 616 Hz".
+
+        Parameters
+        ----------
+        omega_bar : float
+            The speed omega sqrt(C/g).
+
+        Returns
+        -------
+        str
+            Symbol, value (4 significant digits) and unit.
+
+        Examples
+        --------
+        >>> Scales(C=1e-5, speed="Hz").speed_text(2.6)
+        'f = 409.9 Hz'
+        """
         v = float(self.speed(omega_bar))
         unit = "" if self.speed_unit == "omega_bar" else " " + _UNIT_TEXT[self.speed_unit]
         return f"{_SPEED_SYMBOL[self.speed_unit]} = {number(v)}{unit}"
 
     def frequency_label(self, what: str = "frequency") -> str:
-        """Axis label of a vibration frequency in the speed unit ("[-]": over sqrt(g/C))."""
+        """Axis label of a vibration frequency in the speed unit ("[-]": over sqrt(g/C)).
+
+        Parameters
+        ----------
+        what : str, optional
+            The label's text before the unit.
+
+        Returns
+        -------
+        str
+            With rpm the frequency is in cycles per minute (cpm).
+
+        Examples
+        --------
+        >>> Scales(C=1e-5, speed="rpm").frequency_label()
+        'frequency [cpm]'
+        """
         unit = {"omega_bar": "-", "Hz": "Hz", "rpm": "cpm", "rad/s": "rad/s"}[self.speed_unit]
         return f"{what} [{unit}]"
 
     def length_text(self) -> str:
-        """The length unit as text: "µm", "mm", "m" or "C" (clearances)."""
+        """The length unit as text: "µm", "mm", "m" or "C" (clearances).
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> Scales(C=1e-5, length="um").length_text()
+        'µm'
+        """
         return "C" if self.length_unit == "C" else _UNIT_TEXT[self.length_unit]
 
     def length_label(self, symbol: str) -> str:
-        """Axis label of a length, e.g. "x_D [µm]" or "x_D / C [-]"."""
+        """Axis label of a length, e.g. "x_D [µm]" or "x_D / C [-]".
+
+        Parameters
+        ----------
+        symbol : str
+            The quantity's symbol.
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> Scales(C=1e-5, length="mm").length_label("r_D")
+        'r_D [mm]'
+        """
         if self.length_unit == "C":
             return f"{symbol} / C [-]"
         return f"{symbol} [{_UNIT_TEXT[self.length_unit]}]"
@@ -573,6 +857,31 @@ def series(ds, name: str, unit: str = "m"):
 
     A file may store ``x_D`` (m) or ``x_D_bar`` (C); the other is a scale of it (the rotor's
     ``rotor_C`` attribute), so readers ask here instead of relying on the layout.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A run-up (:func:`liquidrotor.runup`) or a Dataset of the same layout.
+    name : str
+        The series, with or without ``_bar`` (``"x_D"`` and ``"x_D_bar"`` are the same).
+    unit : {"m", "C"}, optional
+        Metres (default) or clearances.
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    ParameterError
+        For another unit, or a series the Dataset does not hold.
+
+    Examples
+    --------
+    >>> import xarray as xr
+    >>> ds = xr.Dataset({"x_D": ("t", [2e-6, 4e-6])}, attrs={"rotor_C": 1e-5})
+    >>> series(ds, "x_D_bar", "C").round(12).tolist()
+    [0.2, 0.4]
     """
     if unit not in ("m", "C"):
         raise ParameterError(f"unit must be 'm' or 'C', got {unit!r}")
@@ -588,7 +897,32 @@ def series(ds, name: str, unit: str = "m"):
 
 
 def omega_bar_series(ds):
-    """omega_bar of every sample of a run-up (from ``f_D`` and the rotor's C, g if not stored)."""
+    """omega_bar of every sample of a run-up (from ``f_D`` and the rotor's C, g if not stored).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A run-up with ``omega_bar``, or ``f_D`` (Hz) and the attributes ``rotor_C`` (m) and
+        ``rotor_g`` (m/s^2).
+
+    Returns
+    -------
+    numpy.ndarray
+        omega_bar = 2 pi f_D sqrt(C/g).
+
+    Raises
+    ------
+    KeyError
+        If neither ``omega_bar`` nor ``f_D`` with the rotor's attributes are there.
+
+    Examples
+    --------
+    >>> import xarray as xr
+    >>> ds = xr.Dataset({"f_D": ("t", [0.0, 1000 / 6.283185307179586])},
+    ...                 attrs={"rotor_C": 9.81e-6, "rotor_g": 9.81})
+    >>> omega_bar_series(ds).round(12).tolist()
+    [0.0, 1.0]
+    """
     if "omega_bar" in ds.variables:
         return ds["omega_bar"].values
     C, g = float(ds.attrs["rotor_C"]), float(ds.attrs["rotor_g"])

@@ -43,18 +43,31 @@ def continue_periodic(
 ) -> Branch:
     """Continue the forced periodic solution over a parameter range and locate its bifurcations.
 
+    The 2 pi-periodic response to the imbalance (eq. 15a) by shooting, continued by
+    pseudo-arclength; LP, PD and NS points are located and their normal forms computed.
+
     Parameters
     ----------
     p : Dimensional or Dimensionless
-    omega_min, omega_max : float
-        Range of the continuation parameter (omega_bar by default).
+        The rotor (with its imbalance).
+    omega_min, omega_max : float or pint.Quantity
+        Range of the continuation parameter (omega_bar by default; speeds may be Hz, rpm,
+        rad/s quantities for a Dimensional rotor).
     parameter : str
         "omega_bar" or a :class:`Dimensionless` field (then ``omega_bar`` fixes the speed).
+    omega_bar : float, optional
+        The fixed speed when ``parameter`` is not "omega_bar".
     start : array, optional
         Shooting state at the start (default: the balanced rotor's equilibrium).
-    options : ContinuationOptions; keyword arguments override its fields.
+    options : ContinuationOptions, optional
+        Steps, tolerances, events; keyword arguments override its fields.
     progress : callable, optional
         Called with every new point.
+    direction : {1, -1}, optional
+        Start at omega_min heading up (default) or at omega_max heading down.
+    **option_kw
+        Fields of :class:`~liquidrotor.ContinuationOptions` (``ds_max``, ``max_points``,
+        ``detect``, ``segments``, ...).
 
     Returns
     -------
@@ -63,10 +76,17 @@ def continue_periodic(
         ``.status`` and ``.message`` say how the branch ended (points so far are kept
         when Newton fails or the step size collapses).
 
+    Raises
+    ------
+    ValueError
+        For omega_min <= 0 (continuing in omega_bar) or an unknown parameter.
+    ShootingError
+        If the first orbit cannot be found.
+
     Examples
     --------
     >>> from liquidrotor import presets
-    >>> br = continue_periodic(presets.paper().variant("equivalent_mass"), 2.0, 4.5)
+    >>> br = continue_periodic(presets.paper().variant("equivalent_mass"), 3.8, 4.3)
     >>> br.status, [(b.kind, round(b.omega, 1)) for b in br.bifurcations]
     ('completed', [('PD', 3.9), ('PD', 4.2)])
     """
@@ -113,8 +133,51 @@ def continue_ns_curve(
     Runs :func:`~liquidrotor.continuation.continue_periodic` over [omega_min, omega_max],
     takes its ``which``-th point of ``kind`` ("NS", "PD", "LP", or "first" for whatever
     comes first) and continues it in both directions inside omega_min..omega_max and
-    ``second_range`` (default a decade around the rotor's value). ``branch`` is that
-    one-parameter branch when the caller has it already (it is not recomputed).
+    ``second_range`` (default a decade around the rotor's value). Fig. 4 right.
+
+    Parameters
+    ----------
+    p : Dimensional or Dimensionless
+        The rotor (with its imbalance).
+    omega_min, omega_max : float or pint.Quantity
+        Speed range of the branch and of the curve (omega_bar, or Hz, rpm, rad/s).
+    second : str, optional
+        The second parameter, a :class:`~liquidrotor.Dimensionless` field (default sigma).
+    second_range : tuple of float, optional
+        Its range (default a decade around the rotor's value).
+    kind : {"NS", "PD", "LP", "first"}, optional
+        The kind of point continued.
+    which : int, optional
+        Which point of that kind on the branch (0: the first).
+    nsteps : int, optional
+        RK4 steps per period (default the branch's).
+    both_directions : bool, optional
+        Continue both ways from the point (default) or only towards larger ``second``.
+    branch : Branch, optional
+        The one-parameter branch when the caller has it already (it is not recomputed).
+    **kw
+        Options of :func:`~liquidrotor.continue_bifurcation_curve` (``max_points``, ``ds``,
+        ``tol``, ...).
+
+    Returns
+    -------
+    Codim2Curve
+        With both directions joined: ``status`` "<one end> / <other end>".
+
+    Raises
+    ------
+    ShootingError
+        If the branch has no such point.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> eqm = lr.presets.paper().variant("equivalent_mass")
+    >>> q = eqm.to_dimensionless()
+    >>> curve = lr.continue_ns_curve(eqm, 3.8, 4.0, kind="PD", both_directions=False,
+    ...                              second_range=(q.sigma, 1.05 * q.sigma), max_points=3)
+    >>> curve.kind, curve.names, len(curve.l1)
+    ('PD', ('omega_bar', 'sigma'), 3)
     """
     omega_min, omega_max = omega_bar_range(p, omega_min, omega_max)  # Hz, rpm quantities too
     q = p.to_dimensionless()

@@ -68,6 +68,17 @@ class Campbell:
         Largest real part of all eigenvalues at each speed.
     attrs : dict
         The rotor (``rotor_C``, ``rotor_g`` convert to SI), bearing, status and message.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import liquidrotor as lr
+    >>> cd = lr.campbell(lr.presets.paper().variant("empty"),
+    ...                  lr.Q_(np.linspace(100.0, 400.0, 4), "Hz"))
+    >>> cd.status, cd.frequency.shape, str(cd.whirl[0, 0])
+    ('completed', (4, 3), 'forward')
+    >>> cd.log_dec[:, 0].round(3)  # the oil-whirl mode loses damping with speed
+    array([1.843, 0.799, 0.344, 0.046])
     """
 
     omega_bar: np.ndarray
@@ -78,16 +89,24 @@ class Campbell:
     max_growth: np.ndarray
     attrs: dict = field(default_factory=dict)
 
-    status = property(lambda self: self.attrs["status"])
-    message = property(lambda self: self.attrs["message"])
+    status = property(
+        lambda self: self.attrs["status"],
+        doc='"completed", or "unstable" when a mode grows somewhere in the scan.',
+    )
+    message = property(
+        lambda self: self.attrs["message"],
+        doc="What the scan found, in words (from which speed a mode grows).",
+    )
 
     @property
     def log_dec(self) -> np.ndarray:
+        """Logarithmic decrement -2 pi Re(lambda) / Im(lambda) per speed and mode."""
         with np.errstate(invalid="ignore", divide="ignore"):
             return -2.0 * np.pi * self.growth / self.frequency
 
     @property
     def damping_ratio(self) -> np.ndarray:
+        """Damping ratio -Re(lambda) / |lambda| per speed and mode."""
         with np.errstate(invalid="ignore"):
             return -self.growth / np.hypot(self.growth, self.frequency)
 
@@ -100,7 +119,22 @@ class Campbell:
         return out
 
     def to_dataset(self):
-        """The diagram as an xarray Dataset (speeds in omega_bar and, for SI rotors, Hz)."""
+        """The diagram as an xarray Dataset (speeds in omega_bar and, for SI rotors, Hz).
+
+        Returns
+        -------
+        xarray.Dataset
+            ``frequency``, ``growth_rate`` (sqrt(g/C)), ``log_dec``, ``damping_ratio``,
+            ``forward_fraction`` on (omega_bar, mode); ``n_modes``, ``max_growth`` on
+            omega_bar; ``f_D`` (Hz) for a Dimensional rotor.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> ds = lr.campbell(lr.presets.paper(), [2.0, 3.0]).to_dataset()
+        >>> ds["log_dec"].dims, "f_D" in ds.coords
+        (('omega_bar', 'mode'), True)
+        """
         import xarray as xr
 
         dims = ("omega_bar", "mode")
@@ -127,7 +161,33 @@ class Campbell:
         return with_si_speeds(ds)
 
     def plot(self, units: str = "dimensionless", speed=None, ax=None, threshold=None, **kw):
-        """Campbell diagram (top) and log decrement (bottom); see :func:`plot_campbell`."""
+        """Campbell diagram (top) and log decrement (bottom).
+
+        Parameters
+        ----------
+        units : {"dimensionless", "SI"} or Scales, optional
+            SI draws speeds and frequencies in Hz (needs a Dimensional rotor).
+        speed : float, optional
+            An operating speed (omega_bar) drawn as a vertical line.
+        ax : pair of matplotlib.axes.Axes, optional
+            Draw into them.
+        threshold : float, optional
+            Log decrement threshold drawn in the lower panel.
+        **kw
+            ``orders`` (speed lines) and ``title`` of
+            :func:`liquidrotor.plots.plot_campbell`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> fig = lr.campbell(lr.presets.paper(), [2.0, 3.0]).plot(units="SI", threshold=0.1)
+        >>> len(fig.axes) >= 2
+        True
+        """
         from ..plots import plot_campbell
 
         return plot_campbell(self, units=units, speed=speed, ax=ax, threshold=threshold, **kw)
@@ -136,9 +196,14 @@ class Campbell:
 def campbell(p: Dimensional | Dimensionless, speeds) -> Campbell:
     """The Campbell diagram of the linearised rotor over a speed scan.
 
+    Every mode of the rotor linearised at its static equilibrium (journal masses on the
+    linearised film, disk, ring: eqs. (15a)-(18) at rho = 0), its damped natural frequency,
+    log decrement and whirl direction (forward: with the rotor).
+
     Parameters
     ----------
     p : Dimensional or Dimensionless
+        The rotor.
     speeds : array_like or pint.Quantity
         Speeds (> 0): omega_bar numbers, or a quantity array in Hz, rpm or rad/s.
 
@@ -147,6 +212,11 @@ def campbell(p: Dimensional | Dimensionless, speeds) -> Campbell:
     Campbell
         ``status`` "completed" (or "unstable" when a mode grows somewhere in the scan, with
         the speeds in ``message``).
+
+    Raises
+    ------
+    ParameterError
+        For an empty scan or speeds <= 0.
 
     Examples
     --------
@@ -187,6 +257,7 @@ class StabilityMargin:
     Attributes
     ----------
     omega_bar : float
+        The speed omega sqrt(C/g).
     log_dec : float or None
         Of the least damped oscillating mode (None: no oscillating mode).
     frequency : float or None
@@ -200,6 +271,18 @@ class StabilityMargin:
     meets_threshold : bool
         ``stable`` and ``log_dec >= threshold``.
     message : str
+        The margin in words.
+    status : str
+        "completed".
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> m = lr.stability_margin(lr.presets.paper().variant("empty"), lr.Q_(300.0, "Hz"))
+    >>> round(m.log_dec, 3), m.whirl, m.meets_threshold
+    (0.344, 'forward', True)
+    >>> m.message[:60]
+    'at omega_bar 1.903 (300 Hz): least damped mode forward, freq'
     """
 
     omega_bar: float
@@ -219,6 +302,7 @@ def stability_margin(p: Dimensional | Dimensionless, speed, threshold: float = 0
     Parameters
     ----------
     p : Dimensional or Dimensionless
+        The rotor.
     speed : float or pint.Quantity
         The operating speed (omega_bar, or Hz, rpm, rad/s).
     threshold : float
@@ -228,6 +312,11 @@ def stability_margin(p: Dimensional | Dimensionless, speed, threshold: float = 0
     Returns
     -------
     StabilityMargin
+
+    Raises
+    ------
+    ParameterError
+        For a threshold that is not finite or a speed <= 0.
 
     Examples
     --------

@@ -43,6 +43,13 @@ class CoefficientTable:
         (n, 2, 2) in N/m and N s/m (None for a Dimensionless rotor).
     attrs : dict
         Rotor, bearing model, status and message.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> t = lr.coefficient_table(lr.presets.paper(), [2.0, 3.0])
+    >>> t.status, t.K.shape, (t.K[:, 0, 1] / 1e6).round(2).tolist()  # K_xy in MN/m
+    ('completed', (2, 2, 2), [20.46, 29.86])
     """
 
     omega_bar: np.ndarray
@@ -54,11 +61,27 @@ class CoefficientTable:
     D: np.ndarray | None
     attrs: dict
 
-    status = property(lambda self: self.attrs["status"])
-    message = property(lambda self: self.attrs["message"])
+    status = property(lambda self: self.attrs["status"], doc='"completed".')
+    message = property(
+        lambda self: self.attrs["message"], doc="The model and the speeds tabulated, in words."
+    )
 
     def to_dataset(self):
-        """The table as an xarray Dataset (speed in omega_bar and Hz, matrices (i, j))."""
+        """The table as an xarray Dataset (speed in omega_bar and Hz, matrices (i, j)).
+
+        Returns
+        -------
+        xarray.Dataset
+            ``eps_B``, ``attitude`` (degree), ``K_bar``, ``D_bar`` and for a Dimensional rotor
+            ``K`` (N/m), ``D`` (N s/m) on (omega_bar, i, j), with ``f_D`` (Hz) and ``rpm``.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> ds = lr.coefficient_table(lr.presets.paper(), [2.0, 3.0]).to_dataset()
+        >>> ds["K"].attrs["units"], ds["K"].dims
+        ('N/m', ('omega_bar', 'i', 'j'))
+        """
         import xarray as xr
 
         d3 = ("omega_bar", "i", "j")
@@ -80,7 +103,21 @@ class CoefficientTable:
         return ds
 
     def rows(self) -> tuple[list[str], list[list[float]]]:
-        """Header and rows of the CSV form (one row per speed; SI when available)."""
+        """Header and rows of the CSV form (one row per speed; SI when available).
+
+        Returns
+        -------
+        tuple
+            (header, rows): the column names with units, and one list of numbers per speed
+            (speed in Hz and rpm, omega_bar, eps, attitude in degrees, K and D entries).
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> head, rows = lr.coefficient_table(lr.presets.paper(), [2.0, 3.0]).rows()
+        >>> head[:3], head[5], len(rows)
+        (['speed_Hz', 'speed_rpm', 'omega_bar'], 'K_xx [N/m]', 2)
+        """
         si = self.K is not None
         head = (["speed_Hz", "speed_rpm"] if si else []) + ["omega_bar", "eps", "attitude_deg"]
         Km, Dm = (self.K, self.D) if si else (self.K_bar, self.D_bar)
@@ -95,12 +132,52 @@ class CoefficientTable:
         return head, rows
 
     def to_csv(self, path):
-        """Write the table as CSV (header with units), atomically."""
+        """Write the table as CSV (header with units), atomically.
+
+        Parameters
+        ----------
+        path : str or path
+            The CSV file.
+
+        Returns
+        -------
+        pathlib.Path
+            The file written.
+
+        Examples
+        --------
+        >>> import tempfile, pathlib
+        >>> import liquidrotor as lr
+        >>> t = lr.coefficient_table(lr.presets.paper(), [2.0, 3.0])
+        >>> path = t.to_csv(pathlib.Path(tempfile.mkdtemp()) / "coefficients.csv")
+        >>> len(path.read_text().splitlines())  # header and two speeds
+        3
+        """
         head, rows = self.rows()
         return write_csv(path, head, rows)
 
     def plot(self, units: str = "SI", **kw):
-        """K and D (the four entries each) against speed."""
+        """K and D (the four entries each) against speed.
+
+        Parameters
+        ----------
+        units : {"SI", "dimensionless"} or Scales, optional
+            "SI" (default) draws N/m and N s/m against Hz (a Dimensional rotor),
+            "dimensionless" K C/W and D C omega/W against omega_bar.
+        **kw
+            ``axes``, ``label``, ``ls`` of :func:`liquidrotor.plots.plot_coefficients`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> fig = lr.coefficient_table(lr.presets.paper(), [2.0, 3.0]).plot()
+        >>> fig.axes[0].get_ylabel()
+        'stiffness K [N/m]'
+        """
         from ..plots import plot_coefficients
 
         return plot_coefficients(self, units=units, **kw)

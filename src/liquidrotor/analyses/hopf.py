@@ -57,6 +57,14 @@ class HopfPoint:
         d Re(lambda) / d omega_bar at the point (tau units).
     normal_form : NormalForm
         l1 with its error estimate and criticality.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> empty = lr.presets.paper().variant("empty")
+    >>> h = lr.hopf_point(empty, lr.balanced_stability(empty, 2.0, 3.5, n=6).omega)
+    >>> round(h.lyapunov, 4), h.criticality  # l1 > 0: an unstable cycle below the onset
+    (0.0218, 'subcritical')
     """
 
     omega_bar: float
@@ -69,20 +77,66 @@ class HopfPoint:
 
     @property
     def lyapunov(self) -> float:
+        """The first Lyapunov coefficient l1 (its definition in ``normal_form.definition``)."""
         return self.normal_form.coefficient
 
     @property
     def criticality(self) -> str:
+        """ "supercritical" (l1 < 0), "subcritical" (l1 > 0) or "degenerate"."""
         return self.normal_form.criticality
 
     def amplitude(self, omega_bar: float) -> float:
-        """Predicted |y| of the whirl cycle at omega_bar (NaN on the side without a cycle)."""
+        """Predicted |y| of the whirl cycle at omega_bar (NaN on the side without a cycle).
+
+        From the normal form: |y|^2 = -alpha' (omega_bar - omega_H) / (omega l1).
+
+        Parameters
+        ----------
+        omega_bar : float
+            A speed near the Hopf point.
+
+        Returns
+        -------
+        float
+            Amplitude of the critical mode's coordinate (clearance units), or NaN.
+
+        Examples
+        --------
+        >>> import math
+        >>> import liquidrotor as lr
+        >>> empty = lr.presets.paper().variant("empty")
+        >>> h = lr.hopf_point(empty, lr.balanced_stability(empty, 2.0, 3.5, n=6).omega)
+        >>> math.isnan(h.amplitude(h.omega_bar + 0.01)), h.amplitude(h.omega_bar - 0.01) > 0
+        (True, True)
+        """
         alpha = self.alpha_prime * (float(omega_bar) - self.omega_bar)
         r2 = -alpha / (self.frequency * self.lyapunov)
         return math.sqrt(r2) if r2 > 0 else math.nan
 
     def cycle_guess(self, amplitude: float):
-        """(state at tau = 0, period in tau, omega_bar) of the predicted cycle, |y| = amplitude."""
+        """(state at tau = 0, period in tau, omega_bar) of the predicted cycle, |y| = amplitude.
+
+        The start of the whirl-cycle continuation (:func:`liquidrotor.continue_whirl_cycle`).
+
+        Parameters
+        ----------
+        amplitude : float
+            |y| of the critical mode, clearance units.
+
+        Returns
+        -------
+        tuple
+            (state z0, period 2 pi / frequency in tau, omega_bar of the cycle).
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> empty = lr.presets.paper().variant("empty")
+        >>> h = lr.hopf_point(empty, lr.balanced_stability(empty, 2.0, 3.5, n=6).omega)
+        >>> z0, period, w = h.cycle_guess(0.1)
+        >>> z0.shape, round(period / 6.283185307179586, 2), w < h.omega_bar
+        ((8,), 2.0, True)
+        """
         dw = -(amplitude**2) * self.frequency * self.lyapunov / self.alpha_prime
         z0 = self.state + 2.0 * amplitude * self.q.real
         return z0, 2.0 * math.pi / self.frequency, self.omega_bar + dw
@@ -104,6 +158,7 @@ def hopf_point(p: Dimensional | Dimensionless, omega_bar: float) -> HopfPoint:
     Parameters
     ----------
     p : Dimensional or Dimensionless
+        The rotor (its imbalance is ignored).
     omega_bar : float
         The onset speed (e.g. ``balanced_stability(p).omega``).
 

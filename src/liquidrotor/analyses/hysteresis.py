@@ -47,9 +47,13 @@ class Hysteresis:
 
     Attributes
     ----------
+    rotor : Dimensional
+        The rotor simulated.
     run : xarray.Dataset
         The whole simulation; ``up`` and ``down`` are its revolutions before and after ``turn``
         (s, the middle of the hold).
+    turn : float
+        Time at the middle of the hold, s.
     forced, whirl : Branch or None
         The continued forced orbit and balanced whirl cycle.
     predicted : (float or None, float or None)
@@ -62,7 +66,19 @@ class Hysteresis:
     threshold : float
         The envelope level that counts as "jumped" (disk radius / C).
     status, message : str
+        How the simulation ended (the run-up's status) and in words.
     notes : list of str
+        Remarks on the comparison (e.g. no jump in the range).
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> h = lr.hysteresis(lr.presets.paper().variant("empty"), 400.0, 405.0, rate=10.0,
+    ...                   hold=0.1, branches=False)
+    >>> h.rows()[0][:3]  # direction, predicted and simulated jump (Hz): none in 400-405 Hz
+    ('up', '-', '-')
+    >>> h.up.sizes["revolution"] > 0, h.down.sizes["revolution"] > 0
+    (True, True)
     """
 
     rotor: Dimensional
@@ -80,10 +96,12 @@ class Hysteresis:
 
     @property
     def up(self):
+        """The run's revolutions up to ``turn`` (the run-up half, xarray.Dataset)."""
         return self.run.isel(revolution=np.flatnonzero(self.run["rev_t"].values <= self.turn))
 
     @property
     def down(self):
+        """The run's revolutions after ``turn`` (the run-down half, xarray.Dataset)."""
         return self.run.isel(revolution=np.flatnonzero(self.run["rev_t"].values > self.turn))
 
     predicted_up = property(lambda self: self.predicted[0], doc="Predicted jump up, Hz.")
@@ -92,15 +110,34 @@ class Hysteresis:
     jump_down = property(lambda self: self.simulated[1], doc="Simulated jump down, Hz.")
 
     def hz(self, omega_bar):
+        """Speeds in Hz of dimensionless speeds (the rotor's C and g).
+
+        Parameters
+        ----------
+        omega_bar : float or array_like
+            omega sqrt(C/g).
+
+        Returns
+        -------
+        numpy.ndarray
+            Hz.
+        """
         return self.rotor.hz(np.asarray(omega_bar, dtype=float))
 
     @property
     def title(self) -> str:
+        """The figure's title: variant and rate."""
         return (f"hysteresis ({self.run.attrs.get('variant', '')}): run-up and run-down at "
                 f"{self.rate:g} Hz/s")  # fmt: skip
 
     def rows(self) -> list[tuple[str, str, str, str]]:
-        """(direction, predicted Hz, simulated Hz, what predicts it) for the CLI table."""
+        """(direction, predicted Hz, simulated Hz, what predicts it) for the CLI table.
+
+        Returns
+        -------
+        list of tuple of str
+            Rows "up" and "down"; "-" where there is no value.
+        """
 
         def f(x):
             return "-" if x is None else f"{x:.2f}"
@@ -114,6 +151,22 @@ class Hysteresis:
     _why_down = "fold of the whirl cycle of the balanced rotor"
 
     def to_dataset(self):
+        """The run with the predicted and simulated jump speeds in its attributes.
+
+        Returns
+        -------
+        xarray.Dataset
+            The run-up Dataset; attributes ``predicted_up_hz``, ``predicted_down_hz``,
+            ``jump_up_hz``, ``jump_down_hz`` (NaN where none), rate, threshold, status.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> h = lr.hysteresis(lr.presets.paper().variant("empty"), 400.0, 405.0, rate=10.0,
+        ...                   hold=0.1, branches=False)
+        >>> h.to_dataset().attrs["hysteresis_rate"]
+        10.0
+        """
         ds = self.run.copy()
         for name in ("predicted_up", "predicted_down", "jump_up", "jump_down"):
             v = getattr(self, name)
@@ -123,6 +176,21 @@ class Hysteresis:
         return ds
 
     def plot(self, ax=None, measure: str = "disk"):
+        """Both envelopes against speed, with the forced orbit and the whirl cycle.
+
+        Solid stable, dashed unstable (:func:`liquidrotor.plots.plot_hysteresis`).
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Draw into it.
+        measure : {"disk", "journal"}, optional
+            Whose envelope is drawn.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
         from ..plots import plot_hysteresis
 
         return plot_hysteresis(self, ax=ax, measure=measure)
@@ -208,6 +276,8 @@ def hysteresis(
         Continue the forced orbit and the whirl cycle for the predictions and the figure.
     progress : callable, optional
         ``progress(t, f_hz)`` of :func:`liquidrotor.runup`.
+    label : str, optional
+        The run's variant label (default the rotor's).
 
     Returns
     -------

@@ -42,7 +42,7 @@ def _check_speed(name: str, w, rotor=None) -> float:
     """omega_bar > 0 of a number or (with the rotor's C and g) of a Hz, rpm, rad/s quantity."""
     w = float(speed_to_omega_bar(w, *rotor_scales(rotor), name))
     if not (math.isfinite(w) and w > 0.0):
-        raise ValueError(f"{name} must be a finite number > 0, got {w!r}")
+        raise ParameterError(f"{name} must be a finite number > 0, got {w!r}")
     return w
 
 
@@ -52,6 +52,11 @@ def fixed_bearing_frequencies(p: Dimensional | Dimensionless) -> np.ndarray:
     The journal is held at the bearing centre; what remains is the disk on the
     shaft spring k_D and, when filled, the ring on k_R (one direction; the other
     is identical). Empty: omega_bar^2 = k_D / m_D in Table 1's groups.
+
+    Parameters
+    ----------
+    p : Dimensional or Dimensionless
+        The rotor (converted to Table 1's groups).
 
     Returns
     -------
@@ -81,6 +86,7 @@ class Equilibrium:
     Attributes
     ----------
     omega_bar : float
+        Speed omega sqrt(C/g).
     x : numpy.ndarray
         Positions [x_B, y_B, x_D, y_D, (x_R, y_R)] in clearance units.
     eps, gamma : float
@@ -108,6 +114,31 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
     position is the bearing model's ``static_journal`` (for the short bearing Ocvirk's closed
     form, the attitude from atan2(f_t, f_r)); the shaft and ring deflections follow from the
     linear rows of eq. (15a) (the ring lags behind under the circulatory terms).
+
+    Parameters
+    ----------
+    p : Dimensional or Dimensionless
+        The rotor; its imbalance is ignored.
+    omega_bar : float or pint.Quantity
+        Speed omega sqrt(C/g) (> 0), or a speed in Hz, rpm, rad/s for a Dimensional rotor.
+
+    Returns
+    -------
+    Equilibrium
+
+    Raises
+    ------
+    ParameterError
+        For a speed that is not finite and > 0.
+    ParameterError
+        If the bearing cannot carry the weight inside its domain.
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> eq = equilibrium(presets.paper(), 3.0)
+    >>> round(eq.eps, 4), round(eq.S_m, 3), eq.x.shape  # eccentricity, sigma omega_bar
+    (0.0617, 10.225, (6,))
     """
     q = as_dimensionless(p)
     w = _check_speed("omega_bar", omega_bar, p)
@@ -127,7 +158,33 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
 def linear_eigenvalues(p: Dimensional | Dimensionless, omega_bar: float) -> np.ndarray:
     """Eigenvalues of the balanced rotor linearised at its equilibrium, in units of sqrt(g/C).
 
-    Sorted by descending real part.
+    The Jacobian of eq. (15a) with rho = 0 at :func:`equilibrium`, times omega_bar (from
+    d/dtau to d/dt sqrt(C/g)): a whirl at frequency Omega has Im(lambda) = Omega sqrt(C/g)
+    and the whirl ratio is Im(lambda) / omega_bar.
+
+    Parameters
+    ----------
+    p : Dimensional or Dimensionless
+        The rotor.
+    omega_bar : float or pint.Quantity
+        Speed omega sqrt(C/g) (> 0), or a speed in Hz, rpm, rad/s for a Dimensional rotor.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex eigenvalues (2 n_dof), sorted by descending real part.
+
+    Raises
+    ------
+    ParameterError
+        For a speed that is not finite and > 0.
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> lam = linear_eigenvalues(presets.paper().variant("empty"), 3.0)
+    >>> bool(lam[0].real > 0), round(float(abs(lam[0].imag)) / 3.0, 3)  # oil whirl, 0.5x
+    (True, 0.498)
     """
     q = as_dimensionless(p)
     eq = equilibrium(p, omega_bar)
@@ -153,7 +210,7 @@ class BalancedStability:
         Every located change of stability, ("loss" or "gain").
     unstable_at_start : bool
         The equilibrium is already unstable at ``omega_min``.
-    omega_grid, eigenvalues, eps :
+    omega_grid, eigenvalues, eps : numpy.ndarray
         The scan: speeds, eigenvalues (units sqrt(g/C)) and static eccentricities.
     hopf : HopfPoint or None
         The critical mode at the onset and its first Lyapunov coefficient
@@ -165,6 +222,13 @@ class BalancedStability:
         What the scan found, in words.
     attrs : dict
         The rotor's parameters (``rotor_C`` and ``rotor_g`` convert speeds to Hz).
+
+    Examples
+    --------
+    >>> from liquidrotor import balanced_stability, presets
+    >>> st = balanced_stability(presets.paper().variant("empty"), 0.5, 10.0, n=40)
+    >>> st.status, round(st.omega, 4), round(float(st.whirl_ratio), 3)
+    ('onset', 2.6525, 0.5)
     """
 
     omega: float | None
@@ -192,10 +256,26 @@ class BalancedStability:
 
     @property
     def definition(self) -> str:
+        """The normal form l1 belongs to and its normalisation ("" without a Hopf onset)."""
         return "" if self.hopf is None else self.hopf.normal_form.definition
 
     def to_dataset(self):
-        """The scan as an xarray Dataset with units."""
+        """The scan as an xarray Dataset with units.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``eigenvalue_real``, ``eigenvalue_imag`` (sqrt(g/C)) on (omega_bar, mode),
+            ``eps_B`` on omega_bar, ``f_D`` in Hz for a Dimensional rotor; onset, whirl ratio,
+            status, message and the criticality in the attributes.
+
+        Examples
+        --------
+        >>> from liquidrotor import balanced_stability, presets
+        >>> ds = balanced_stability(presets.paper().variant("empty"), 2.0, 3.0, n=5).to_dataset()
+        >>> ds["eigenvalue_real"].dims, ds.attrs["status"], "f_D" in ds.coords
+        (('omega_bar', 'mode'), 'onset', True)
+        """
         import xarray as xr
 
         ds = xr.Dataset(
@@ -225,7 +305,28 @@ class BalancedStability:
         return with_si_speeds(ds)
 
     def plot(self, ax=None, units="dimensionless", **kw):
-        """Growth rate and whirl ratio of the least stable mode against speed."""
+        """Growth rate and whirl ratio of the least stable mode against speed.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Draw the growth rate into it.
+        units : {"dimensionless", "SI"} or Scales, optional
+            Speeds in omega_bar or Hz (SI needs a Dimensional rotor).
+        **kw
+            Passed to :func:`liquidrotor.plots.plot_balanced_stability`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Examples
+        --------
+        >>> from liquidrotor import balanced_stability, presets
+        >>> fig = balanced_stability(presets.paper(), 2.0, 3.0, n=5).plot(units="SI")
+        >>> len(fig.axes) >= 1
+        True
+        """
         from ..plots import plot_balanced_stability
 
         return plot_balanced_stability(self, ax=ax, units=units, **kw)
@@ -246,8 +347,10 @@ def balanced_stability(
     Parameters
     ----------
     p : Dimensional or Dimensionless
-    omega_min, omega_max : float
-        Speed range omega_bar (0 < omega_min < omega_max).
+        The rotor (its imbalance is ignored).
+    omega_min, omega_max : float or pint.Quantity
+        Speed range omega_bar (0 < omega_min < omega_max), or speeds in Hz, rpm, rad/s for a
+        Dimensional rotor.
     n : int
         Number of scan points (>= 2); crossings are refined with Brent's method
         to about 1e-10 in omega_bar.
@@ -255,6 +358,11 @@ def balanced_stability(
     Returns
     -------
     BalancedStability
+
+    Raises
+    ------
+    ParameterError
+        For speeds that are not finite and > 0, omega_max <= omega_min or n < 2.
 
     Examples
     --------
@@ -267,9 +375,9 @@ def balanced_stability(
     lo = _check_speed("omega_min", omega_min, p)
     hi = _check_speed("omega_max", omega_max, p)
     if not hi > lo:
-        raise ValueError(f"omega_max = {hi!r} must be > omega_min = {lo!r}")
+        raise ParameterError(f"omega_max = {hi!r} must be > omega_min = {lo!r}")
     if int(n) < 2:
-        raise ValueError(f"n must be >= 2, got {n!r}")
+        raise ParameterError(f"n must be >= 2, got {n!r}")
     grid = np.linspace(lo, hi, int(n))
     lams = np.array([linear_eigenvalues(q, w) for w in grid])
     eps = np.array([equilibrium(q, w).eps for w in grid])
@@ -320,6 +428,17 @@ class BearingCoefficients:
     ``K`` (N/m) and ``D`` (N s/m) for a dimensional rotor, with F = -K dx - D dx'
     (rows/columns x, y); ``K_bar = K C / W`` and ``D_bar = D C omega / W`` with
     W = m g the bearing load, as design tables give them.
+
+    Attributes
+    ----------
+    omega_bar : float
+        Speed omega sqrt(C/g).
+    eps : float
+        Static journal eccentricity.
+    K_bar, D_bar : numpy.ndarray
+        2 x 2 dimensionless stiffness K C / W and damping D C omega / W.
+    K, D : numpy.ndarray or None
+        2 x 2 in N/m and N s/m; None for a Dimensionless rotor.
     """
 
     omega_bar: float
@@ -331,7 +450,35 @@ class BearingCoefficients:
 
 
 def bearing_coefficients(p: Dimensional | Dimensionless, omega_bar: float) -> BearingCoefficients:
-    """Linearised stiffness and damping of one bearing at the balanced rotor's equilibrium."""
+    """Linearised stiffness and damping of one bearing at the balanced rotor's equilibrium.
+
+    The Jacobian of the bearing force (eq. 8, or the rotor's bearing model) at the static
+    journal position of :func:`equilibrium`, with zero journal velocity.
+
+    Parameters
+    ----------
+    p : Dimensional or Dimensionless
+        The rotor.
+    omega_bar : float or pint.Quantity
+        Speed omega sqrt(C/g), or a speed in Hz, rpm, rad/s for a Dimensional rotor.
+
+    Returns
+    -------
+    BearingCoefficients
+
+    Raises
+    ------
+    ParameterError
+        For a bearing without a film (RigidBearing).
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> bc = bearing_coefficients(presets.paper(), 3.0)
+    >>> (bc.K / 1e6).round(2)  # MN/m: strong cross-coupling K_xy = -K_yx (oil whirl)
+    array([[  2.35,  29.86],
+           [-29.16,   4.61]])
+    """
     q = as_dimensionless(p)
     if not q.bearing.has_film:
         raise ParameterError(

@@ -209,11 +209,27 @@ class ContinuumStability:
     bands, bands_omega_bar : list of (float, float)
         Unstable speed bands in ``unit`` and in omega_bar; an edge at the end of the range
         means the band continues beyond it.
+    unit : str
+        Unit of ``speed`` and ``bands``: "Hz", "rpm" or "omega_bar".
     model : str
         "inviscid", "viscous" or "ring".
+    rigid : bool
+        Rigid supports (RigidBearing) rather than the linearised film.
     status, message : str
         "ok", or "unresolved" when the viscous collocation's least stable eigenvalue changed by
         more than 1e-3 of its modulus on refinement (message: where and how much).
+    attrs : dict
+        Provenance: the rotor's parameters, the filling's groups, the collocation size.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> rotor = lr.presets.paper().replace(bearing=lr.RigidBearing(), d_a=0.0)
+    >>> fill = lr.LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=0.0,
+    ...                      mass=0.7515)
+    >>> st = lr.continuum_stability(rotor, fill, 300.0, 1500.0, n=8)
+    >>> st.model, st.rigid, st.unit, st.eigenvalues.shape[0]
+    ('inviscid', True, 'Hz', 8)
     """
 
     omega_bar: np.ndarray
@@ -231,7 +247,25 @@ class ContinuumStability:
     attrs: dict = field(default_factory=dict)
 
     def to_dataset(self):
-        """The scan as an xarray Dataset (growth rate, whirl ratio, all eigenvalues)."""
+        """The scan as an xarray Dataset (growth rate, whirl ratio, all eigenvalues).
+
+        Returns
+        -------
+        xarray.Dataset
+            ``growth_rate``, ``eigenvalue_real``, ``eigenvalue_imag`` (sqrt(g/C)),
+            ``whirl_ratio`` and ``omega_bar`` on ``speed`` (in :attr:`unit`); the bands on
+            ``band``; model, supports, status, message in the attributes.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> rotor = lr.presets.paper().replace(bearing=lr.RigidBearing(), d_a=0.0)
+        >>> fill = lr.LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=0.0,
+        ...                      mass=0.7515)
+        >>> ds = lr.continuum_stability(rotor, fill, 300.0, 1500.0, n=8).to_dataset()
+        >>> ds["speed"].attrs["units"], ds.attrs["supports"]
+        ('Hz', 'rigid')
+        """
         import xarray as xr
 
         ds = xr.Dataset(
@@ -263,7 +297,31 @@ class ContinuumStability:
         return ds
 
     def plot(self, axes=None, label=None, style=None):
-        """Growth rate and whirl ratio of the least stable mode against speed, bands shaded."""
+        """Growth rate and whirl ratio of the least stable mode against speed, bands shaded.
+
+        Parameters
+        ----------
+        axes : pair of matplotlib.axes.Axes, optional
+            Draw into them (several models on one figure).
+        label : str, optional
+            Legend name (default the model).
+        style : dict, optional
+            Line properties (``color`` also shades the bands).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> rotor = lr.presets.paper().replace(bearing=lr.RigidBearing(), d_a=0.0)
+        >>> fill = lr.LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=0.0,
+        ...                      mass=0.7515)
+        >>> fig = lr.continuum_stability(rotor, fill, 300.0, 1500.0, n=8).plot()
+        >>> fig.axes[1].get_xlabel()
+        'speed [Hz]'
+        """
         from ..plots import plot_liquid_stability
 
         return plot_liquid_stability(self, axes=axes, label=label, style=style)

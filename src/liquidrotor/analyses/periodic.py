@@ -111,10 +111,16 @@ def find_periodic_orbit(
 ) -> PeriodicOrbit:
     """The rotor's periodic response at constant omega_bar (single or multiple shooting).
 
+    The fixed point x(2 pi) = x(0) of the period map of eq. (15a) (the forcing is the
+    imbalance, m_e rho omega_bar^2), by Newton's method on the compiled RK4 flow with its
+    exact variational equations.
+
     Parameters
     ----------
     p : Dimensional or Dimensionless
-    omega_bar : float
+        The rotor (with its imbalance).
+    omega_bar : float or pint.Quantity
+        Speed omega sqrt(C/g) (> 0), or Hz, rpm, rad/s for a Dimensional rotor.
     z_guess : array, optional
         State at tau = 0, or (segments, n) shooting states; default the balanced
         rotor's equilibrium (settled over ``settle_periods`` periods if given).
@@ -122,10 +128,17 @@ def find_periodic_orbit(
         ``segments``, ``nsteps``, ``settle_periods``, ``tol``, ``max_iter`` of
         :func:`solve_periodic`.
 
+    Returns
+    -------
+    PeriodicOrbit
+        ``z0`` (clearance units, d/dtau), ``multipliers``, ``stable``, ``residual``.
+
     Raises
     ------
     ShootingError
         If Newton does not converge or the orbit leaves the model's validity.
+    ValueError
+        For a speed that is not finite and > 0.
 
     Examples
     --------

@@ -30,7 +30,34 @@ def _require(ds: xr.Dataset, *names: str) -> None:
 
 
 def envelope(ds: xr.Dataset) -> xr.Dataset:
-    """Per-revolution max and min radius of journal and disk (clearance units) against speed."""
+    """Per-revolution max and min radius of journal and disk (clearance units) against speed.
+
+    Fig. 2 of the paper draws these against the speed.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A run-up (:func:`liquidrotor.runup`).
+
+    Returns
+    -------
+    xarray.Dataset
+        On ``revolution``: ``rev_t`` (s), ``rev_f_D`` (Hz), ``rev_omega_bar``,
+        ``journal_max``, ``journal_min``, ``disk_max``, ``disk_min`` (clearances).
+
+    Raises
+    ------
+    ValueError
+        If ``ds`` is not a run-up Dataset.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> ds = lr.runup(lr.presets.paper().variant("empty"), t_end=0.02, f0=400.0, rate=0.0)
+    >>> env = envelope(ds)
+    >>> env.sizes["revolution"], bool((env["disk_max"] >= env["disk_min"]).all())
+    (9, True)
+    """
     _require(ds, "rev_omega_bar", "disk_max", "journal_max")
     names = [
         "rev_t",
@@ -47,7 +74,28 @@ def envelope(ds: xr.Dataset) -> xr.Dataset:
 def onset_speed(ds: xr.Dataset, threshold: float, which: str = "disk_max") -> float | None:
     """First omega_bar at which the per-revolution amplitude ``which`` exceeds ``threshold``.
 
-    Returns None when it never does (a run-up summary for parameter studies).
+    A run-up summary for parameter studies (the sweeps' ``runup_onset``).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A run-up.
+    threshold : float
+        Amplitude, clearances.
+    which : str, optional
+        A variable of :func:`envelope` (default ``"disk_max"``).
+
+    Returns
+    -------
+    float or None
+        omega_bar of the first revolution above the threshold; None when it never is.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> ds = lr.runup(lr.presets.paper().variant("empty"), t_end=0.02, f0=400.0, rate=0.0)
+    >>> onset_speed(ds, 1.0) is None, onset_speed(ds, 0.0, "journal_max") > 2.5
+    (True, True)
     """
     env = envelope(ds)
     above = np.flatnonzero(env[which].values > threshold)
@@ -59,10 +107,17 @@ def orbit(ds: xr.Dataset, omega_bar: float, nearest: bool = False) -> xr.Dataset
 
     Parameters
     ----------
+    ds : xarray.Dataset
+        A run-up with orbit snapshots (``RunupOptions.snapshots``).
     omega_bar : float
         A speed at which the run-up recorded a snapshot (within 0.5 %).
     nearest : bool
         Return the snapshot nearest to omega_bar, however far.
+
+    Returns
+    -------
+    xarray.Dataset
+        The ``snap_*`` variables of that snapshot (``snap_x_D_bar``, ... in clearances).
 
     Raises
     ------
@@ -92,6 +147,8 @@ def spectrogram(
 
     Parameters
     ----------
+    ds : xarray.Dataset
+        A run-up.
     var : str
         A variable of the decimated series (default the disk's x in clearance units).
     segment : float
@@ -104,6 +161,11 @@ def spectrogram(
     xarray.DataArray
         Dimensions (frequency [Hz], window); coordinates ``f_D`` (Hz) and ``omega_bar``
         of each window's centre. Amplitude in the units of ``var``.
+
+    Raises
+    ------
+    ValueError
+        If the run-up is too short (fewer than 16 samples) or has no ``f_D``.
     """
     _require(ds, "f_D")
     unit = "C" if var.endswith("_bar") else "m"
@@ -140,27 +202,104 @@ def spectrogram(
 
 @xr.register_dataset_accessor("runup")
 class RunupAccessor:
-    """``ds.runup``: analyses and plots of a run-up Dataset."""
+    """``ds.runup``: analyses and plots of a run-up Dataset.
+
+    Registered as an xarray accessor on import of :mod:`liquidrotor`: every Dataset has it;
+    the methods need a run-up's variables.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The Dataset (xarray passes it).
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> ds = lr.runup(lr.presets.paper().variant("empty"), t_end=0.02, f0=400.0, rate=0.0)
+    >>> ds.runup.envelope().sizes["revolution"], round(float(ds.runup["omega_bar"][0]), 3)
+    (9, 2.537)
+    """
 
     def __init__(self, ds: xr.Dataset) -> None:
         self._ds = ds
 
     def envelope(self) -> xr.Dataset:
+        """Per-revolution max and min radius of journal and disk (:func:`envelope`).
+
+        Returns
+        -------
+        xarray.Dataset
+        """
         return envelope(self._ds)
 
     def orbit(self, omega_bar: float, nearest: bool = False) -> xr.Dataset:
+        """The orbit snapshot recorded at omega_bar (:func:`orbit`).
+
+        Parameters
+        ----------
+        omega_bar : float
+            A speed at which a snapshot was recorded (within 0.5 %).
+        nearest : bool, optional
+            The nearest snapshot, however far.
+
+        Returns
+        -------
+        xarray.Dataset
+
+        Raises
+        ------
+        ParameterError
+            If no snapshot was recorded at that speed.
+        """
         return orbit(self._ds, omega_bar, nearest)
 
     def series(self, name: str, unit: str = "m") -> np.ndarray:
-        """A coordinate's series in m (``unit="m"``) or clearances ("C"), whichever is stored."""
+        """A coordinate's series in m (``unit="m"``) or clearances ("C"), whichever is stored.
+
+        Parameters
+        ----------
+        name : str
+            E.g. ``"x_D"`` or ``"x_D_bar"`` (the same series).
+        unit : {"m", "C"}, optional
+            Metres (default) or clearances.
+
+        Returns
+        -------
+        numpy.ndarray
+
+        Raises
+        ------
+        ParameterError
+            For another unit or a series the run does not hold.
+        """
         return series(self._ds, name, unit)
 
     def omega_bar(self) -> np.ndarray:
-        """omega_bar of every sample (from f_D and the rotor's C and g)."""
+        """omega_bar of every sample (from f_D and the rotor's C and g).
+
+        Returns
+        -------
+        numpy.ndarray
+            omega sqrt(C/g) on ``t``.
+        """
         return omega_bar_series(self._ds)
 
     def __getitem__(self, name: str) -> xr.DataArray:
         """A stored variable, or one derived from it: ``"omega_bar"``, ``"x_D_bar"`` (in C).
+
+        Parameters
+        ----------
+        name : str
+            A variable of the Dataset, ``"omega_bar"`` or ``<coordinate>_bar``.
+
+        Returns
+        -------
+        xarray.DataArray
+
+        Raises
+        ------
+        KeyError
+            For a name the run-up neither stores nor derives.
 
         Examples
         --------
@@ -182,25 +321,87 @@ class RunupAccessor:
         raise KeyError(f"the run-up has no variable {name!r}")
 
     def spectrogram(self, var: str = "x_D_bar", **kw) -> xr.DataArray:
+        """Amplitude spectrum of ``var`` over time windows (:func:`spectrogram`).
+
+        Parameters
+        ----------
+        var : str, optional
+            The series (default the disk's x in clearances).
+        **kw
+            ``segment`` (s) and ``overlap`` of :func:`spectrogram`.
+
+        Returns
+        -------
+        xarray.DataArray
+        """
         return spectrogram(self._ds, var, **kw)
 
     def onset_speed(self, threshold: float, which: str = "disk_max") -> float | None:
+        """First omega_bar where the envelope ``which`` exceeds ``threshold`` (:func:`onset_speed`).
+
+        Parameters
+        ----------
+        threshold : float
+            Amplitude, clearances.
+        which : str, optional
+            A variable of the envelope (default ``"disk_max"``).
+
+        Returns
+        -------
+        float or None
+        """
         return onset_speed(self._ds, threshold, which)
 
     def centreline(self, station: str = "B", revs: float = 10.0) -> xr.Dataset:
-        """Mean position over windows of ``revs`` revolutions (:func:`..runup_views.centreline`)."""
+        """Mean position over windows of ``revs`` revolutions (:func:`..runup_views.centreline`).
+
+        Parameters
+        ----------
+        station : {"B", "D"}, optional
+            Journal (default) or disk.
+        revs : float, optional
+            Window length in revolutions.
+
+        Returns
+        -------
+        xarray.Dataset
+        """
         from .runup_views import centreline
 
         return centreline(self._ds, station, revs)
 
     def full_spectrum(self, station: str = "D", **kw) -> xr.DataArray:
-        """Forward and backward whirl spectra (:func:`..runup_views.full_spectrum`)."""
+        """Forward and backward whirl spectra (:func:`..runup_views.full_spectrum`).
+
+        Parameters
+        ----------
+        station : {"D", "B"}, optional
+            Disk (default) or journal.
+        **kw
+            ``segment`` (s) and ``overlap`` of the windows.
+
+        Returns
+        -------
+        xarray.DataArray
+        """
         from .runup_views import full_spectrum
 
         return full_spectrum(self._ds, station, **kw)
 
     def order_tracking(self, revs: float = 8.0, station: str = "D"):
-        """1x amplitude and phase against speed (:func:`..unbalance.order_tracking`)."""
+        """1x amplitude and phase against speed (:func:`..unbalance.order_tracking`).
+
+        Parameters
+        ----------
+        revs : float, optional
+            Window length in revolutions.
+        station : {"D", "B"}, optional
+            Disk (default) or journal.
+
+        Returns
+        -------
+        UnbalanceResponse
+        """
         from .unbalance import order_tracking
 
         return order_tracking(self._ds, revs, station)
@@ -209,32 +410,114 @@ class RunupAccessor:
         return label or self._ds.attrs.get("variant", "run-up")
 
     def plot_envelope(self, label: str | None = None, axes=None, units="dimensionless"):
+        """Max and min per revolution of journal and disk against speed (fig. 2).
+
+        Parameters
+        ----------
+        label : str, optional
+            Legend name (default the variant).
+        axes : matplotlib axes, optional
+            Draw into them.
+        units : {"dimensionless", "SI"} or Scales, optional
+            omega_bar and clearances, or Hz and um.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
         from ..plots import plot_envelopes
 
         return plot_envelopes({self._label(label): self._ds}, axes, units=units)
 
     def plot_orbits(self, label: str | None = None, units="dimensionless"):
+        """The orbit snapshots (fig. 3).
+
+        Parameters
+        ----------
+        label : str, optional
+            Legend name (default the variant).
+        units : {"dimensionless", "SI"} or Scales, optional
+            Clearances or um.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
         from ..plots import plot_orbits
 
         return plot_orbits({self._label(label): self._ds}, units=units)
 
     def plot_spectrogram(self, var: str = "x_D_bar", **kw):
+        """The spectrogram of ``var`` against speed (names the variant and the dB reference).
+
+        Parameters
+        ----------
+        var : str, optional
+            The series.
+        **kw
+            ``segment`` and ``overlap`` of :func:`spectrogram`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
         from ..plots import plot_spectrogram
 
         return plot_spectrogram(self.spectrogram(var, **kw))
 
     def plot_centreline(self, units="dimensionless", station: str = "B"):
+        """The centreline in the clearance circle (:meth:`centreline`).
+
+        Parameters
+        ----------
+        units : {"dimensionless", "SI"} or Scales, optional
+            Clearances or um.
+        station : {"B", "D"}, optional
+            Journal (default) or disk.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
         from ..plots import plot_centreline
 
         return plot_centreline({self._label(None): self.centreline(station)}, units=units)
 
     def plot_full_spectrum(self, units="dimensionless", station: str = "D", waterfall=False):
+        """The full spectrum against speed, or as a waterfall.
+
+        Parameters
+        ----------
+        units : {"dimensionless", "SI"} or Scales, optional
+            Frequencies and amplitudes in omega_bar and C, or Hz and um.
+        station : {"D", "B"}, optional
+            Disk (default) or journal.
+        waterfall : bool, optional
+            One spectrum per speed instead of the colour map.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
         from ..plots import plot_full_spectrum, plot_waterfall
 
         f = plot_waterfall if waterfall else plot_full_spectrum
         return f(self.full_spectrum(station), units=units)
 
     def plot_time_traces(self, units="dimensionless", t_range=None):
+        """Time traces of the probes (x and y of journal and disk).
+
+        Parameters
+        ----------
+        units : {"dimensionless", "SI"} or Scales, optional
+            Clearances or um.
+        t_range : tuple of float, optional
+            (t0, t1) in s (default the whole run).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
         from ..plots import plot_time_traces
 
         return plot_time_traces(self._ds, units=units, t_range=t_range)
@@ -248,8 +531,24 @@ def whirl_onset(
     """omega_bar of the first spectrogram window where sub-synchronous motion dominates.
 
     The largest amplitude between ``band[0]`` and ``band[1]`` times the rotor frequency
-    must exceed ``level`` times the amplitude at the rotor frequency (1x). Returns None
-    when it never does.
+    must exceed ``level`` times the amplitude at the rotor frequency (1x).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A run-up.
+    band : tuple of float, optional
+        The sub-synchronous band in multiples of the rotor frequency (default 0.3-0.7: oil
+        whirl near 0.5x).
+    level : float, optional
+        How many times the 1x amplitude the band's largest must exceed.
+    var : str, optional
+        The series analysed (:func:`spectrogram`).
+
+    Returns
+    -------
+    float or None
+        omega_bar of that window's centre; None when no window qualifies.
     """
     sp = spectrogram(ds, var)
     f = sp["frequency"].values
@@ -278,6 +577,18 @@ def departure_time(a: xr.Dataset, b: xr.Dataset, rel: float = 0.25) -> float | N
     The orbit size is the per-revolution spread max - min of the disk radius, so that the
     different static sag of rotors of different mass does not count. Both run-ups must
     follow the same speed profile; they are compared at the revolution speeds of ``a``.
+
+    Parameters
+    ----------
+    a, b : xarray.Dataset
+        Two run-ups of the same speed profile (e.g. filled and equivalent mass).
+    rel : float, optional
+        Relative difference that counts (default 0.25).
+
+    Returns
+    -------
+    float or None
+        Time in s; None when they never differ that much.
     """
     w = a["rev_omega_bar"].values
     ea, eb = _spread(a), _spread_on(b, w)
@@ -291,6 +602,18 @@ def exceed_ratio_speed(a: xr.Dataset, b: xr.Dataset, factor: float = 2.0) -> flo
     """First omega_bar where the disk orbit size of ``a`` exceeds ``factor`` times that of ``b``.
 
     Orbit size as in :func:`departure_time`.
+
+    Parameters
+    ----------
+    a, b : xarray.Dataset
+        Two run-ups of the same speed profile.
+    factor : float, optional
+        Ratio that counts (default 2).
+
+    Returns
+    -------
+    float or None
+        omega_bar; None when it never happens.
     """
     w = a["rev_omega_bar"].values
     eb = _spread_on(b, w)
@@ -301,7 +624,20 @@ def exceed_ratio_speed(a: xr.Dataset, b: xr.Dataset, factor: float = 2.0) -> flo
 def orbit_radius(ds: xr.Dataset, omega_bar: float, tol: float = 1e-6) -> float | None:
     """Largest distance of the disk from its mean position in the snapshot at omega_bar.
 
-    None when the run-up recorded no snapshot at that speed (e.g. it ended before).
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A run-up with orbit snapshots.
+    omega_bar : float
+        The snapshot's speed.
+    tol : float, optional
+        How close the snapshot's recorded speed must be.
+
+    Returns
+    -------
+    float or None
+        Radius in clearances; None when the run-up recorded no (finite) snapshot at that
+        speed (e.g. it ended before).
     """
     if "snapshot" not in ds.coords:
         return None

@@ -112,9 +112,40 @@ class RingFit:
     evaluations : int
         Evaluations of the residual vector by the optimiser (each a few ring eigenvalue
         problems per fitting rotor).
+    wall_time : float
+        Wall time of the fit, s.
     variant : str
         "constant" (the paper's spring) or "speed_squared" (k_R = k_R2 omega^2).
-    status, message : str
+    unit : str
+        Speed unit of ``points`` and ``speed_range`` ("Hz" or "rpm").
+    rotor : Dimensional
+        The rotor as given (a filled one counts without its ring).
+    fill : LiquidFill
+        The liquid.
+    status : str
+        "ok", or "bands_differ" when a fitting rotor's ring has another number of unstable bands.
+    message : str
+        The evaluations and the residual in words, or what went wrong.
+    speed_range : tuple of float
+        (f_min, f_max) of the match, in ``unit``.
+    liquid : str
+        The continuous model matched: "inviscid" or "viscous".
+    min_growth : float
+        Growth per radian of rotation below which a speed counted as stable.
+    extra : dict
+        The fit's internals (base rotor, fill groups, Chebyshev intervals, reference speed).
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> fill = lr.LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=0.0,
+    ...                      mass=0.7515)
+    >>> fit = lr.fit_ring(lr.presets.paper(), fill, 300.0, 1500.0, stiffness_factors=(1.0,),
+    ...                   n=12, max_evaluations=200)
+    >>> fit.status, fit.unit, [round(f) for f in fit.speed_range]
+    ('ok', 'Hz', [300, 1500])
+    >>> "k_R2" in fit.report()
+    True
     """
 
     ring: RingParameters
@@ -146,12 +177,33 @@ class RingFit:
         return self.filled.variant("equivalent_mass")
 
     def report(self) -> str:
-        """The match as a Markdown text (parameters, bands, residual)."""
+        """The match as a Markdown text (parameters, bands, residual).
+
+        Returns
+        -------
+        str
+            Markdown: the SI ring parameters, each fitting rotor's bands of both models, the
+            residual and the status.
+        """
         return _report(self)
 
     def plot(self, n_factors: int = 9, n: int = 80):
         """Both stability charts (speed against the shaft-stiffness factor), continuum filled,
-        ring as its stability limit."""
+        ring as its stability limit.
+
+        Parameters
+        ----------
+        n_factors : int
+            Shaft-stiffness factors of the chart, spanning the fitting rotors' (x0.8..1.2 of a
+            single one).
+        n : int
+            Speeds of the chart per factor.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            One axes: speed in ``unit`` against k_D / k_D,0; dotted lines at the fitting rotors.
+        """
         from ..plots import plot_stability_chart
 
         _lo, _hi = self.speed_range
@@ -210,6 +262,10 @@ def _ring_from(x, fq, variant, w_ref) -> RingLiquid:
                       d_zeta=-dz0 * x[1], **kw)  # fmt: skip
 
 
+#: The smallest optimiser budget fit_ring accepts (two DE generations of 24 and a polish).
+MIN_EVALUATIONS = 60
+
+
 def fit_ring(
     rotor: Dimensional,
     fill: LiquidFill,
@@ -251,8 +307,10 @@ def fit_ring(
         Scan points per rotor (band edges are refined between them).
     n_cheb : int, optional
         Chebyshev intervals of the viscous model.
+    unit : {"Hz", "rpm"}
+        Unit of ``f_min`` and ``f_max`` and of the bands in the result.
     max_evaluations : int
-        Budget of objective evaluations of the optimiser.
+        Budget of objective evaluations of the optimiser (at least ``MIN_EVALUATIONS`` = 60).
     min_growth : float
         Growth per radian of rotation, Re(lambda)/omega, below which a speed counts as stable
         for both models (default 1e-3: an e-fold in 160 revolutions). With 0 the weak
@@ -261,6 +319,13 @@ def fit_ring(
     Returns
     -------
     RingFit
+
+    Raises
+    ------
+    ParameterError
+        For an unknown ``variant``, ``supports``, ``model`` or ``unit``, non-positive stiffness
+        factors, f_min >= f_max, fewer than 4 scan points or a budget below
+        ``MIN_EVALUATIONS``.
 
     Examples
     --------
@@ -274,19 +339,8 @@ def fit_ring(
     ('ok', True, True)
     >>> filled = fit.filled  # = p.with_fill(fill, fit.ring); fit.equivalent_mass
     """
-    if variant not in VARIANTS:
-        raise ParameterError(f"variant must be one of {VARIANTS}, got {variant!r}")
-    if supports not in ("rigid", "rotor"):
-        raise ParameterError(f"supports must be 'rigid' or 'rotor', got {supports!r}")
-    if unit not in ("Hz", "rpm"):
-        raise ParameterError(f"unit must be 'Hz' or 'rpm', got {unit!r}")
-    factors = tuple(float(f) for f in stiffness_factors)
-    if not factors or min(factors) <= 0.0:
-        raise ParameterError(
-            f"stiffness_factors must be positive numbers, got {stiffness_factors!r}"
-        )
-    if not (0.0 < f_min < f_max):
-        raise ParameterError(f"need 0 < f_min < f_max, got f_min = {f_min!r}, f_max = {f_max!r}")
+    factors = _check_fit_inputs(variant, supports, unit, stiffness_factors, f_min, f_max)
+    _check_budget(n, max_evaluations)
     min_growth = _floor(min_growth)
     t0 = time.perf_counter()
     base = rotor.variant("empty")
@@ -314,7 +368,49 @@ def fit_ring(
         rbands = [_bands(p.st, ring, p.grid, min_growth) for p in points]
     residual = max(_edge_residual(rb, p.bands, hi) for rb, p in zip(rbands, points, strict=True))
     mismatch = sum(_sym_diff(rb, p.bands, lo, hi) for rb, p in zip(rbands, points, strict=True))
-    rows = [
+    status, message = _fit_verdict(residual, evals)
+    return RingFit(
+        ring_parameters_si(ring, base, fill), ring, residual, mismatch,
+        _band_rows(base, points, rbands, unit), evals, time.perf_counter() - t0, variant, unit,
+        rotor, fill, status, message, (f_min, f_max), lm.name, min_growth,
+        {"base_rotor": base, "fill_groups": fq, "n_cheb": getattr(lm, "n", None), "w_ref": w_ref},
+    )  # fmt: skip
+
+
+def _check_fit_inputs(variant, supports, unit, stiffness_factors, f_min, f_max) -> tuple:
+    """Refuse bad options of :func:`fit_ring` (ParameterError naming the option)."""
+    if variant not in VARIANTS:
+        raise ParameterError(f"variant must be one of {VARIANTS}, got {variant!r}")
+    if supports not in ("rigid", "rotor"):
+        raise ParameterError(f"supports must be 'rigid' or 'rotor', got {supports!r}")
+    if unit not in ("Hz", "rpm"):
+        raise ParameterError(f"unit must be 'Hz' or 'rpm', got {unit!r}")
+    factors = tuple(float(f) for f in stiffness_factors)
+    if not factors or min(factors) <= 0.0:
+        raise ParameterError(
+            f"stiffness_factors must be positive numbers, got {stiffness_factors!r}"
+        )
+    if not (0.0 < f_min < f_max):
+        raise ParameterError(f"need 0 < f_min < f_max, got f_min = {f_min!r}, f_max = {f_max!r}")
+    return factors
+
+
+def _check_budget(n, max_evaluations) -> None:
+    """Refuse scans too coarse to find a band and budgets below one optimiser generation."""
+    if isinstance(n, bool) or not isinstance(n, int) or n < 4:
+        raise ParameterError(f"n must be an integer >= 4 (scan points per rotor), got {n!r}")
+    if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, int) or (
+        max_evaluations < MIN_EVALUATIONS
+    ):
+        raise ParameterError(
+            f"max_evaluations must be an integer >= {MIN_EVALUATIONS} (two generations of the "
+            f"differential evolution and a local polish), got {max_evaluations!r}"
+        )
+
+
+def _band_rows(base, points, rbands, unit: str) -> list[dict]:
+    """Per fitting rotor: its stiffness factor and both models' unstable bands in ``unit``."""
+    return [
         {
             "factor": p.factor,
             "continuum": [tuple(_unit(base, w, unit) for w in b) for b in p.bands],
@@ -322,19 +418,17 @@ def fit_ring(
         }
         for p, rb in zip(points, rbands, strict=True)
     ]
-    status = "ok" if residual < 1.0 else "bands_differ"
-    message = (
-        f"{evals} ring scans; largest band-edge distance {residual * 100:.2f} % of f_max"
-        if residual < 1.0
-        else "the fitted ring has a different number of unstable bands than the continuum "
+
+
+def _fit_verdict(residual: float, evals: int) -> tuple[str, str]:
+    """Status and message of a fit with the largest band-edge distance ``residual``."""
+    if residual < 1.0:
+        edge = f"largest band-edge distance {residual * 100:.2f} % of f_max"
+        return "ok", f"{evals} ring scans; {edge}"
+    return "bands_differ", (
+        "the fitted ring has a different number of unstable bands than the continuum "
         "at some fitting rotor (see points)"
     )
-    return RingFit(
-        ring_parameters_si(ring, base, fill), ring, residual, mismatch, rows, evals,
-        time.perf_counter() - t0, variant, unit, rotor, fill, status, message, (f_min, f_max),
-        lm.name, min_growth,
-        {"base_rotor": base, "fill_groups": fq, "n_cheb": getattr(lm, "n", None), "w_ref": w_ref},
-    )  # fmt: skip
 
 
 def _optimise(points, fq, variant, lo, hi, budget, min_growth):

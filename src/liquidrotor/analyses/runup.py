@@ -7,9 +7,9 @@ is :mod:`.runup_integrator`) in chunks of simulated time
 (progress reports and Ctrl-C between chunks keep what was computed), and
 returns an xarray Dataset with:
 
-* ``t`` (s): decimated time series at ``fs_out`` samples per second: speed,
-  every coordinate in m and in clearance units (``*_bar``), journal eps and gamma,
-  ring angle;
+* ``t`` (s): decimated time series at ``fs_out`` samples per second: speed (Hz), rotor
+  angle, every coordinate in m (the accessor derives clearance units: ``ds.runup["x_D_bar"]``),
+  journal eps and gamma, ring angle and spin;
 * ``revolution``: the envelope, max and min radius of journal and disk in every
   revolution of the rotor (on the dense output, at least 16 points per revolution);
 * ``snapshot`` x ``sample``: orbits over a few revolutions at requested speeds
@@ -36,7 +36,7 @@ import numpy as np
 import xarray as xr
 
 from .. import integrate as ig
-from ..errors import ParameterError
+from ..errors import ParameterError, replace_options
 from ..model.parameters import Dimensional
 from ..model.profiles import SpeedProfile
 from ..model.systems import DimensionalSystem
@@ -80,6 +80,20 @@ class RunupOptions:
     controller : str
         Step-size controller: "predictive" (default) or "pi"
         (:mod:`liquidrotor.integrate.control`).
+
+    Raises
+    ------
+    ParameterError
+        For tolerances, rates, snapshot sizes or a chunk out of range.
+    ParameterError
+        For an eps_contact <= 0 or an unknown controller.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> opts = lr.RunupOptions(rtol=1e-7, fs_out=8192.0, snapshots=(2.0,), method="Rodas5P")
+    >>> opts.method, opts.snapshots
+    ('rodas5p', (2.0,))
     """
 
     rtol: float = 1e-6
@@ -95,21 +109,21 @@ class RunupOptions:
 
     def __post_init__(self) -> None:
         if not (0.0 < self.rtol < 1.0):
-            raise ValueError(f"rtol must be in (0, 1), got {self.rtol!r}")
+            raise ParameterError(f"rtol must be in (0, 1), got {self.rtol!r}")
         if self.atol is not None:
             a = np.atleast_1d(np.asarray(self.atol, dtype=float))
             if not np.all(np.isfinite(a)) or np.any(a <= 0.0):
-                raise ValueError(f"atol must be finite and > 0, got {self.atol!r}")
+                raise ParameterError(f"atol must be finite and > 0, got {self.atol!r}")
         if not (math.isfinite(self.fs_out) and self.fs_out > 0.0):
-            raise ValueError(f"fs_out must be > 0 Hz, got {self.fs_out!r}")
+            raise ParameterError(f"fs_out must be > 0 Hz, got {self.fs_out!r}")
         if self.eps_contact is not None and not (
             isinstance(self.eps_contact, int | float) and 0.0 < self.eps_contact < math.inf
         ):
             raise ParameterError(f"eps_contact must be > 0, got {self.eps_contact!r}")
         if self.snapshot_revs < 1 or self.samples_per_rev < 8:
-            raise ValueError("snapshot_revs must be >= 1 and samples_per_rev >= 8")
+            raise ParameterError("snapshot_revs must be >= 1 and samples_per_rev >= 8")
         if not (self.chunk > 0.0):
-            raise ValueError(f"chunk must be > 0 s, got {self.chunk!r}")
+            raise ParameterError(f"chunk must be > 0 s, got {self.chunk!r}")
         object.__setattr__(self, "snapshots", tuple(float(w) for w in self.snapshots))
         object.__setattr__(self, "method", ig.method_named(self.method).name)
         if self.controller not in ig.control.KINDS:
@@ -163,6 +177,7 @@ def runup(
     options: RunupOptions | None = None,
     progress: Callable[[float, float], None] | None = None,
     label: str | None = None,
+    state0: Sequence[float] | None = None,
     **option_kw,
 ) -> xr.Dataset:
     """Simulate a run-up of a dimensional rotor (section 3.1).
@@ -187,19 +202,34 @@ def runup(
         Called as progress(t, f_hz) after every chunk.
     label : str, optional
         Name stored as ``attrs["variant"]`` (default "filled" or "empty").
+    state0 : sequence of float, optional
+        The state at t = 0 in SI, ordered as ``DimensionalSystem(rotor).state_labels``:
+        positions x_B, y_B, x_D, y_D (m), their velocities (m/s) and, for a filled rotor, the
+        ring's angle (rad) and spin (rad/s) - a kick, or a state taken from another run.
+        Default: the balanced rotor's static equilibrium at the start speed, at rest (the
+        ring spinning with the rotor). ``attrs["start"]`` says which.
+    **option_kw
+        Fields of :class:`RunupOptions` overriding ``options`` (``fs_out``, ``snapshots``,
+        ``eps_contact``, ``method``, ``controller``, ...).
 
     Returns
     -------
     xarray.Dataset
-        See the module docstring; ``ds.attrs["status"]`` says how the run ended.
+        Series on ``t`` (s): ``f_D`` (Hz), ``phi_D``, the coordinates (m), ``eps_B``,
+        ``gamma_B`` (and ring angle and spin); per ``revolution``: ``journal_max/min``,
+        ``disk_max/min`` (clearances), swirl (and ``rev_contact`` with a wall); orbit snapshots
+        on ``snapshot`` x ``sample``. Every variable with units and a long name (the site's
+        reference lists them: Reference, Result files, Run-up). ``ds.attrs["status"]`` says how
+        the run ended, ``ds.attrs["message"]`` where and why.
 
     Raises
     ------
     TypeError
         If the rotor is not :class:`Dimensional`.
-    ValueError
-        For an end time <= 0, a negative or non-finite speed profile, or a start
-        speed at or below sqrt(g / R_F) for a filled rotor.
+    ParameterError
+        For an end time <= 0, a negative or non-finite speed profile, a start
+        speed at or below sqrt(g / R_F) for a filled rotor, or a ``state0`` of the wrong
+        length, not finite, or with the journal outside the bearing model's domain.
 
     Examples
     --------
@@ -211,9 +241,11 @@ def runup(
     _check_rotor(rotor)
     t_end = float(t_end)
     if not (math.isfinite(t_end) and t_end > 0.0):
-        raise ValueError(f"t_end must be a finite time > 0 s (the run starts at 0), got {t_end!r}")
+        raise ParameterError(
+            f"t_end must be a finite time > 0 s (the run starts at 0), got {t_end!r}"
+        )
     given = {k: v for k, v in (("rtol", rtol), ("atol", atol)) if v is not None}
-    opts = replace(options or RunupOptions(), **given, **option_kw)
+    opts = replace_options(options or RunupOptions(), "runup", **given, **option_kw)
     prof = _speed_profile(profile, f0, rate, t_end)
     omega0 = _start_speed(rotor, prof)
     t_liquid = _liquid_limit(rotor, prof, t_end)  # the ring model ends where the speed falls
@@ -221,11 +253,37 @@ def runup(
     _check_size(setup)
     obs = _observers(setup)
     method = _method(opts, setup.atol)
-    run = ig.new_run(initial_state(rotor, omega0), _first_step(setup), setup.sys.n_dof, method)
+    y0 = initial_state(rotor, omega0) if state0 is None else _given_state(setup, state0)
+    run = ig.new_run(y0, _first_step(setup), setup.sys.n_dof, method)
     outcome = _integrate(setup, method, run, obs, progress)
     if t_liquid is not None and outcome.status == "completed":
         outcome = replace(outcome, status="liquid_limit")
-    return runup_dataset(setup, outcome, obs)
+    ds = runup_dataset(setup, outcome, obs)
+    ds.attrs["start"] = "equilibrium" if state0 is None else "state0"
+    return ds
+
+
+def _given_state(setup, state0) -> np.ndarray:
+    """``state0`` checked: its length, finite values, the journal inside the bearing's domain."""
+    labels = setup.sys.state_labels
+    try:
+        y = np.array(state0, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise ParameterError(f"state0 must be {len(labels)} numbers, got {state0!r}") from None
+    if y.size != len(labels):
+        raise ParameterError(
+            f"state0 must have {len(labels)} values ({', '.join(labels)}), got {y.size}"
+        )
+    if not np.all(np.isfinite(y)):
+        raise ParameterError(f"state0 must be finite, got {y.tolist()}")
+    b = setup.rotor.bearing
+    eps = math.hypot(y[0], y[1]) / setup.rotor.C
+    if b.outside_domain(eps):
+        raise ParameterError(
+            f"state0 puts the journal at eps_B = {eps:.4g}, outside the {b.model} "
+            f"bearing's domain (eps_B {'<=' if b.eps_inclusive else '<'} {b.eps_limit:g})"
+        )
+    return y
 
 
 #: Largest memory a run-up's results may take (series, snapshots, envelope), bytes.
@@ -289,11 +347,13 @@ def _start_speed(rotor: Dimensional, prof: SpeedProfile) -> float:
     """omega(0) in rad/s, refused at 0 or, for a filled rotor, at or below sqrt(g/R_F)."""
     omega0 = float(prof.omega(0.0))
     if omega0 <= 0.0:
-        raise ValueError("the run-up must start at a speed > 0 (the equilibrium needs rotation)")
+        raise ParameterError(
+            "the run-up must start at a speed > 0 (the equilibrium needs rotation)"
+        )
     if rotor.is_filled:
         w_min = math.sqrt(rotor.g / rotor.R_F)
         if omega0 <= w_min:
-            raise ValueError(
+            raise ParameterError(
                 f"start speed {omega0 / (2 * math.pi):.4g} Hz is too low for the liquid ring: "
                 f"omega must exceed sqrt(g/R_F) = {w_min:.4g} rad/s "
                 f"({w_min / (2 * math.pi):.4g} Hz) for a circular liquid distribution"

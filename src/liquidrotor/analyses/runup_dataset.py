@@ -96,7 +96,7 @@ def _series(setup: Setup, obs: Observers) -> xr.Dataset:
     ds["f_D"] = ("t", f_hz, {"units": "Hz", "long_name": "rotor speed"})
     ds["phi_D"] = ("t", prof.phi(tt), {"units": "rad", "long_name": "rotor angle"})
     for k, name in enumerate(sys.state_labels[:nd]):
-        ds[name] = ("t", Y[:, k], {"units": "m"})
+        ds[name] = ("t", Y[:, k], {"units": "m", "long_name": _position_name(name)})
     ds["eps_B"] = ("t", np.hypot(Y[:, 0], Y[:, 1]) / C,
                    {"units": "1", "long_name": "journal eccentricity"})  # fmt: skip
     ds["gamma_B"] = ("t", np.arctan2(Y[:, 1], Y[:, 0]),
@@ -107,6 +107,16 @@ def _series(setup: Setup, obs: Observers) -> xr.Dataset:
     return ds
 
 
+_STATIONS = {"B": "journal", "D": "disk", "R": "ring"}
+_AXES = {"x": "x (down, along gravity)", "y": "y (horizontal)"}
+
+
+def _position_name(label: str) -> str:
+    """Long name of a position state, e.g. "x_B" -> "journal displacement x (down, ...)"."""
+    axis, _, station = label.partition("_")
+    return f"{_STATIONS.get(station, station)} displacement {_AXES.get(axis, axis)}"
+
+
 def _envelope(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
     """Max/min radius of journal and disk per rotor revolution (fig. 2)."""
     env = obs.envelope
@@ -114,10 +124,10 @@ def _envelope(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
     rev_f = env.rate[e] / (2 * math.pi)
     ds = ds.assign_coords(revolution=("revolution", env.period[e],
                                       {"long_name": "rotor revolution"}))  # fmt: skip
-    ds["rev_t"] = ("revolution", env.t[e], {"units": "s"})
-    ds["rev_f_D"] = ("revolution", rev_f, {"units": "Hz"})
-    ds["rev_omega_bar"] = ("revolution", 2 * math.pi * rev_f * _time_scale(setup.rotor),
-                           {"units": "1"})  # fmt: skip
+    ds["rev_t"] = ("revolution", env.t[e], {"units": "s", "long_name": "end of the revolution"})
+    ds["rev_f_D"] = ("revolution", rev_f, {"units": "Hz", "long_name": "mean rotor speed"})
+    ds["rev_omega_bar"] = ("revolution", 2 * math.pi * rev_f * _time_scale(setup.rotor), {
+        "units": "1", "long_name": "mean rotor speed omega sqrt(C/g)"})  # fmt: skip
     for q, name in enumerate(("journal_max", "journal_min", "disk_max", "disk_min")):
         ds[name] = ("revolution", env.vals[e, q] / setup.rotor.C,
                     {"units": "1", "long_name": f"{name} radius / C"})  # fmt: skip
@@ -183,10 +193,10 @@ def _snapshots(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
         return ds
     R = np.stack(rows)
     ds = ds.assign_coords(snapshot=("snapshot", np.array(ws), {"long_name": "requested omega_bar"}))
-    ds["snap_t"] = (("snapshot", "sample"), np.stack(tk), {"units": "s"})
+    ds["snap_t"] = (("snapshot", "sample"), np.stack(tk), {"units": "s", "long_name": "time"})
     for k, name in enumerate(setup.sys.state_labels[: setup.sys.n_dof]):
-        ds["snap_" + name + "_bar"] = (("snapshot", "sample"), R[:, :, k] / setup.rotor.C,
-                                       {"units": "1"})  # fmt: skip
+        ds["snap_" + name + "_bar"] = (("snapshot", "sample"), R[:, :, k] / setup.rotor.C, {
+            "units": "1", "long_name": f"{_position_name(name)} / C on the orbit"})  # fmt: skip
     return ds
 
 

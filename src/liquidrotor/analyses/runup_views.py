@@ -37,12 +37,37 @@ def _station(station: str) -> tuple[str, str]:
 def centreline(ds: xr.Dataset, station: str = "B", revs: float = 10.0) -> xr.Dataset:
     """Mean position of a station over windows of ``revs`` revolutions, against speed.
 
+    The shaft-centreline plot of a proximity-probe pair: Hann-weighted means over windows of
+    the rotor angle ``phi_D``.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A run-up (:func:`liquidrotor.runup`).
+    station : {"B", "D", "R"}, optional
+        Journal (default), disk or ring.
+    revs : float, optional
+        Window length in revolutions (>= 1, default 10).
+
     Returns
     -------
     xarray.Dataset
         Dimension ``window``: ``t`` (s), ``f_D`` (Hz), ``omega_bar``, ``x``, ``y`` (mean
         position, clearances, x down), ``eccentricity`` and ``attitude`` (degrees from the
         downward x axis towards y).
+
+    Raises
+    ------
+    ParameterError
+        For an unknown station, revs < 1 or a run-up shorter than one window.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> ds = lr.runup(lr.presets.paper().variant("empty"), t_end=0.05, f0=400.0, rate=0.0)
+    >>> cl = lr.centreline(ds, revs=5)
+    >>> cl.sizes["window"], bool((cl["x"] > 0).all())  # the journal sits below the centre
+    (4, True)
     """
     if not revs >= 1:
         raise ParameterError(f"revs must be >= 1, got {revs!r}")
@@ -82,7 +107,10 @@ def full_spectrum(
 
     Parameters
     ----------
+    ds : xarray.Dataset
+        A run-up (:func:`liquidrotor.runup`).
     station : {"B", "D", "R"}
+        Journal, disk (default) or ring.
     segment : float
         Window length in s (resolution 1/segment Hz).
     overlap : float
@@ -93,6 +121,21 @@ def full_spectrum(
     xarray.DataArray
         (frequency [Hz, signed], window); coordinates ``f_D`` (Hz), ``omega_bar`` and ``t``
         of each window's centre; amplitudes (circle radii) in clearances C.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown station, a segment <= 0, an overlap outside [0, 1) or a run-up too
+        short for a window.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import liquidrotor as lr
+    >>> ds = lr.runup(lr.presets.paper().variant("empty"), t_end=0.05, f0=400.0, rate=0.0)
+    >>> fs = lr.full_spectrum(ds, station="D", segment=0.02)
+    >>> fs.dims, fs.attrs["units"], bool((fs["frequency"] < 0).any())  # backward whirl too
+    (('frequency', 'window'), 'C', True)
     """
     if not (segment > 0 and 0 <= overlap < 1):
         raise ParameterError("segment must be > 0 s and overlap in [0, 1)")

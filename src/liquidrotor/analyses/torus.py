@@ -32,7 +32,7 @@ from ..continuation.shooting import ShootingError, simulate_periods
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from .periodic import find_periodic_orbit, rotor_problem
 
-__all__ = ["TorusSection", "torus_section"]
+__all__ = ["TorusSection", "section_of_orbit", "torus_section"]
 
 
 @dataclass
@@ -42,6 +42,7 @@ class TorusSection:
     Attributes
     ----------
     omega_bar : float
+        The speed omega sqrt(C/g).
     points : numpy.ndarray
         (K, n) states at tau = 2 pi k after the transient.
     center : numpy.ndarray
@@ -53,7 +54,19 @@ class TorusSection:
     kind : str
         "quasi-periodic", "phase-locked p/q", "periodic" or "escaped".
     status, message : str
+        How the simulation ended, in a word and in words.
     state_labels : tuple of str
+        Names of the states (columns of ``points``).
+    attrs : dict
+        Provenance for the Dataset's attributes.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> rigid = lr.Dimensionless(m_B=0.2, m_D=0.8, k_D=200.0, d_a=0.0, rho=1e-3, sigma=1.0)
+    >>> sec = lr.torus_section(rigid, 2.67, periods=50, settle=50)
+    >>> sec.points.shape[0], sec.status, sec.radius > 0
+    (50, 'completed', True)
     """
 
     omega_bar: float
@@ -74,9 +87,27 @@ class TorusSection:
 
     @property
     def locked(self) -> bool:
+        """True when the section is phase-locked (a periodic orbit of the map)."""
         return self.kind.startswith("phase-locked")
 
     def to_dataset(self):
+        """The section as an xarray Dataset.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``section`` on (k, state), the critical-plane coordinate ``w_real``,
+            ``w_imag`` on k, the orbit ``center``; omega_bar, rotation number, kind, status,
+            radius in the attributes.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> rigid = lr.Dimensionless(m_B=0.2, m_D=0.8, k_D=200.0, d_a=0.0, rho=1e-3, sigma=1.0)
+        >>> ds = lr.torus_section(rigid, 2.67, periods=50, settle=50).to_dataset()
+        >>> ds["section"].dims, ds.attrs["omega_bar"]
+        (('k', 'state'), 2.67)
+        """
         import xarray as xr
 
         ds = xr.Dataset(
@@ -94,7 +125,17 @@ class TorusSection:
         return ds
 
     def plot(self, axes=None):
-        """Section in the disk plane and in the critical plane, with the rotation number."""
+        """Section in the disk plane and in the critical plane, with the rotation number.
+
+        Parameters
+        ----------
+        axes : pair of matplotlib.axes.Axes, optional
+            Draw into them.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
         from ..plots import plot_torus_section
 
         return plot_torus_section(self, axes=axes)
@@ -128,16 +169,22 @@ def torus_section(
     Parameters
     ----------
     p : Dimensional or Dimensionless
+        The rotor (with its imbalance).
     omega_bar : float
+        Speed omega sqrt(C/g), past a Neimark-Sacker point of the forced orbit.
     periods, settle : int
         Revolutions recorded, and revolutions of transient dropped before.
     start : numpy.ndarray, optional
         Initial state at tau = 0 (default: x* + 2 ``amplitude`` Re q, next to the unstable
         orbit).
+    amplitude : float, optional
+        Offset of the default start along the critical eigenvector, clearances.
     orbit_guess : numpy.ndarray, optional
         A guess for the periodic orbit x* (e.g. a branch point's state).
-    max_lock, lock_tol :
-        Phase locking is tested up to period ``max_lock`` with tolerance ``lock_tol``.
+    max_lock : int, optional
+        Phase locking is tested up to this period.
+    lock_tol : float, optional
+        Relative tolerance of the locking test.
 
     Returns
     -------
@@ -152,20 +199,77 @@ def torus_section(
     --------
     >>> import liquidrotor as lr
     >>> rigid = lr.Dimensionless(m_B=0.2, m_D=0.8, k_D=200.0, d_a=0.0, rho=1e-3, sigma=1.0)
-    >>> sec = torus_section(rigid, 2.67, periods=200, settle=300)
+    >>> sec = torus_section(rigid, 2.67, periods=100, settle=100)
     >>> sec.kind, round(sec.rotation_number, 2)
     ('quasi-periodic', 0.49)
     """
     q = as_dimensionless(p)
     w = float(omega_bar)
     orb = find_periodic_orbit(q, w, orbit_guess)
+    return section_of_orbit(rotor_problem(q), orb, w, periods=periods, settle=settle,
+                            start=start, amplitude=amplitude, max_lock=max_lock,
+                            lock_tol=lock_tol)  # fmt: skip
+
+
+def section_of_orbit(
+    problem,
+    orbit,
+    omega_bar: float,
+    *,
+    periods: int = 2000,
+    settle: int = 2000,
+    start=None,
+    amplitude: float = 1e-3,
+    max_lock: int = 40,
+    lock_tol: float = 1e-7,
+) -> TorusSection:
+    """The stroboscopic section next to a periodic orbit past its NS point, for any problem.
+
+    The generic part of :func:`torus_section` (which adds the rotor's problem and orbit): the
+    motion started next to the orbit along the critical eigenvector, recorded once per period,
+    projected on the critical mode; rotation number from the angle increments, phase locking
+    up to period ``max_lock``.
+
+    Parameters
+    ----------
+    problem : ForcedProblem
+        The periodically forced system (its period 2 pi / omega_bar in its own time).
+    orbit : PeriodicOrbit
+        The unstable periodic orbit at ``omega_bar`` (``z0``, ``monodromy``, ``multipliers``,
+        ``nsteps``), e.g. from :func:`liquidrotor.continuation.shooting.solve_periodic`.
+    omega_bar : float
+        The forcing parameter of ``problem`` at which ``orbit`` was found.
+    periods, settle, start, amplitude, max_lock, lock_tol
+        As for :func:`torus_section`.
+
+    Returns
+    -------
+    TorusSection
+
+    Raises
+    ------
+    ShootingError
+        If the orbit has no complex multiplier pair outside the unit circle (not past an NS).
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> from liquidrotor.analyses.periodic import rotor_problem
+    >>> rigid = lr.Dimensionless(m_B=0.2, m_D=0.8, k_D=200.0, d_a=0.0, rho=1e-3, sigma=1.0)
+    >>> orb = lr.find_periodic_orbit(rigid, 2.67)
+    >>> sec = section_of_orbit(rotor_problem(rigid), orb, 2.67, periods=100, settle=100)
+    >>> sec.kind
+    'quasi-periodic'
+    """
+    w = float(omega_bar)
+    orb = orbit
     mu = critical_pair(orb.multipliers)
     if mu is None:
         raise ShootingError(f"no complex multiplier pair at omega_bar = {w:.6g}: not past an NS")
     _, qv, pv = eigen_triplet(orb.monodromy, mu)
     x_star = orb.z0[0]
     z = x_star + 2.0 * amplitude * qv.real if start is None else np.asarray(start, dtype=float)
-    prob = rotor_problem(q)
+    prob = problem
     labels = ()
     status, message = "completed", f"{settle} + {periods} revolutions at omega_bar {w:.6g}"
     try:

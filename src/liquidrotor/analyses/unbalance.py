@@ -57,6 +57,7 @@ class UnbalanceResponse:
     X : numpy.ndarray
         Complex amplitudes (n, n_dof) in clearances, x_k ~ Re(X_k e^{i phi_D}).
     dofs : tuple of str
+        Names of the coordinates (columns of ``X``).
     method : str
         "linear", "nonlinear" or "runup".
     stable : numpy.ndarray
@@ -64,6 +65,13 @@ class UnbalanceResponse:
         multipliers of the orbit; all True for a run-up, which has no such notion).
     attrs : dict
         Rotor, status and message.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> r = lr.unbalance_response(lr.presets.paper().variant("empty"), lr.Q_([300.0, 400.0], "Hz"))
+    >>> r.dofs, r.amplitude("x_D").round(4), r.phase_lag("x_D").round(1)
+    (('x_B', 'y_B', 'x_D', 'y_D'), array([0.0585, 0.1033]), array([56.4, 57.8]))
     """
 
     omega_bar: np.ndarray
@@ -73,8 +81,14 @@ class UnbalanceResponse:
     stable: np.ndarray
     attrs: dict = field(default_factory=dict)
 
-    status = property(lambda self: self.attrs["status"])
-    message = property(lambda self: self.attrs["message"])
+    status = property(
+        lambda self: self.attrs["status"],
+        doc='"completed", or "truncated" when the nonlinear branch ended early.',
+    )
+    message = property(
+        lambda self: self.attrs["message"],
+        doc="How the response was computed and where it is not valid, in words.",
+    )
 
     def _col(self, dof: str) -> int:
         if dof not in self.dofs:
@@ -82,22 +96,107 @@ class UnbalanceResponse:
         return self.dofs.index(dof)
 
     def amplitude(self, dof: str = "x_D") -> np.ndarray:
-        """|X| of a coordinate, clearances C."""
+        """|X| of a coordinate, clearances C.
+
+        Parameters
+        ----------
+        dof : str, optional
+            A coordinate of :attr:`dofs` (default the disk's x).
+
+        Returns
+        -------
+        numpy.ndarray
+            One amplitude per speed.
+
+        Raises
+        ------
+        ParameterError
+            For a coordinate the response does not have.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> r = lr.unbalance_response(lr.presets.paper().variant("empty"), [2.0, 2.5])
+        >>> r.amplitude("y_D").shape
+        (2,)
+        """
         return np.abs(self.X[:, self._col(dof)])
 
     def phase_lag(self, dof: str = "x_D") -> np.ndarray:
-        """Lag behind the imbalance seen by a probe along the coordinate, degrees in [0, 360)."""
+        """Lag behind the imbalance seen by a probe along the coordinate, degrees in [0, 360).
+
+        Parameters
+        ----------
+        dof : str, optional
+            A coordinate of :attr:`dofs` (a y probe sits 90 degrees after the x probe).
+
+        Returns
+        -------
+        numpy.ndarray
+            Degrees, one per speed.
+
+        Raises
+        ------
+        ParameterError
+            For a coordinate the response does not have.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> r = lr.unbalance_response(lr.presets.paper().variant("empty"), [2.0])
+        >>> bool(0.0 <= r.phase_lag("x_D")[0] < 360.0)
+        True
+        """
         angle = 0.0 if dof.startswith("x") else math.pi / 2
         return np.degrees(np.mod(-np.angle(self.X[:, self._col(dof)]) - angle, 2 * math.pi))
 
     def major_axis(self, station: str = "D") -> np.ndarray:
-        """Semi-major axis of the 1x orbit ellipse of a station ("B", "D", "R"), clearances."""
+        """Semi-major axis of the 1x orbit ellipse of a station ("B", "D", "R"), clearances.
+
+        The sum of the forward and backward circle radii |x + i y| / 2 + |x - i y| / 2.
+
+        Parameters
+        ----------
+        station : {"D", "B", "R"}, optional
+            Disk (default), journal or ring.
+
+        Returns
+        -------
+        numpy.ndarray
+            One value per speed.
+
+        Raises
+        ------
+        ParameterError
+            For a station the response does not have.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> r = lr.unbalance_response(lr.presets.paper().variant("empty"), lr.Q_([300.0], "Hz"))
+        >>> bool(r.major_axis("D")[0] >= r.amplitude("x_D")[0])
+        True
+        """
         x, y = self.X[:, self._col(f"x_{station}")], self.X[:, self._col(f"y_{station}")]
         fwd, bwd = np.abs(x + 1j * y) / 2, np.abs(x - 1j * y) / 2
         return fwd + bwd
 
     def to_dataset(self):
-        """Amplitudes (C) and phase lags (degrees) per coordinate against speed."""
+        """Amplitudes (C) and phase lags (degrees) per coordinate against speed.
+
+        Returns
+        -------
+        xarray.Dataset
+            ``amplitude`` and ``phase_lag`` on (omega_bar, dof), ``stable`` on omega_bar;
+            ``f_D`` (Hz) for a Dimensional rotor; method, status, message in the attributes.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> ds = lr.unbalance_response(lr.presets.paper().variant("empty"), [2.0, 2.5]).to_dataset()
+        >>> ds["phase_lag"].attrs["units"], ds.attrs["method"]
+        ('degree', 'linear')
+        """
         import xarray as xr
 
         ds = xr.Dataset(
@@ -116,7 +215,36 @@ class UnbalanceResponse:
         return with_si_speeds(ds)
 
     def plot(self, kind: str = "bode", dof: str = "x_D", units: str = "dimensionless", **kw):
-        """Bode (amplitude and phase against speed) or polar plot of one coordinate."""
+        """Bode (amplitude and phase against speed) or polar plot of one coordinate.
+
+        Parameters
+        ----------
+        kind : {"bode", "polar"}, optional
+            The figure.
+        dof : str, optional
+            The coordinate (default the disk's x).
+        units : {"dimensionless", "SI"} or Scales, optional
+            omega_bar and clearances, or Hz and um.
+        **kw
+            Passed to :func:`liquidrotor.plots.plot_bode` or
+            :func:`~liquidrotor.plots.plot_polar`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Raises
+        ------
+        ParameterError
+            For another kind.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> r = lr.unbalance_response(lr.presets.paper().variant("empty"), [2.0, 2.5])
+        >>> len(r.plot("bode", units="SI").axes)
+        2
+        """
         from ..plots import plot_bode, plot_polar
 
         if kind not in ("bode", "polar"):
@@ -208,13 +336,19 @@ def unbalance_response(
 ) -> UnbalanceResponse:
     """Amplitude and phase of the 1x response to the rotor's imbalance against speed.
 
+    Linear: the response of the rotor linearised at its static equilibrium (eqs. 15a-18 with
+    the film's coefficients); nonlinear: the first harmonic of each orbit of the periodic
+    branch (exact).
+
     Parameters
     ----------
     p : Dimensional or Dimensionless
+        The rotor (it must have an imbalance, or ``e_D`` gives one).
     speeds : array_like or pint.Quantity
         Speeds (> 0) as omega_bar or a quantity array (Hz, rpm, rad/s). ``"nonlinear"`` uses
         their range and returns the branch's own points.
     method : {"linear", "nonlinear"}
+        Linearised (default) or from the periodic branch.
     e_D : float or pint.Quantity, optional
         Another imbalance offset: a length (m, or a pint length) for a Dimensional rotor,
         rho = e_D / C for a Dimensionless one.
@@ -227,6 +361,11 @@ def unbalance_response(
     Returns
     -------
     UnbalanceResponse
+
+    Raises
+    ------
+    ParameterError
+        For an unknown method, samples < 16, a rotor without imbalance or bad speeds.
 
     Examples
     --------
@@ -267,6 +406,19 @@ def order_tracking(ds, revs: float = 8.0, station: str = "D") -> UnbalanceRespon
     -------
     UnbalanceResponse
         method "runup", speeds at the window centres.
+
+    Raises
+    ------
+    ParameterError
+        For revs < 1, an unknown station or a run-up shorter than one window.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> ds = lr.runup(lr.presets.paper().variant("empty"), t_end=0.05, f0=400.0, rate=0.0)
+    >>> tr = lr.order_tracking(ds, revs=5)
+    >>> tr.method, tr.omega_bar.size, tr.dofs
+    ('runup', 3, ('x_D', 'y_D'))
     """
     if not revs >= 1:
         raise ParameterError(f"revs must be >= 1 revolution per window, got {revs!r}")

@@ -80,6 +80,8 @@ def continue_whirl_cycle(
         Keyword arguments override its fields (``ds_max``, ``max_points``, ...).
     progress : callable, optional
         Called with every new point.
+    **option_kw
+        Fields of :class:`~liquidrotor.ContinuationOptions` overriding ``options``.
 
     Returns
     -------

@@ -73,27 +73,110 @@ class BearingModel(abc.ABC):
     ) -> np.ndarray:
         """Float array of the compiled kernel.
 
-        ``force_scale`` is the kernels' force unit fb (force = fb * kernel value), ``lscale``
-        the length of one clearance in the state's units and ``velocity_scale`` converts a
-        state velocity into the time unit of the model's coefficients (1 for SI, omega_bar for
-        Table 1's d/dtau).
+        Parameters
+        ----------
+        force_scale : float
+            The kernels' force unit fb: force = fb * kernel value (N for SI systems, S_m in
+            units of m g for Table 1's).
+        lscale : float
+            The length of one clearance in the state's units (C in m for SI, 1 for Table 1's).
+        velocity_scale : float
+            Converts a state velocity into the time unit of the model's coefficients (1 for
+            SI, omega_bar for Table 1's d/dtau).
+
+        Returns
+        -------
+        numpy.ndarray
+            The model's data for the dispatcher (:mod:`liquidrotor.bearings.dispatch`), which
+            selects the evaluation by :attr:`code`.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> lr.ShortBearing().kernel_data(force_scale=6.0, lscale=1.0, velocity_scale=3.0)
+        array([1.])
         """
 
     # ------------------------------------------------------------ for a rotor
     def complete(
         self, *, units: str, B_over_R: float | None = None, R_over_C: float | None = None
     ) -> BearingModel:
-        """The model checked and completed for a rotor in ``units`` "SI" or "dimensionless"
-        with bearing width over radius ``B_over_R`` and radius over clearance ``R_over_C``
-        (both None for a dimensionless rotor, which carries neither)."""
+        """The model checked and completed for a rotor (called when a rotor is constructed).
+
+        Parameters
+        ----------
+        units : {"SI", "dimensionless"}
+            The rotor's unit system.
+        B_over_R : float, optional
+            The rotor's bearing width over radius B_B / R_B (None for a dimensionless
+            rotor, which carries neither ratio).
+        R_over_C : float, optional
+            The rotor's bearing radius over clearance R_B / C (None for a dimensionless rotor).
+
+        Returns
+        -------
+        BearingModel
+            The model to store in the rotor (this one unless the model takes a ratio from it).
+
+        Raises
+        ------
+        ParameterError
+            Where a model refuses the rotor (e.g. coefficients in the other unit system).
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> b = lr.FiniteBearing().complete(units="SI", B_over_R=0.5, R_over_C=1000.0)
+        >>> b.B_over_R
+        0.5
+        """
         return self
 
     def to_dimensionless(self, m: float, C: float, g: float) -> BearingModel:
-        """The model in Table 1's units for a rotor of mass m, clearance C and gravity g."""
+        """The model in Table 1's units for a rotor of mass m, clearance C and gravity g.
+
+        Parameters
+        ----------
+        m : float
+            The rotor's normalising mass m = m_B + m_D (+ m_R), kg.
+        C : float
+            Radial clearance, m.
+        g : float
+            Gravity, m/s^2.
+
+        Returns
+        -------
+        BearingModel
+            The model with its coefficients in Table 1's units (this one if it has none).
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> b = lr.LinearBearing(K=[[1e7, 0], [0, 1e7]], D=[[0, 0], [0, 0]])
+        >>> round(b.to_dimensionless(m=1.0, C=1e-5, g=10.0).K[0][0], 9)  # K C / (m g)
+        10.0
+        """
         return self
 
     def rescaled(self, s: float) -> BearingModel:
-        """The dimensionless model for a rotor whose normalising mass is m / s."""
+        """The dimensionless model for a rotor whose normalising mass is m / s.
+
+        Parameters
+        ----------
+        s : float
+            Mass ratio: the empty variant of a filled rotor has s = 1 / (1 - m_R).
+
+        Returns
+        -------
+        BearingModel
+            The model with its mass-normalised groups times s (this one if it has none).
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> lr.ShortBearing().rescaled(2.0)  # the film force scales with sigma instead
+        ShortBearing()
+        """
         return self
 
     @abc.abstractmethod
@@ -102,16 +185,75 @@ class BearingModel(abc.ABC):
 
         In Table 1's units the film force S_m f(x, y, 0, 0) balances (-1, 0) (the weight m g
         acting along +x, downwards).
+
+        Parameters
+        ----------
+        S_m : float
+            Modified Sommerfeld number sigma omega_bar (Table 1).
+
+        Returns
+        -------
+        tuple of float
+            (x_B, y_B) in clearances.
+
+        Raises
+        ------
+        ParameterError
+            Where the model cannot carry the load inside its domain.
+
+        Examples
+        --------
+        >>> import math
+        >>> import liquidrotor as lr
+        >>> x, y = lr.ShortBearing().static_journal(1.0)
+        >>> round(math.hypot(x, y), 4)  # eccentricity at S_m = 1 (Ocvirk)
+        0.4148
         """
 
     # ------------------------------------------------------------------- TOML
     def to_dict(self) -> dict:
-        """The ``[bearing]`` table: ``{"model": ..., fields}`` (None fields left out)."""
+        """The ``[bearing]`` table: ``{"model": ..., fields}`` (None fields left out).
+
+        Returns
+        -------
+        dict
+            ``{"model": name, field: value, ...}``, the form :func:`bearing_from_dict` reads.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> lr.FiniteBearing(B_over_R=0.5).to_dict()["model"]
+        'finite'
+        """
         return {"model": self.model, **{k: v for k, v in asdict(self).items() if v is not None}}
 
     @classmethod
     def from_dict(cls, d: dict, source: str = "bearing") -> BearingModel:
-        """Inverse of :meth:`to_dict` (without the ``model`` key), naming a bad key."""
+        """Inverse of :meth:`to_dict` (without the ``model`` key), naming a bad key.
+
+        Parameters
+        ----------
+        d : dict
+            The fields of the model.
+        source : str, optional
+            Where the table came from, for messages.
+
+        Returns
+        -------
+        BearingModel
+            An instance of this class.
+
+        Raises
+        ------
+        ParameterError
+            For an unknown key (with a "did you mean") or a bad value.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> lr.FiniteBearing.from_dict({"B_over_R": 0.5}).B_over_R
+        0.5
+        """
         check_keys(f"{source} (model {cls.model!r})", d, [f.name for f in fields(cls)])
         try:
             return cls(**d)
@@ -123,6 +265,29 @@ class BearingModel(abc.ABC):
 
         A model with a wall (:class:`~liquidrotor.bearings.contact.ContactBearing`) returns
         the normal force, the friction force and torque and the contact flag at each state.
+
+        Parameters
+        ----------
+        x, y : array_like
+            Journal position, m.
+        u, v : array_like
+            Journal velocity, m/s.
+        omega : array_like
+            Rotor speed, rad/s.
+        C : float
+            Radial clearance, m.
+
+        Returns
+        -------
+        dict or None
+            For a wall: arrays ``normal`` (N), ``friction`` (N), ``torque`` (N m) and
+            ``in_contact`` (bool); None without a wall.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> lr.ShortBearing().wall_forces(0.0, 0.0, 0.0, 0.0, 100.0, C=1e-5) is None
+        True
         """
         return None
 
@@ -130,12 +295,40 @@ class BearingModel(abc.ABC):
         """The tables of a rotor file that describe the model: ``{"bearing": ...}``.
 
         A model with a wall adds a ``[contact]`` table (see :func:`bearing_from_tables`).
+
+        Returns
+        -------
+        dict
+            Table name -> table.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> lr.RigidBearing().to_tables()
+        {'bearing': {'model': 'rigid'}}
         """
         return {"bearing": self.to_dict()}
 
     # ---------------------------------------------------------------- helpers
     def outside_domain(self, eps) -> np.ndarray:
-        """True where a journal eccentricity lies outside the model's domain."""
+        """True where a journal eccentricity lies outside the model's domain.
+
+        Parameters
+        ----------
+        eps : float or array_like
+            Journal eccentricities (clearances).
+
+        Returns
+        -------
+        numpy.ndarray of bool
+            eps >= :attr:`eps_limit` (or > when :attr:`eps_inclusive`).
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> lr.ShortBearing().outside_domain([0.5, 1.0]).tolist()
+        [False, True]
+        """
         e = np.asarray(eps, dtype=float)
         return e > self.eps_limit if self.eps_inclusive else e >= self.eps_limit
 

@@ -74,6 +74,13 @@ class ContactBearing(BearingModel):
         Bearing radius over clearance (the journal's surface speed R_B omega); a Dimensional
         rotor fills it from R_B / C, a Dimensionless rotor needs it.
     units : {"SI", "dimensionless"}
+        The unit system of the wall's parameters (default "SI"); it must be the rotor's.
+
+    Raises
+    ------
+    ParameterError
+        For a film that is not a film model (or is another ContactBearing), negative or
+        non-finite parameters, h_min outside (0, 0.5) or unknown units.
 
     Examples
     --------
@@ -134,7 +141,33 @@ class ContactBearing(BearingModel):
 
     # ------------------------------------------------------------ compiled side
     def kernel_data(self, *, force_scale, lscale, velocity_scale) -> np.ndarray:
-        """[film code, k, c, mu, v_reg, R/C, eps_clip, eps_limit, film data...] in kernel units."""
+        """[film code, k, c, mu, v_reg, R/C, eps_clip, eps_limit, film data...] in kernel units.
+
+        Parameters
+        ----------
+        force_scale : float
+            The kernels' force unit fb (:meth:`BearingModel.kernel_data`).
+        lscale : float
+            One clearance in the state's length unit.
+        velocity_scale : float
+            State velocity to the coefficients' time unit.
+
+        Returns
+        -------
+        numpy.ndarray
+            The wall's eight numbers, then the film's own kernel data.
+
+        Raises
+        ------
+        ParameterError
+            If ``R_over_C`` is not set (a model not completed by a rotor).
+
+        Examples
+        --------
+        >>> b = ContactBearing(film=None, stiffness=1e9, R_over_C=1000.0)
+        >>> b.kernel_data(force_scale=10.0, lscale=1e-5, velocity_scale=1.0)[:3].tolist()
+        [-1.0, 1000.0, 0.002]
+        """
         if self.R_over_C is None:
             raise ParameterError("ContactBearing.R_over_C is not set (use a Dimensional rotor)")
         if self.film is None:
@@ -158,7 +191,33 @@ class ContactBearing(BearingModel):
 
     # ------------------------------------------------------------ for a rotor
     def complete(self, *, units, B_over_R=None, R_over_C=None) -> ContactBearing:
-        """Complete the film; take R_B / C from a Dimensional rotor; check the unit system."""
+        """Complete the film; take R_B / C from a Dimensional rotor; check the unit system.
+
+        Parameters
+        ----------
+        units : {"SI", "dimensionless"}
+            The rotor's unit system; it must be :attr:`units`.
+        B_over_R : float, optional
+            B_B / R_B, passed on to the film.
+        R_over_C : float, optional
+            R_B / C of a Dimensional rotor (a Dimensionless one needs the field set).
+
+        Returns
+        -------
+        ContactBearing
+            With the completed film and ``R_over_C``.
+
+        Raises
+        ------
+        ParameterError
+            For the other unit system, an R_over_C that differs from the rotor's or none.
+
+        Examples
+        --------
+        >>> b = ContactBearing().complete(units="SI", B_over_R=0.5, R_over_C=1000.0)
+        >>> b.R_over_C
+        1000.0
+        """
         if self.units != units:
             raise ParameterError(
                 f"bearing: a {'Dimensional' if units == 'SI' else 'Dimensionless'} rotor needs "
@@ -182,7 +241,28 @@ class ContactBearing(BearingModel):
         return dataclasses.replace(self, film=film, R_over_C=roc)
 
     def to_dimensionless(self, m: float, C: float, g: float) -> ContactBearing:
-        """k_c C/(m g), c_c sqrt(C/g)/m, v_slip / sqrt(C g); the film converted as well."""
+        """k_c C/(m g), c_c sqrt(C/g)/m, v_slip / sqrt(C g); the film converted as well.
+
+        Parameters
+        ----------
+        m : float
+            The rotor's normalising mass, kg.
+        C : float
+            Radial clearance, m.
+        g : float
+            Gravity, m/s^2.
+
+        Returns
+        -------
+        ContactBearing
+            With ``units="dimensionless"`` (this one if it is already).
+
+        Examples
+        --------
+        >>> b = ContactBearing(stiffness=1e9).to_dimensionless(m=1.0, C=1e-5, g=10.0)
+        >>> round(b.stiffness, 6), b.units
+        (1000.0, 'dimensionless')
+        """
         if self.units == "dimensionless":
             return self
         film = None if self.film is None else self.film.to_dimensionless(m, C, g)
@@ -193,7 +273,24 @@ class ContactBearing(BearingModel):
         )  # fmt: skip
 
     def rescaled(self, s: float) -> ContactBearing:
-        """Stiffness and damping groups times s for a rotor of mass m / s."""
+        """Stiffness and damping groups times s for a rotor of mass m / s.
+
+        Parameters
+        ----------
+        s : float
+            Mass ratio (the empty variant of a filled rotor: 1 / (1 - m_R)).
+
+        Returns
+        -------
+        ContactBearing
+            The film rescaled too.
+
+        Examples
+        --------
+        >>> b = ContactBearing(film=None, stiffness=1000.0, units="dimensionless")
+        >>> b.rescaled(2.0).stiffness
+        2000.0
+        """
         film = None if self.film is None else self.film.rescaled(s)
         return dataclasses.replace(
             self, film=film, stiffness=self.stiffness * s, damping=self.damping * s
@@ -205,6 +302,30 @@ class ContactBearing(BearingModel):
         On the wall the rotating journal slides (v_rel = R_B omega > 0), so friction tilts the
         contact force: the journal climbs against the rotation until film, wall and friction
         together balance the weight.
+
+        Parameters
+        ----------
+        S_m : float
+            Modified Sommerfeld number sigma omega_bar.
+
+        Returns
+        -------
+        tuple of float
+            (x_B, y_B) in clearances (beyond 1 on the wall).
+
+        Raises
+        ------
+        ParameterError
+            If the journal needs the wall and the model is not dimensionless, or no
+            equilibrium on the wall is found within ``max_penetration``.
+
+        Examples
+        --------
+        >>> b = ContactBearing(film=None, friction=0.0, units="dimensionless", stiffness=1e4,
+        ...                    R_over_C=1000.0)
+        >>> x, y = b.static_journal(1.0)  # dry: on the wall, penetrating by 1 / k
+        >>> round(float(x), 6), abs(round(float(y), 6))
+        (1.0001, 0.0)
         """
         if self.film is not None:
             try:
@@ -257,6 +378,11 @@ class ContactBearing(BearingModel):
             ``torque`` (N m on the rotor, R_B times the friction force: negative brakes it),
             ``in_contact`` (bool).
 
+        Raises
+        ------
+        ParameterError
+            For the dimensionless model, or one not completed by a Dimensional rotor.
+
         Examples
         --------
         >>> b = ContactBearing(film=None, stiffness=1e9, damping=0.0, friction=0.2,
@@ -281,11 +407,43 @@ class ContactBearing(BearingModel):
                 "in_contact": fn > 0.0}
 
     def with_film(self, film: BearingModel | None) -> ContactBearing:
-        """The same wall around another film (None: a dry clearance)."""
+        """The same wall around another film (None: a dry clearance).
+
+        Parameters
+        ----------
+        film : BearingModel or None
+            The film model inside the wall.
+
+        Returns
+        -------
+        ContactBearing
+
+        Raises
+        ------
+        ParameterError
+            For a model without a film (RigidBearing) or another ContactBearing.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> ContactBearing().with_film(lr.FiniteBearing()).film.model
+        'finite'
+        """
         return dataclasses.replace(self, film=film)
 
     def to_tables(self) -> dict:
-        """``[bearing]`` (the film) and ``[contact]`` (the wall; ``dry = true`` without film)."""
+        """``[bearing]`` (the film) and ``[contact]`` (the wall; ``dry = true`` without film).
+
+        Returns
+        -------
+        dict
+            Table name -> table, as a rotor file stores them.
+
+        Examples
+        --------
+        >>> ContactBearing(film=None).to_tables()["contact"]["dry"]
+        True
+        """
         wall = {k: v for k, v in self.to_dict().items() if k not in ("model", "film")}
         if self.film is None:
             return {"contact": {**wall, "dry": True}}
@@ -293,7 +451,18 @@ class ContactBearing(BearingModel):
 
     # ------------------------------------------------------------------- TOML
     def to_dict(self) -> dict:
-        """The ``[bearing]`` table with the film as a sub-table."""
+        """The ``[bearing]`` table with the film as a sub-table.
+
+        Returns
+        -------
+        dict
+            ``{"model": "contact", field: value, ..., "film": {...}}`` (no ``film`` when dry).
+
+        Examples
+        --------
+        >>> ContactBearing().to_dict()["film"]
+        {'model': 'short'}
+        """
         d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "film"}
         d = {k: v for k, v in d.items() if v is not None}
         if self.film is not None:
@@ -302,7 +471,30 @@ class ContactBearing(BearingModel):
 
     @classmethod
     def from_dict(cls, d: dict, source: str = "bearing") -> ContactBearing:
-        """Inverse of :meth:`to_dict` (``film`` a table, absent for a dry clearance)."""
+        """Inverse of :meth:`to_dict` (``film`` a table, absent for a dry clearance).
+
+        Parameters
+        ----------
+        d : dict
+            The fields; ``film`` a ``[bearing]``-like table.
+        source : str, optional
+            Where the table came from, for messages.
+
+        Returns
+        -------
+        ContactBearing
+
+        Raises
+        ------
+        ParameterError
+            For a film that is not a table, an unknown key or a bad value.
+
+        Examples
+        --------
+        >>> b = ContactBearing(friction=0.3)
+        >>> ContactBearing.from_dict({k: v for k, v in b.to_dict().items() if k != "model"}) == b
+        True
+        """
         d = dict(d)
         film = d.pop("film", None)
         if film is not None:

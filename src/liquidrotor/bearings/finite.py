@@ -101,7 +101,24 @@ class FiniteBearing(BearingModel):
             raise ParameterError(f"FiniteBearing.n_psi must be >= 8, got {self.n_psi!r}")
 
     def table(self) -> np.ndarray:
-        """The kernel's table (built once per process and cached on disk)."""
+        """The kernel's table (built once per process and cached on disk).
+
+        Returns
+        -------
+        numpy.ndarray
+            The flat table the compiled kernel reads (:mod:`.finite_tables`), cached in
+            ``~/.cache/liquidrotor`` (``$LIQUIDROTOR_CACHE``).
+
+        Raises
+        ------
+        ParameterError
+            If ``B_over_R`` is not set.
+
+        Examples
+        --------
+        >>> FiniteBearing(B_over_R=0.5, n_phi=16, n_z=3, n_eps=8).table().ndim  # a small grid
+        1
+        """
         from .finite_tables import table
 
         if self.B_over_R is None:
@@ -114,12 +131,64 @@ class FiniteBearing(BearingModel):
         )  # fmt: skip
 
     def kernel_data(self, *, force_scale, lscale, velocity_scale) -> np.ndarray:
-        """The table (in the short bearing's force units: the scales do not enter)."""
+        """The table (in the short bearing's force units: the scales do not enter).
+
+        Parameters
+        ----------
+        force_scale : float
+            Unused (:meth:`BearingModel.kernel_data`).
+        lscale : float
+            Unused.
+        velocity_scale : float
+            Unused.
+
+        Returns
+        -------
+        numpy.ndarray
+            :meth:`table`.
+
+        Raises
+        ------
+        ParameterError
+            If ``B_over_R`` is not set.
+
+        Examples
+        --------
+        >>> b = FiniteBearing(B_over_R=0.5, n_phi=16, n_z=3, n_eps=8)
+        >>> d = b.kernel_data(force_scale=1.0, lscale=1.0, velocity_scale=1.0)
+        >>> bool((d == b.table()).all())
+        True
+        """
         return self.table()
 
     def complete(self, *, units, B_over_R=None, R_over_C=None) -> FiniteBearing:
-        """Take the rotor's B_B / R_B (refusing a different one); a Dimensionless rotor must
-        give B_over_R here."""
+        """Take the rotor's B_B / R_B (refusing a different one).
+
+        Parameters
+        ----------
+        units : {"SI", "dimensionless"}
+            The rotor's unit system (either is accepted).
+        B_over_R : float, optional
+            B_B / R_B of a Dimensional rotor; None for a Dimensionless one, which then needs
+            the field set.
+        R_over_C : float, optional
+            Unused.
+
+        Returns
+        -------
+        FiniteBearing
+            With ``B_over_R`` filled in.
+
+        Raises
+        ------
+        ParameterError
+            If the field differs from the rotor's ratio, or neither gives one.
+
+        Examples
+        --------
+        >>> FiniteBearing().complete(units="SI", B_over_R=0.5).B_over_R
+        0.5
+        """
         if B_over_R is None:
             if self.B_over_R is None:
                 raise ParameterError(
@@ -136,7 +205,30 @@ class FiniteBearing(BearingModel):
         return self
 
     def static_journal(self, S_m: float) -> tuple[float, float]:
-        """Eccentricity where S_m |f(eps, 0)| = 1 on the table, attitude from the force."""
+        """Eccentricity where S_m |f(eps, 0)| = 1 on the table, attitude from the force.
+
+        Parameters
+        ----------
+        S_m : float
+            Modified Sommerfeld number sigma omega_bar.
+
+        Returns
+        -------
+        tuple of float
+            (x_B, y_B) in clearances.
+
+        Raises
+        ------
+        ParameterError
+            If the film cannot carry the load within the table (eps <= eps_max).
+
+        Examples
+        --------
+        >>> import math
+        >>> x, y = FiniteBearing(B_over_R=0.5, n_phi=16, n_z=3, n_eps=8).static_journal(1.0)
+        >>> round(math.hypot(x, y), 2)  # coarse grid; the short bearing's is 0.41
+        0.44
+        """
         from .dispatch import bearing_force
 
         def force(e):

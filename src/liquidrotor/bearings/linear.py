@@ -41,6 +41,12 @@ class LinearBearing(BearingModel):
         rotor) or in Table 1's units K C/(m g) and D sqrt(C/g)/m (``units="dimensionless"``).
         The bearing must carry the weight: K has to be invertible.
     units : {"SI", "dimensionless"}
+        The unit system of K and D (default "SI"); it must be the rotor's.
+
+    Raises
+    ------
+    ParameterError
+        For matrices that are not finite 2x2, a singular K or unknown units.
 
     Examples
     --------
@@ -68,13 +74,63 @@ class LinearBearing(BearingModel):
             )
 
     def kernel_data(self, *, force_scale, lscale, velocity_scale) -> np.ndarray:
-        """[K (row-major), D] in kernel units: r = F / fb with x = lscale X, x' = lscale X'."""
+        """[K (row-major), D] in kernel units: r = F / fb with x = lscale X, x' = lscale X'.
+
+        Parameters
+        ----------
+        force_scale : float
+            The kernels' force unit fb (:meth:`BearingModel.kernel_data`).
+        lscale : float
+            One clearance in the state's length unit.
+        velocity_scale : float
+            State velocity to the coefficients' time unit.
+
+        Returns
+        -------
+        numpy.ndarray
+            Eight numbers: K then D, row by row, scaled to the kernel's units.
+
+        Examples
+        --------
+        >>> b = LinearBearing(K=[[2.0, 0], [0, 2.0]], D=[[1.0, 0], [0, 1.0]],
+        ...                   units="dimensionless")
+        >>> b.kernel_data(force_scale=1.0, lscale=1.0, velocity_scale=3.0).tolist()
+        [2.0, 0.0, 0.0, 2.0, 3.0, 0.0, 0.0, 3.0]
+        """
         K = np.array(self.K) * lscale / force_scale
         D = np.array(self.D) * lscale * velocity_scale / force_scale
         return np.concatenate([K.ravel(), D.ravel()])
 
     def complete(self, *, units, B_over_R=None, R_over_C=None) -> LinearBearing:
-        """Refuse coefficients in the other unit system."""
+        """Refuse coefficients in the other unit system.
+
+        Parameters
+        ----------
+        units : {"SI", "dimensionless"}
+            The rotor's unit system; it must be :attr:`units`.
+        B_over_R : float, optional
+            Unused.
+        R_over_C : float, optional
+            Unused.
+
+        Returns
+        -------
+        LinearBearing
+            This model.
+
+        Raises
+        ------
+        ParameterError
+            If the coefficients are in the other unit system.
+
+        Examples
+        --------
+        >>> b = LinearBearing(K=[[4e7, 0], [0, 4e7]], D=[[3e3, 0], [0, 3e3]])
+        >>> b.complete(units="dimensionless")  # doctest: +ELLIPSIS
+        Traceback (most recent call last):
+        ...
+        liquidrotor.errors.ParameterError: bearing: a Dimensionless rotor needs LinearBearing(...
+        """
         if self.units != units:
             hint = "" if units == "SI" else " (K C/(m g), D sqrt(C/g)/m)"
             raise ParameterError(
@@ -84,7 +140,28 @@ class LinearBearing(BearingModel):
         return self
 
     def to_dimensionless(self, m: float, C: float, g: float) -> LinearBearing:
-        """K C/(m g) and D sqrt(C/g)/m."""
+        """K C/(m g) and D sqrt(C/g)/m.
+
+        Parameters
+        ----------
+        m : float
+            The rotor's normalising mass, kg.
+        C : float
+            Radial clearance, m.
+        g : float
+            Gravity, m/s^2.
+
+        Returns
+        -------
+        LinearBearing
+            With ``units="dimensionless"`` (this one if it is already).
+
+        Examples
+        --------
+        >>> b = LinearBearing(K=[[4e7, 0], [0, 4e7]], D=[[3e3, 0], [0, 3e3]])
+        >>> round(b.to_dimensionless(m=1.0, C=1e-5, g=10.0).D[0][0], 9)  # D sqrt(C/g) / m
+        3.0
+        """
         if self.units == "dimensionless":
             return self
         K = np.array(self.K) * C / (m * g)
@@ -92,7 +169,28 @@ class LinearBearing(BearingModel):
         return LinearBearing(K, D, "dimensionless")
 
     def rescaled(self, s: float) -> LinearBearing:
-        """The dimensionless groups for a rotor of mass m / s (K C/(m g), D sqrt(C/g)/m times s)."""
+        """The dimensionless groups for a rotor of mass m / s (K C/(m g), D sqrt(C/g)/m times s).
+
+        Parameters
+        ----------
+        s : float
+            Mass ratio (the empty variant of a filled rotor: 1 / (1 - m_R)).
+
+        Returns
+        -------
+        LinearBearing
+
+        Raises
+        ------
+        ParameterError
+            For SI coefficients (they do not depend on the rotor's mass).
+
+        Examples
+        --------
+        >>> b = LinearBearing(K=[[2.0, 0], [0, 2.0]], D=[[0, 0], [0, 0]], units="dimensionless")
+        >>> b.rescaled(1.5).K[0][0]
+        3.0
+        """
         if self.units != "dimensionless":
             raise ParameterError(
                 "LinearBearing.rescaled: only dimensionless coefficients scale with m"
@@ -100,7 +198,29 @@ class LinearBearing(BearingModel):
         return dataclasses.replace(self, K=np.array(self.K) * s, D=np.array(self.D) * s)
 
     def static_journal(self, S_m: float) -> tuple[float, float]:
-        """-K x = (-1, 0) in units of m g: the static deflection (refused at the wall)."""
+        """-K x = (-1, 0) in units of m g: the static deflection (refused at the wall).
+
+        Parameters
+        ----------
+        S_m : float
+            Modified Sommerfeld number (unused: the deflection does not depend on speed).
+
+        Returns
+        -------
+        tuple of float
+            (x_B, y_B) in clearances.
+
+        Raises
+        ------
+        ParameterError
+            If the deflection reaches the wall (|x| >= 1).
+
+        Examples
+        --------
+        >>> b = LinearBearing(K=[[4.0, 0], [0, 4.0]], D=[[0, 0], [0, 0]], units="dimensionless")
+        >>> b.static_journal(1.0)
+        (0.25, 0.0)
+        """
         x = np.linalg.solve(np.array(self.K), [1.0, 0.0])
         if math.hypot(*x) >= 1.0:
             raise ParameterError(
@@ -109,6 +229,17 @@ class LinearBearing(BearingModel):
         return float(x[0]), float(x[1])
 
     def to_dict(self) -> dict:
-        """The ``[bearing]`` table with K and D as nested lists."""
+        """The ``[bearing]`` table with K and D as nested lists.
+
+        Returns
+        -------
+        dict
+            ``{"model": "linear", "K": [[...], [...]], "D": ..., "units": ...}``.
+
+        Examples
+        --------
+        >>> LinearBearing(K=[[4e7, 0], [0, 4e7]], D=[[0, 0], [0, 0]]).to_dict()["K"]
+        [[40000000.0, 0.0], [0.0, 40000000.0]]
+        """
         return {"model": self.model, "K": [list(r) for r in self.K],
                 "D": [list(r) for r in self.D], "units": self.units}  # fmt: skip

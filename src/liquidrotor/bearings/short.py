@@ -435,11 +435,61 @@ class ShortBearing(BearingModel):
     code = codes.SHORT
 
     def kernel_data(self, *, force_scale, lscale, velocity_scale) -> np.ndarray:
-        """[1.0]: the closed form needs no data (the factor 1 scales the force)."""
+        """[1.0]: the closed form needs no data (the factor 1 scales the force).
+
+        Parameters
+        ----------
+        force_scale : float
+            Unused: the closed form's force is in the kernel's unit already
+            (:meth:`BearingModel.kernel_data`).
+        lscale : float
+            Unused.
+        velocity_scale : float
+            Unused.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``array([1.])``.
+
+        Examples
+        --------
+        >>> ShortBearing().kernel_data(force_scale=2.0, lscale=1.0, velocity_scale=1.0)
+        array([1.])
+        """
         return np.ones(1)
 
     def complete(self, *, units, B_over_R=None, R_over_C=None) -> ShortBearing:
-        """Warn (:class:`ShortBearingWarning`) when B_B >= R_B."""
+        """Warn (:class:`ShortBearingWarning`) when B_B >= R_B.
+
+        Parameters
+        ----------
+        units : {"SI", "dimensionless"}
+            The rotor's unit system (either is accepted).
+        B_over_R : float, optional
+            B_B / R_B of a Dimensional rotor; eq. (6) assumes B_B < R_B.
+        R_over_C : float, optional
+            R_B / C (unused).
+
+        Returns
+        -------
+        ShortBearing
+            This model.
+
+        Warns
+        -----
+        ShortBearingWarning
+            When B_over_R >= 1.
+
+        Examples
+        --------
+        >>> import warnings
+        >>> with warnings.catch_warnings(record=True) as w:
+        ...     warnings.simplefilter("always")
+        ...     _ = ShortBearing().complete(units="SI", B_over_R=1.2)
+        >>> w[0].category.__name__
+        'ShortBearingWarning'
+        """
         if B_over_R is not None and B_over_R >= 1.0:
             warnings.warn(
                 f"B_B / R_B = {B_over_R!r} >= 1: the short-bearing assumption "
@@ -450,7 +500,26 @@ class ShortBearing(BearingModel):
         return self
 
     def static_journal(self, S_m: float) -> tuple[float, float]:
-        """Ocvirk's eccentricity for the load, attitude from atan2(f_t, f_r)."""
+        """Ocvirk's eccentricity for the load, attitude from atan2(f_t, f_r).
+
+        Solves S_m |f_static(eps)| = 1 (:func:`static_bearing_force`, eq. 8 at rest).
+
+        Parameters
+        ----------
+        S_m : float
+            Modified Sommerfeld number sigma omega_bar (> 0).
+
+        Returns
+        -------
+        tuple of float
+            (x_B, y_B) in clearances: x down, the attitude angle towards +y (the rotation).
+
+        Examples
+        --------
+        >>> x, y = ShortBearing().static_journal(10.0)  # light load: near the centre
+        >>> round(math.hypot(x, y), 4), y > 10 * abs(x)  # attitude near 90 degrees
+        (0.0631, True)
+        """
         eps = _static_eccentricity(S_m)
         fr, ft = (float(v) for v in static_bearing_force(eps))
         gamma = math.pi - math.atan2(ft, fr)

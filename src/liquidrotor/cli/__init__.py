@@ -36,5 +36,10 @@ __all__ = ["app", "main"]
 
 
 def main() -> None:  # pragma: no cover - entry point
+    """Run the ``liquidrotor`` command (the console script's entry point).
+
+    Sets up logging of warnings to stderr and runs :data:`app` on ``sys.argv``; exits with
+    the command's code (0 done, 1 failed computation, 2 bad input, 130 Ctrl-C).
+    """
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s: %(message)s")
     app()

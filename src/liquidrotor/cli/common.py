@@ -14,6 +14,7 @@ Conventions of every command:
 from __future__ import annotations
 
 import enum
+import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -30,7 +31,11 @@ from ..io import prepare_output_dir, write_csv, write_netcdf
 from ..model.parameters import VARIANTS
 from ..units import LENGTH_UNITS, SPEED_UNITS, Scales, parse_speed, rotor_scales, speed_to_omega_bar
 
-console = Console(highlight=False, soft_wrap=True)
+#: Width of tables written to a file or pipe (a terminal gives its own): rich's default of 80
+#: columns cut the bifurcation table's words ("supercri…", "equivale…").
+PIPE_WIDTH = 140
+console = Console(highlight=False, soft_wrap=True,
+                  width=None if sys.stdout.isatty() else PIPE_WIDTH)  # fmt: skip
 err = Console(stderr=True, highlight=False, soft_wrap=True)
 
 EXIT_FAILED = 1

@@ -58,7 +58,7 @@ def liquid(
     min_growth: Annotated[float, typer.Option(
         help="Growth per radian of rotation counted as unstable.")] = 1e-3,
     evaluations: Annotated[int, typer.Option(
-        min=1, help="Budget of the fit's evaluations.")] = 400,
+        min=60, help="Budget of the fit's evaluations (>= 60).")] = 400,
     out: OutOpt = Path("results/liquid"),
 ) -> None:  # fmt: skip
     """The liquid from its physical data: ring fitted to the continuous model, charts, report."""

@@ -53,10 +53,11 @@ class PeriodicProblem(ContinuationProblem):
     Parameters
     ----------
     forced : ForcedProblem
+        The forced system.
     lo, hi : float
         Parameter range (the branch ends when it leaves it).
-    shape : (segments, n)
-        Shooting states per X.
+    shape : tuple of int
+        (segments, n): shooting states per X.
     nsteps : int
         RK4 steps per orbit (raised by :meth:`refine` when the stiffness grows).
     """
@@ -75,9 +76,22 @@ class PeriodicProblem(ContinuationProblem):
 
     @property
     def size(self) -> int:
+        """Number of shooting unknowns (segments times n); X has one more, the parameter."""
         return self.shape[0] * self.shape[1]
 
     def split(self, X):
+        """The shooting states and the parameter of a continuation vector.
+
+        Parameters
+        ----------
+        X : numpy.ndarray
+            Continuation vector, length :attr:`size` + 1.
+
+        Returns
+        -------
+        tuple
+            (states of shape ``shape``, parameter value).
+        """
         return X[: self.size].reshape(self.shape), float(X[self.size])
 
     def evaluate(self, X, jacobian=True) -> Evaluation:
@@ -109,12 +123,34 @@ class PeriodicProblem(ContinuationProblem):
         return point.unstable
 
     def fixed(self) -> np.ndarray:
+        """Unit vector along the parameter: it is held when the step count is refined.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         e = np.zeros(self.size + 1)
         e[-1] = 1.0
         return e
 
     def refine(self, X) -> bool:
-        """RK4 must stay stable as the stiffness grows along the branch."""
+        """Raise the RK4 step count where the stiffness has grown (RK4 must stay stable).
+
+        Parameters
+        ----------
+        X : numpy.ndarray
+            A converged continuation vector.
+
+        Returns
+        -------
+        bool
+            True if ``nsteps`` was raised (the point is corrected again).
+
+        Raises
+        ------
+        ShootingError
+            If the orbit would need more than ``MAX_STEPS`` steps.
+        """
         zs, lam = self.split(X)
         need = self.forced.choose_steps(lam, zs[0], minimum=0)
         if need <= self.nsteps:
@@ -125,8 +161,20 @@ class PeriodicProblem(ContinuationProblem):
         return True
 
     def map_jacobian(self, point):
-        """x -> monodromy of the whole orbit from x at the point's parameter (single shooting),
-        for normal forms."""
+        """x -> monodromy of the whole orbit from x at the point's parameter (single shooting).
+
+        For the normal forms (:class:`~.normal_forms.Derivatives`).
+
+        Parameters
+        ----------
+        point : BranchPoint
+            A point of the branch.
+
+        Returns
+        -------
+        callable
+            x -> the monodromy (n x n) of the orbit started at x.
+        """
         lam = point.param
 
         def jac(x):
@@ -152,12 +200,25 @@ class PeriodicContinuation(Continuation):
     Parameters
     ----------
     problem : ForcedProblem
+        The forced system.
     lo, hi : float
         Parameter range; the branch starts at ``lo`` heading up (``direction=+1``) or at ``hi``
         heading down (``direction=-1``) and ends when it leaves the range.
-    options : ContinuationOptions
+    options : ContinuationOptions, optional
+        Steps, tolerances, events (default :class:`ContinuationOptions`).
     start : numpy.ndarray, optional
         Shooting state(s) at the start (default: the problem's guess).
+    direction : {1, -1}, optional
+        Heading up from ``lo`` or down from ``hi``.
+
+    Raises
+    ------
+    TypeError
+        For a problem that is not a :class:`ForcedProblem`.
+    ValueError
+        For a range that is not finite with hi > lo.
+    ShootingError
+        If the first orbit cannot be found.
     """
 
     def __init__(self, problem: ForcedProblem, lo, hi, options=None, start=None, direction=1):
@@ -175,10 +236,12 @@ class PeriodicContinuation(Continuation):
 
     @property
     def nsteps(self) -> int:
+        """RK4 steps per orbit now (raised along the branch as the stiffness grows)."""
         return self.problem.nsteps
 
     @property
     def monodromy_evaluations(self) -> int:
+        """Monodromy matrices computed so far."""
         return self.problem.monodromy_evaluations
 
 
@@ -200,6 +263,7 @@ def continue_problem(
     Parameters
     ----------
     problem : ForcedProblem
+        The forced system.
     lo, hi : float
         Parameter range.
     start : numpy.ndarray, optional
@@ -208,10 +272,13 @@ def continue_problem(
         Keyword arguments override its fields.
     progress : callable, optional
         Called with every new point.
-    direction : +1 or -1
+    direction : {1, -1}, optional
         Start at lo heading up, or at hi heading down.
     attrs : dict, optional
         Provenance for the branch's Dataset.
+    **option_kw
+        Fields of :class:`ContinuationOptions` overriding ``options`` (``ds``, ``max_points``,
+        ``detect``, ...).
 
     Returns
     -------
@@ -221,17 +288,28 @@ def continue_problem(
 
     Examples
     --------
-    >>> import math, numba as nb, numpy as np
-    >>> @nb.njit
-    ... def rhs(tau, z, args, dz, jac, want):  # x' = mu - x^2, y' = -y + cos(tau)
-    ...     dz[0] = args[0] - z[0] * z[0]
-    ...     dz[1] = -z[1] + math.cos(tau)
-    ...     jac[0, 0], jac[0, 1], jac[1, 0], jac[1, 1] = -2.0 * z[0], 0.0, 0.0, -1.0
-    ...     return 0
-    >>> prob = ForcedProblem(rhs, 2, lambda mu: (mu,), "mu", (0, 1, 0, 1))
-    >>> br = continue_problem(prob, -0.5, 1.0, start=np.array([1.0, 0.5]), direction=-1)
-    >>> [(b.kind, abs(round(b.param, 8)), b.criticality) for b in br.bifurcations]
-    [('LP', 0.0, 'nondegenerate')]
+    The rotor's forced orbit (what :func:`liquidrotor.continue_periodic` continues):
+
+    >>> from liquidrotor import presets
+    >>> from liquidrotor.analyses.periodic import rotor_problem
+    >>> br = continue_problem(rotor_problem(presets.paper().variant("equivalent_mass")), 3.8, 4.0)
+    >>> br.status, [(b.kind, round(b.param, 2), b.criticality) for b in br.bifurcations]
+    ('completed', [('PD', 3.9, 'supercritical')])
+
+    Any forced system works the same way, e.g. x' = mu - x^2 (a fold at mu = 0) beside a
+    forced y' = -y + cos(tau) (``tests/model_problems.py``; a right-hand side of one's own is
+    compiled into the RK4 flow on first use, which takes seconds)::
+
+        @nb.njit
+        def rhs(tau, z, args, dz, jac, want):
+            dz[0] = args[0] - z[0] * z[0]
+            dz[1] = -z[1] + math.cos(tau)
+            jac[0, 0], jac[0, 1], jac[1, 0], jac[1, 1] = -2.0 * z[0], 0.0, 0.0, -1.0
+            return 0
+
+        prob = ForcedProblem(rhs, 2, lambda mu: (mu,), "mu", (0, 1, 0, 1))
+        br = continue_problem(prob, -0.5, 1.0, start=np.array([1.0, 0.5]), direction=-1)
+        br.bifurcations  # one LP point at mu = 0, "nondegenerate"
     """
     opts = options or ContinuationOptions()
     if option_kw:

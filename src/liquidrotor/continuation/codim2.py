@@ -60,7 +60,25 @@ CODIM2_DEFAULTS = ContinuationOptions(
 class TwoParameterProblem:
     """A forced system with two parameters: ``make_args(l1, l2)`` -> rhs arguments.
 
-    ``flow``, ``second_order`` as in :class:`~.shooting.ForcedProblem`.
+    Attributes
+    ----------
+    rhs : numba dispatcher
+        ``rhs(tau, z, args, dz, jac, want_jac) -> status`` (0 = ok), as for
+        :class:`~.shooting.ForcedProblem`.
+    n : int
+        State dimension.
+    make_args : callable
+        (l1, l2) -> the ``args`` tuple of ``rhs``.
+    names : tuple of str
+        The two parameters' names (the first is continued on the branch).
+    measure_index : tuple of int
+        State indices of the two amplitude measures.
+    outside_message : str
+        What a nonzero status of ``rhs`` means.
+    flow : callable, optional
+        A cached compiled flow for ``rhs`` (see :class:`~.shooting.ForcedProblem`).
+    second_order : bool
+        z = (q, q') with dq/dtau = q'.
     """
 
     rhs: object
@@ -73,7 +91,18 @@ class TwoParameterProblem:
     second_order: bool = False
 
     def at(self, l2: float) -> ForcedProblem:
-        """The one-parameter problem in lambda_1 at fixed lambda_2."""
+        """The one-parameter problem in lambda_1 at fixed lambda_2.
+
+        Parameters
+        ----------
+        l2 : float
+            The second parameter's value.
+
+        Returns
+        -------
+        ForcedProblem
+            Continued in ``names[0]``.
+        """
         return ForcedProblem(
             self.rhs, self.n, lambda l1: self.make_args(l1, l2), self.names[0],
             self.measure_index, outside_message=self.outside_message, flow=self.flow,
@@ -82,9 +111,14 @@ class TwoParameterProblem:
 
 
 class Turn(Event):
-    """The curve turns in coordinate ``k`` of X: dX_k/ds changes sign (marked, not located)."""
+    """The curve turns in coordinate ``k`` of X: dX_k/ds changes sign, located where the
+    tangent's component vanishes (the extreme value of that parameter along the curve, e.g.
+    the lowest speed of a stability boundary over the second parameter)."""
 
-    locate = False
+    locate = True
+    #: A turn is an extreme of a parameter: flat there, so an arclength of 1e-5 places the
+    #: parameter's value to ~1e-10 (the default 1e-10 cost a hundred corrections per turn).
+    locate_tol = 1e-5
 
     def __init__(self, k: int, name: str) -> None:
         self.k, self.name = k, name
@@ -118,11 +152,13 @@ class MinimallyAugmentedProblem(ContinuationProblem):
     Parameters
     ----------
     two : TwoParameterProblem
+        The system in two parameters.
     kind : MultiplierKind
         Its :meth:`~.kinds.MultiplierKind.condition` is the defining equation.
     nsteps : int
         RK4 steps per period (take the branch's).
-    box : (l1_min, l1_max, l2_min, l2_max)
+    box : tuple of float
+        (l1_min, l1_max, l2_min, l2_max): the curve ends where it leaves the box.
     """
 
     what = "curve"
@@ -192,31 +228,55 @@ def continue_bifurcation_curve(
     Parameters
     ----------
     problem : TwoParameterProblem
+        The system in two parameters.
     bif : Bifurcation
         The starting point (from :func:`~liquidrotor.continue_periodic`).
     l2_start : float
         Value of the second parameter at which ``bif`` was found.
-    box : (l1_min, l1_max, l2_min, l2_max)
-        The curve ends where it leaves the box.
+    box : tuple of float
+        (l1_min, l1_max, l2_min, l2_max): the curve ends where it leaves the box.
     nsteps : int
         RK4 steps per period (take the branch's).
     options : ContinuationOptions, optional
         Default :data:`CODIM2_DEFAULTS` (chord corrector); keyword arguments (``ds``,
         ``ds_min``, ``ds_max``, ``max_points``, ...) override its fields, ``tol`` is
         ``newton_tol``.
-    direction : +1 or -1
+    direction : {1, -1}, optional
         Initial direction in the second parameter.
     progress : callable, optional
         Called with the curve after every new point.
+    tol : float, optional
+        The corrector's tolerance (``newton_tol``).
+    **option_kw
+        Fields of :class:`ContinuationOptions` overriding ``options``.
 
     Returns
     -------
     Codim2Curve
+        Failures end the curve with ``status`` "ended" and a message; the points so far are
+        kept.
 
     Raises
     ------
     ValueError
         If ``bif`` is not of a kind with a codim-2 condition.
+
+    Examples
+    --------
+    The first PD point of the equivalent-mass rotor continued in (omega_bar, sigma) (the
+    rotor's problem in two parameters; its compiled flow is cached):
+
+    >>> import liquidrotor as lr
+    >>> from liquidrotor.analyses.branches import rotor_problem2
+    >>> eqm = lr.presets.paper().variant("equivalent_mass")
+    >>> sigma = eqm.to_dimensionless().sigma
+    >>> br = lr.continue_periodic(eqm, 3.8, 4.0)
+    >>> pd = br.bifurcations[0]
+    >>> curve = continue_bifurcation_curve(rotor_problem2(eqm), pd, sigma,
+    ...                                    (3.8, 4.0, sigma, 1.05 * sigma), nsteps=br.nsteps,
+    ...                                    max_points=3)
+    >>> curve.kind, curve.names, len(curve.l1), curve.l2[-1] > sigma
+    ('PD', ('omega_bar', 'sigma'), 3, True)
     """
     kind = bif.event if isinstance(bif.event, MultiplierKind) else KINDS.get(bif.kind)
     if kind is None:

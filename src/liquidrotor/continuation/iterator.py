@@ -68,8 +68,10 @@ class ContinuationOptions:
         Initial, smallest and largest arclength step.
     max_points : int
         Points at most.
-    newton_tol, newton_max_iter :
-        Corrector tolerance (max |dX|) and iterations at most.
+    newton_tol : float
+        Corrector tolerance (max |dX|), at most 1e-6.
+    newton_max_iter : int
+        Corrector iterations at most.
     segments : int
         Shooting segments (periodic orbits).
     nsteps : int, optional
@@ -149,7 +151,31 @@ class ContinuationOptions:
             raise ParameterError(f"detect: {exc}") from None
 
     def replace(self, **changes) -> ContinuationOptions:
-        """A copy with some fields changed (unknown names are refused)."""
+        """A copy with some fields changed (unknown names are refused).
+
+        Parameters
+        ----------
+        **changes
+            Option names and their new values (validated again).
+
+        Returns
+        -------
+        ContinuationOptions
+
+        Raises
+        ------
+        ParameterError
+            For an unknown option or an invalid value.
+
+        Examples
+        --------
+        >>> ContinuationOptions().replace(max_points=50, corrector="chord").corrector
+        'chord'
+        >>> ContinuationOptions().replace(step=0.1)  # doctest: +ELLIPSIS
+        Traceback (most recent call last):
+        ...
+        liquidrotor.errors.ParameterError: unknown continuation options ['step']; known: ...
+        """
         known = {f.name for f in dataclasses.fields(self)}
         bad = sorted(set(changes) - known)
         if bad:
@@ -158,6 +184,7 @@ class ContinuationOptions:
 
     @property
     def events(self) -> tuple[Event, ...]:
+        """The events to detect as objects (``detect`` with the names resolved)."""
         return self.detect
 
 
@@ -165,7 +192,16 @@ class ContinuationOptions:
 class Evaluation:
     """G(X) (and DG(X)) with what the problem needs to build a point (``data``).
 
-    ``complete`` says whether ``data`` suffices for a point (a cheap residual may not).
+    Attributes
+    ----------
+    G : numpy.ndarray
+        The residual, length N.
+    J : numpy.ndarray or None
+        The Jacobian DG(X), N x (N + 1), when asked for.
+    data : object
+        Whatever the problem's :meth:`ContinuationProblem.point` needs (e.g. the monodromy).
+    complete : bool
+        Whether ``data`` suffices for a point (a cheap residual may not).
     """
 
     G: np.ndarray
@@ -200,32 +236,123 @@ class ContinuationProblem(ABC):
 
     @abstractmethod
     def evaluate(self, X: np.ndarray, jacobian: bool = True) -> Evaluation:
-        """G(X), and DG(X) if ``jacobian`` (raises ShootingError where G is undefined)."""
+        """G(X), and DG(X) if ``jacobian``.
+
+        Parameters
+        ----------
+        X : numpy.ndarray
+            The continuation vector, length N + 1.
+        jacobian : bool, optional
+            Whether DG(X) is needed (the chord corrector asks for it less often).
+
+        Returns
+        -------
+        Evaluation
+
+        Raises
+        ------
+        ShootingError
+            Where G is undefined (e.g. the orbit leaves the model's domain).
+        """
 
     @abstractmethod
     def point(self, X: np.ndarray, ev: Evaluation, tangent: np.ndarray, iterations: int):
-        """The point object of a converged X."""
+        """The point object of a converged X.
+
+        Parameters
+        ----------
+        X : numpy.ndarray
+            The converged continuation vector.
+        ev : Evaluation
+            Its evaluation (complete).
+        tangent : numpy.ndarray
+            The unit tangent at X.
+        iterations : int
+            Corrector iterations spent.
+
+        Returns
+        -------
+        object
+            The problem's point (e.g. :class:`~liquidrotor.continuation.results.BranchPoint`),
+            which the events' test functions read.
+        """
 
     @abstractmethod
     def describe(self, X: np.ndarray) -> str:
-        """Where X is, for messages ("omega_bar = 2.5")."""
+        """Where X is, for messages ("omega_bar = 2.5").
+
+        Parameters
+        ----------
+        X : numpy.ndarray
+            A continuation vector.
+
+        Returns
+        -------
+        str
+        """
 
     def refine(self, X: np.ndarray) -> bool:
-        """Raise the problem's resolution at X if needed; True if it changed (re-correct)."""
+        """Raise the problem's resolution at X if needed; True if it changed (re-correct).
+
+        Parameters
+        ----------
+        X : numpy.ndarray
+            A converged continuation vector.
+
+        Returns
+        -------
+        bool
+            False by default (nothing to refine).
+        """
         return False
 
     def fixed(self) -> np.ndarray | None:
-        """Unit vector of the constraint that holds the parameter(s) after :meth:`refine`."""
+        """Unit vector of the constraint that holds the parameter(s) after :meth:`refine`.
+
+        Returns
+        -------
+        numpy.ndarray or None
+            None by default (a problem that refines returns one).
+        """
         return None
 
     def index(self, point) -> int | None:
-        """An integer that the events explain (unstable multipliers), or None."""
+        """An integer that the events explain (unstable multipliers), or None.
+
+        Parameters
+        ----------
+        point : object
+            A point of the curve.
+
+        Returns
+        -------
+        int or None
+            When it changes between two points more than the located events explain, the
+            step is refined (halved) to find the missed event.
+        """
         return None
 
     def accepted(self, point) -> None:  # noqa: B027 - an optional hook
-        """Called with every point of the curve (e.g. to move a phase condition)."""
+        """Called with every point of the curve (e.g. to move a phase condition).
+
+        Parameters
+        ----------
+        point : object
+            The point just accepted.
+        """
 
     def inside(self, X: np.ndarray) -> bool:
+        """Whether X lies within every one of :attr:`bounds`.
+
+        Parameters
+        ----------
+        X : numpy.ndarray
+            A continuation vector.
+
+        Returns
+        -------
+        bool
+        """
         return all(lo <= X[i] <= hi for i, lo, hi in self.bounds)
 
 
@@ -235,13 +362,15 @@ class Continuation:
     Parameters
     ----------
     problem : ContinuationProblem
+        The curve G(X) = 0.
     X0 : numpy.ndarray
         An approximate first point, corrected under the constraint e^T (X - X0) = 0.
     e : numpy.ndarray
         Unit vector of that constraint (e.g. the parameter held fixed).
-    direction : +1 or -1
+    direction : {1, -1}
         Orientation of the first tangent: sign of t^T e.
-    options : ContinuationOptions
+    options : ContinuationOptions, optional
+        Steps, tolerances and the events to detect (default :class:`ContinuationOptions`).
 
     Attributes
     ----------
@@ -271,7 +400,27 @@ class Continuation:
 
     # ------------------------------------------------------------ corrector
     def correct(self, Xp: np.ndarray, t: np.ndarray, reuse: bool = True):
-        """Newton on [G; t^T (X - Xp)] = 0. Returns (X, evaluation, iterations)."""
+        """Newton (or chord) iteration on [G; t^T (X - Xp)] = 0.
+
+        Parameters
+        ----------
+        Xp : numpy.ndarray
+            The predictor.
+        t : numpy.ndarray
+            Normal of the constraint hyperplane through Xp (the tangent).
+        reuse : bool, optional
+            The chord corrector may start from the last converged point's Jacobian.
+
+        Returns
+        -------
+        tuple
+            (X, evaluation, iterations).
+
+        Raises
+        ------
+        ShootingError
+            If the residual is not finite or the corrector does not converge.
+        """
         o = self.opts
         prob = self.problem
         chord = o.corrector == "chord"
@@ -309,6 +458,20 @@ class Continuation:
         raise ShootingError(f"corrector did not converge in {o.newton_max_iter} iterations")
 
     def tangent(self, J: np.ndarray, t_prev: np.ndarray) -> np.ndarray:
+        """The unit tangent: the null vector of J oriented along the previous tangent.
+
+        Parameters
+        ----------
+        J : numpy.ndarray
+            DG at the point, N x (N + 1).
+        t_prev : numpy.ndarray
+            The previous tangent (t^T t_prev > 0 fixes the orientation).
+
+        Returns
+        -------
+        numpy.ndarray
+            Unit vector, length N + 1.
+        """
         t = np.linalg.solve(np.vstack([J, t_prev]), np.r_[np.zeros(J.shape[0]), 1.0])
         return t / np.linalg.norm(t)
 
@@ -317,7 +480,18 @@ class Continuation:
 
     # ------------------------------------------------------------ iteration
     def start(self):
-        """The first point: X0 corrected with e fixed, tangent oriented by ``direction``."""
+        """The first point: X0 corrected with e fixed, tangent oriented by ``direction``.
+
+        Returns
+        -------
+        tuple
+            (X, tangent, point).
+
+        Raises
+        ------
+        ShootingError
+            If X0 cannot be corrected (the message says where).
+        """
         try:
             X, ev, its = self.correct(self.X0, self.e, reuse=False)
         except (ShootingError, np.linalg.LinAlgError) as exc:
@@ -399,13 +573,38 @@ class Continuation:
 
     # ------------------------------------------------------------ events
     def test_value(self, event: Event, point) -> float:
+        """The event's test function at a point (evaluated once per point and event).
+
+        Parameters
+        ----------
+        event : Event
+            The event.
+        point : object
+            A point of the curve.
+
+        Returns
+        -------
+        float
+            A sign change between consecutive points marks the event.
+        """
         key = (id(point), id(event))
         if key not in self._tests:
             self._tests[key] = (point, float(event.test(point)))
         return self._tests[key][1]
 
     def arc(self, a, b):
-        """Cubic Hermite arc H(s), s in [0, 1], through points a and b, and its chord."""
+        """Cubic Hermite arc H(s), s in [0, 1], through points a and b, and its chord.
+
+        Parameters
+        ----------
+        a, b : object
+            Consecutive points (with ``X`` and ``tangent``).
+
+        Returns
+        -------
+        tuple
+            (H, u, L): the arc as a function of s, the chord's unit vector and its length.
+        """
         Xa, Xb = a.X, b.X
         u = Xb - Xa
         L = float(np.linalg.norm(u))
@@ -420,15 +619,60 @@ class Continuation:
         return H, u, L
 
     def point_at(self, H, u, s: float):
+        """The converged point near H(s), corrected across the chord u.
+
+        Parameters
+        ----------
+        H : callable
+            The arc of :meth:`arc`.
+        u : numpy.ndarray
+            The chord's unit vector.
+        s : float
+            Position on the arc, in [0, 1].
+
+        Returns
+        -------
+        object
+            The problem's point.
+        """
         X, ev, its = self.correct(H(s), u)
-        return self._converged_point(X, ev, u, its)
+        # the point's own tangent (null vector of DG there), not the chord: events whose test
+        # is a tangent component (a curve's turn) are located with it
+        return self._converged_point(X, ev, self.tangent(ev.J, u), its)
 
     def midpoint(self, a, b):
+        """The converged point half way along the arc between a and b.
+
+        Parameters
+        ----------
+        a, b : object
+            Consecutive points.
+
+        Returns
+        -------
+        object
+            The problem's point.
+        """
         H, u, _ = self.arc(a, b)
         return self.point_at(H, u, 0.5)
 
-    def locate(self, a, b, fn):
-        """Zero of fn between consecutive points a and b (Illinois regula falsi on the arc)."""
+    def locate(self, a, b, fn, tol: float | None = None):
+        """Zero of fn between consecutive points a and b (Illinois regula falsi on the arc).
+
+        Parameters
+        ----------
+        a, b : object
+            Consecutive points with fn of opposite signs.
+        fn : callable
+            point -> float (an event's locator).
+        tol : float, optional
+            Arclength tolerance (default the options' ``locate_tol``).
+
+        Returns
+        -------
+        tuple
+            (point, s): the located point and its position on the arc.
+        """
         H, u, L = self.arc(a, b)
         s0, s1, f0, f1 = 0.0, 1.0, fn(a), fn(b)
         best, sb = b, 1.0
@@ -452,7 +696,7 @@ class Continuation:
                 if side == 1:
                     f1 *= 0.5
                 side = 1
-            if abs(s1 - s0) * L < self.opts.locate_tol:
+            if abs(s1 - s0) * L < (self.opts.locate_tol if tol is None else tol):
                 break
         return best, sb
 
@@ -465,7 +709,7 @@ class Continuation:
             pt, s = b, 1.0
             if event.locate:
                 try:
-                    pt, s = self.locate(a, b, event.locator(a, b))
+                    pt, s = self.locate(a, b, event.locator(a, b), event.locate_tol)
                 except (ShootingError, np.linalg.LinAlgError) as exc:
                     log.warning("could not locate %s between points %d and %d: %s",
                                 event.name, index, index + 1, exc)  # fmt: skip

@@ -25,6 +25,7 @@ a given radius"): pass it in ``ContinuationOptions(detect=(..., MyKind()))``.
 
 from __future__ import annotations
 
+import abc
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -65,7 +66,24 @@ __all__ = [
 def bialternate(A: np.ndarray) -> np.ndarray:
     """Bialternate product A (.) A (dimension n(n-1)/2), rows/columns (p, q) with p > q.
 
-    (A (.) A)_{(p,q),(r,s)} = a_pr a_qs - a_ps a_qr; its eigenvalues are mu_i mu_j, i < j.
+    (A (.) A)_{(p,q),(r,s)} = a_pr a_qs - a_ps a_qr; its eigenvalues are mu_i mu_j, i < j
+    (the NS test function det(A (.) A - I) vanishes at a pair mu_1 mu_2 = 1).
+
+    Parameters
+    ----------
+    A : numpy.ndarray
+        Square matrix, n x n.
+
+    Returns
+    -------
+    numpy.ndarray
+        n(n-1)/2 square.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> sorted(np.linalg.eigvals(bialternate(np.diag([1.0, 2.0, 3.0]))).real.tolist())
+    [2.0, 3.0, 6.0]
     """
     n = A.shape[0]
     p, q = np.tril_indices(n, -1)
@@ -84,8 +102,14 @@ def critical_pair(mu: np.ndarray) -> complex | None:
 class Classified:
     """What a located zero of a test function is.
 
-    ``label`` is the readable kind ("NS", "neutral_saddle", ...), ``bifurcation`` whether it
-    counts among a branch's bifurcations, ``angle`` arg(mu) of a critical complex pair.
+    Attributes
+    ----------
+    label : str
+        The readable kind ("NS", "neutral_saddle", ...).
+    bifurcation : bool
+        Whether it counts among a branch's bifurcations.
+    angle : float or None
+        arg(mu) of a critical complex pair, rad.
     """
 
     label: str
@@ -97,7 +121,16 @@ class Classified:
 class Condition:
     """A codim-2 defining function g(M) = 0 with its derivative dg = Re(c w^H dM v).
 
-    ``angle`` is arg(mu) of the critical pair (NS), else None.
+    Attributes
+    ----------
+    g : float
+        The defining function's value at M.
+    c : complex
+        Factor of its derivative.
+    w, v : numpy.ndarray
+        Left and right vectors of its derivative.
+    angle : float or None
+        arg(mu) of the critical pair (NS), else None.
     """
 
     g: float
@@ -107,7 +140,7 @@ class Condition:
     angle: float | None = None
 
 
-class Event:
+class Event(abc.ABC):
     """A detectable event: a scalar test function of the points of a curve.
 
     Subclasses set ``name`` and implement :meth:`test`; the other methods have defaults.
@@ -122,19 +155,65 @@ class Event:
     marker: str = "x"
     #: The curve ends at this event (e.g. where it reaches a wall).
     terminal: bool = False
+    #: Arclength tolerance of its location (None: the options' ``locate_tol``).
+    locate_tol: float | None = None
 
+    @abc.abstractmethod
     def test(self, point) -> float:
-        raise NotImplementedError
+        """The test function: its sign changes between consecutive points mark the event.
+
+        Parameters
+        ----------
+        point : object
+            A point of the curve (e.g. a :class:`~liquidrotor.continuation.BranchPoint`).
+
+        Returns
+        -------
+        float
+        """
 
     def locator(self, a, b) -> Callable:
-        """The function whose zero between points a and b is located (default :meth:`test`)."""
+        """The function whose zero between points a and b is located (default :meth:`test`).
+
+        Parameters
+        ----------
+        a, b : object
+            The consecutive points that bracket the event.
+
+        Returns
+        -------
+        callable
+            point -> float.
+        """
         return self.test
 
     def classify(self, point) -> Classified:
+        """What the located point is (default: this event's ``name``, a bifurcation).
+
+        Parameters
+        ----------
+        point : object
+            The located point.
+
+        Returns
+        -------
+        Classified
+        """
         return Classified(self.name)
 
     def explains(self, label: str) -> int:
-        """Multipliers that cross the unit circle at an event classified as ``label``."""
+        """Multipliers that cross the unit circle at an event classified as ``label``.
+
+        Parameters
+        ----------
+        label : str
+            A :attr:`Classified.label`.
+
+        Returns
+        -------
+        int
+            0 by default (LP and PD: 1, NS: 2).
+        """
         return 0
 
     def __repr__(self) -> str:
@@ -148,11 +227,37 @@ class MultiplierKind(Event):
     coefficient: str | None = None
 
     def condition(self, M: np.ndarray) -> Condition:
-        """The codim-2 defining condition at M (minimally augmented system)."""
-        raise NotImplementedError(f"{self.name} has no codim-2 condition")
+        """The codim-2 defining condition at M (minimally augmented system).
+
+        Parameters
+        ----------
+        M : numpy.ndarray
+            The monodromy (period-map Jacobian).
+
+        Returns
+        -------
+        Condition
+
+        Raises
+        ------
+        TypeError
+            For a kind without a codim-2 condition (it defines no two-parameter curve).
+        """
+        raise TypeError(f"{self.name} has no codim-2 condition: no two-parameter curve")
 
     def normal_form(self, derivatives: Derivatives) -> NormalForm | None:
-        """The critical normal form at the located point (derivatives of the map there)."""
+        """The critical normal form at the located point (derivatives of the map there).
+
+        Parameters
+        ----------
+        derivatives : Derivatives
+            Directional derivatives of the monodromy at the located point.
+
+        Returns
+        -------
+        NormalForm or None
+            None for a kind without a normal form.
+        """
         return None
 
 

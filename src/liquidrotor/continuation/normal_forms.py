@@ -81,6 +81,7 @@ class NormalForm:
     name : str
         "a" (fold), "c" (flip), "d" (Neimark-Sacker), "l1" (Hopf).
     coefficient : float
+        The coefficient's value (its sign decides the criticality, see ``definition``).
     error : float
         Estimated absolute error (difference of the values at steps h and 2 h).
     criticality : str
@@ -104,6 +105,7 @@ class Derivatives:
     jacobian : callable
         x -> A(x) (n x n), e.g. the monodromy of the map at a perturbed state.
     x0 : numpy.ndarray
+        The point of the derivatives.
     A0 : numpy.ndarray, optional
         A(x0) when the caller has it.
     h : float, optional
@@ -127,7 +129,25 @@ class Derivatives:
         return self._pairs[key]
 
     def first(self, v: np.ndarray) -> np.ndarray:
-        """D_v A for a real or complex direction v (complex: linear in Re v, Im v)."""
+        """D_v A for a real or complex direction v (complex: linear in Re v, Im v).
+
+        Parameters
+        ----------
+        v : numpy.ndarray
+            Direction (real or complex).
+
+        Returns
+        -------
+        numpy.ndarray
+            (A(x0 + h v) - A(x0 - h v)) / (2 h), n x n.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> d = Derivatives(lambda x: np.diag(x**2), np.array([1.0, 2.0]))
+        >>> np.round(d.first(np.array([1.0, 0.0])), 8).tolist()  # d/dx0 of diag(x0^2, x1^2)
+        [[2.0, 0.0], [0.0, 0.0]]
+        """
         v = np.asarray(v)
         if np.iscomplexobj(v):
             return self.first(v.real) + 1j * self.first(v.imag)
@@ -135,11 +155,40 @@ class Derivatives:
         return (Ap - Am) / (2.0 * self.h)
 
     def second(self, v: np.ndarray) -> np.ndarray:
-        """D_v^2 A for a real direction v."""
+        """D_v^2 A for a real direction v.
+
+        Parameters
+        ----------
+        v : numpy.ndarray
+            Real direction.
+
+        Returns
+        -------
+        numpy.ndarray
+            (A(x0 + h v) - 2 A(x0) + A(x0 - h v)) / h^2, n x n.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> d = Derivatives(lambda x: np.diag(x**2), np.array([1.0, 2.0]))
+        >>> np.round(d.second(np.array([0.0, 1.0])), 6).tolist()
+        [[0.0, 0.0], [0.0, 2.0]]
+        """
         Ap, Am = self._pair(np.asarray(v, dtype=float))
         return (Ap - 2.0 * self.A0 + Am) / self.h**2
 
     def with_step(self, h: float) -> Derivatives:
+        """The same derivatives with another step (for the error estimate at 2 h).
+
+        Parameters
+        ----------
+        h : float
+            The new step.
+
+        Returns
+        -------
+        Derivatives
+        """
         return Derivatives(self.jacobian, self.x0, self.A0, h)
 
 

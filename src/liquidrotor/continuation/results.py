@@ -21,9 +21,30 @@ __all__ = ["Bifurcation", "Branch", "BranchPoint", "Codim2Curve", "CurvePoint"]
 class BranchPoint:
     """One converged point of a branch of periodic orbits.
 
-    ``X`` is the continuation vector (shooting states, then the parameter; a cycle also has its
-    period), ``monodromy`` the Jacobian of the period (or Poincare) map whose eigenvalues are
-    ``multipliers`` (descending modulus; a cycle's trivial multiplier 1 is left out).
+    Attributes
+    ----------
+    param : float
+        The continuation parameter's value.
+    omega_bar : float
+        Speed omega sqrt(C/g) of the orbit.
+    zs : numpy.ndarray
+        Shooting states, shape (segments, n); row 0 is the state at tau = 0 (clearance units).
+    multipliers : numpy.ndarray
+        Eigenvalues of ``monodromy``, by descending modulus (a cycle's trivial multiplier 1
+        is left out).
+    monodromy : numpy.ndarray
+        Jacobian of the period (or Poincare) map.
+    max_eps, max_disk : float
+        Amplitude measures over the orbit (journal eccentricity, disk radius / C).
+    tangent : numpy.ndarray
+        Unit tangent of the branch in the continuation vector's space.
+    newton_iterations : int
+        Corrector iterations of this point.
+    X : numpy.ndarray
+        The continuation vector: shooting states, then the parameter (a cycle also has its
+        period).
+    period : float
+        Length of the orbit in tau (2 pi for the forced orbit).
     """
 
     param: float
@@ -40,6 +61,7 @@ class BranchPoint:
 
     @property
     def stable(self) -> bool:
+        """All multipliers strictly inside the unit circle."""
         return bool(np.abs(self.multipliers).max() < 1.0)
 
     @property
@@ -76,6 +98,16 @@ class Bifurcation:
         Length of the orbit in tau.
     max_eps, max_disk : float
         The amplitude measures of the orbit at the point.
+    event : Event
+        The event object that located the point (its ``matcont`` label and ``marker``).
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> br = lr.continue_periodic(lr.presets.paper().variant("equivalent_mass"), 3.8, 4.0)
+    >>> b = br.bifurcations[0]
+    >>> b.kind, round(b.omega, 3), b.criticality, b.coefficient_name
+    ('PD', 3.9, 'supercritical', 'c')
     """
 
     kind: str
@@ -93,22 +125,28 @@ class Bifurcation:
 
     @property
     def frequency_ratio(self) -> float | None:
+        """NS: angle / (2 pi), the torus frequency over the forcing frequency; else None."""
         return None if self.angle is None else self.angle / (2 * math.pi)
 
     @property
     def criticality(self) -> str | None:
+        """The normal form's verdict ("supercritical", "subcritical", "degenerate"; a fold
+        "nondegenerate" or "degenerate"); None when not computed."""
         return None if self.normal_form is None else self.normal_form.criticality
 
     @property
     def coefficient(self) -> float | None:
+        """The normal-form coefficient (c for PD, d for NS, a for LP; :attr:`definition`)."""
         return None if self.normal_form is None else self.normal_form.coefficient
 
     @property
     def coefficient_name(self) -> str | None:
+        """Name of :attr:`coefficient`: "c", "d" or "a"."""
         return None if self.normal_form is None else self.normal_form.name
 
     @property
     def coefficient_error(self) -> float | None:
+        """Estimated error of :attr:`coefficient` (from a second difference step)."""
         return None if self.normal_form is None else self.normal_form.error
 
     @property
@@ -144,9 +182,11 @@ class Branch:
     Attributes
     ----------
     parameter : str
+        Name of the continuation parameter ("omega_bar" or a Table 1 group).
     attrs : dict
         Provenance written into the Dataset's attributes (the rotor's parameters, ...).
     points : list of BranchPoint
+        The converged points in the order computed.
     events : list of Bifurcation
         Every located special point in the order met (bifurcations, neutral saddles, user
         events).
@@ -154,6 +194,17 @@ class Branch:
         How and where the branch ended.
     newton_iterations, monodromy_evaluations, nsteps : int
         Work done; RK4 steps per orbit at the end.
+    criticality_evaluations : int
+        Monodromy evaluations spent on normal forms.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> br = lr.continue_periodic(lr.presets.paper().variant("empty"), 2.0, 2.2)
+    >>> br.status, br.parameter, bool(br.stable.all()), round(float(br.omega[-1]), 3)
+    ('completed', 'omega_bar', True, 2.2)
+    >>> ds = br.to_dataset()  # to_netcdf("branch.nc")
+    >>> fig = br.plot()  # fig. 4 left
     """
 
     parameter: str
@@ -189,7 +240,24 @@ class Branch:
     period = property(lambda self: self._column("period"), doc="Orbit length in tau.")
 
     def to_dataset(self):
-        """The branch as an xarray Dataset (special points in their own dimension)."""
+        """The branch as an xarray Dataset (special points in their own dimension).
+
+        Returns
+        -------
+        xarray.Dataset
+            On ``point``: ``omega_bar``, ``stable``, ``max_eps_B``, ``max_disk`` (clearances),
+            ``period`` and the multipliers; the special points on ``special`` (``bif_kind``,
+            ``bif_omega_bar``, criticality, MATCONT's label); status, message and the rotor's
+            parameters in the attributes.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> br = lr.continue_periodic(lr.presets.paper().variant("empty"), 2.0, 2.2)
+        >>> ds = br.to_dataset()
+        >>> ds.attrs["status"], ds["omega_bar"].dims
+        ('completed', ('point',))
+        """
         import xarray as xr
 
         mu = self.multipliers
@@ -221,8 +289,33 @@ class Branch:
         return ds
 
     def plot(self, ax=None, label=None, style=None, measure="max_disk"):
-        """Fig. 4 left: amplitude against the parameter; solid stable, dashed unstable, marks at
-        the special points."""
+        """Fig. 4 left: amplitude against the parameter; solid stable, dashed unstable.
+
+        The special points are marked (:func:`liquidrotor.plots.plot_branch`, which also takes
+        ``units``).
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Draw into it (several branches on one axes).
+        label : str, optional
+            Legend name of the curve.
+        style : dict, optional
+            Line properties; ``color`` is used.
+        measure : {"max_disk", "max_eps"}, optional
+            Amplitude on the vertical axis: max disk radius / C or max journal eccentricity.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> br = lr.continue_periodic(lr.presets.paper().variant("empty"), 2.0, 2.2)
+        >>> br.plot(measure="max_eps").axes[0].get_ylabel()
+        'max ε_B [-]'
+        """
         from ..plots import plot_branch
 
         return plot_branch(self, ax=ax, label=label, style=style, measure=measure)
@@ -256,7 +349,27 @@ def _special(ds, events) -> None:
 
 @dataclass(frozen=True)
 class CurvePoint:
-    """One point of a codim-2 curve: parameters, state, multipliers, critical angle."""
+    """One point of a codim-2 curve: parameters, state, multipliers, critical angle.
+
+    Attributes
+    ----------
+    l1, l2 : float
+        The two parameters (l1 usually omega_bar).
+    state : numpy.ndarray
+        State at tau = 0 of the orbit at the point.
+    multipliers : numpy.ndarray
+        Floquet multipliers, by descending modulus.
+    monodromy : numpy.ndarray
+        Jacobian of the period map.
+    angle : float or None
+        NS: arg of the critical pair, rad; None for PD and LP.
+    tangent : numpy.ndarray
+        Unit tangent of the curve.
+    newton_iterations : int
+        Corrector iterations of this point.
+    X : numpy.ndarray
+        The continuation vector.
+    """
 
     l1: float
     l2: float
@@ -270,6 +383,7 @@ class CurvePoint:
 
     @property
     def unstable(self) -> int:
+        """Multipliers outside the unit circle."""
         return unstable_count(self.multipliers)
 
 
@@ -280,16 +394,33 @@ class Codim2Curve:
     Attributes
     ----------
     kind : str
-    names : (str, str)
+        "NS", "PD" or "LP".
+    names : tuple of str
+        The two parameters' names, e.g. ("omega_bar", "sigma").
     l1, l2 : list of float
         The two parameters along the curve.
     angle : list of float
         NS angle theta (rad) along the curve (empty for PD/LP).
     states : list of numpy.ndarray
-    events : list of (str, float, float, str)
+        The orbit's state at tau = 0 at every point.
+    events : list of tuple
         ("turn", l1, l2, which parameter), ("resonance 1:k", l1, l2, "") in the order met.
-    status, message : how and where the curve ended.
+    status, message : str
+        How and where the curve ended.
     monodromy_evaluations : int
+        Work done.
+    attrs : dict
+        Provenance written into the Dataset's attributes (the rotor's parameters, ...).
+
+    Examples
+    --------
+    Built by :func:`liquidrotor.continue_ns_curve` (fig. 4 right); by hand:
+
+    >>> c = Codim2Curve("NS", ("omega_bar", "sigma"), l1=[5.6, 5.7], l2=[1.0, 1.1],
+    ...                 angle=[1.2, 1.25], status="completed")
+    >>> w, s, th = c.arrays()
+    >>> w.tolist(), list(c.to_dataset().data_vars)
+    ([5.6, 5.7], ['omega_bar', 'sigma', 'angle', 'frequency_ratio'])
     """
 
     kind: str
@@ -305,9 +436,37 @@ class Codim2Curve:
     attrs: dict = field(default_factory=dict)
 
     def arrays(self):
+        """The curve as arrays.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            (l1, l2, angle); angle is empty for PD and LP curves.
+
+        Examples
+        --------
+        >>> Codim2Curve("PD", ("omega_bar", "sigma"), l1=[4.0], l2=[2.0]).arrays()[2].size
+        0
+        """
         return np.array(self.l1), np.array(self.l2), np.array(self.angle)
 
     def to_dataset(self):
+        """The curve as an xarray Dataset.
+
+        Returns
+        -------
+        xarray.Dataset
+            The two parameters (and for NS the angle, rad, and the frequency ratio) on
+            ``point``, the events on ``event``; kind, status and message in the attributes.
+
+        Examples
+        --------
+        >>> c = Codim2Curve("PD", ("omega_bar", "sigma"), l1=[4.0, 4.1], l2=[2.0, 2.2],
+        ...                 events=[("turn", 4.1, 2.2, "omega_bar")])
+        >>> ds = c.to_dataset()
+        >>> ds.attrs["kind"], ds["event_name"].values.tolist()
+        ('PD', ['turn'])
+        """
         import xarray as xr
 
         l1, l2, th = self.arrays()
@@ -327,6 +486,28 @@ class Codim2Curve:
         return ds
 
     def plot(self, ax=None, label=None, style=None):
+        """Fig. 4 right: the curve in its two parameters, turns and resonances marked.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Draw into it.
+        label : str, optional
+            Legend name of the curve.
+        style : dict, optional
+            Line properties; ``color`` is used.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Examples
+        --------
+        >>> c = Codim2Curve("NS", ("omega_bar", "sigma"), l1=[5.6, 5.7], l2=[1.0, 1.1],
+        ...                 angle=[1.2, 1.25], status="completed")
+        >>> c.plot().axes[0].get_title()
+        'curve of NS points'
+        """
         from ..plots import plot_codim2
 
         return plot_codim2(self, ax=ax, label=label, style=style)

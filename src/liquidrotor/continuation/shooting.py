@@ -41,7 +41,20 @@ MAX_STEPS = 200_000
 
 
 class ShootingError(RuntimeError):
-    """Newton's method for the periodic orbit failed (message says where and why)."""
+    """Newton's method for the periodic orbit failed (message says where and why).
+
+    Also raised where the orbit leaves the model's domain (the journal at the wall) and where
+    one period would need more than :data:`MAX_STEPS` RK4 steps.
+
+    Examples
+    --------
+    >>> from liquidrotor import ShootingError, find_periodic_orbit, presets
+    >>> try:
+    ...     find_periodic_orbit(presets.paper().variant("empty"), 2.0, max_iter=1)
+    ... except ShootingError as exc:
+    ...     print(str(exc)[:36])
+    Newton did not converge in 1 iterati
+    """
 
 
 @dataclass(frozen=True)
@@ -108,6 +121,7 @@ class ForcedProblem:
 
     @property
     def half(self) -> int:
+        """Number of coordinates q of a second-order system z = (q, q'); 0 otherwise."""
         return self.n // 2 if self.second_order else 0
 
     @property
@@ -116,16 +130,77 @@ class ForcedProblem:
         return TWO_PI * self.periods
 
     def with_periods(self, periods: int) -> ForcedProblem:
-        """The same system asked for orbits of ``periods`` forcing periods."""
+        """The same system asked for orbits of ``periods`` forcing periods.
+
+        Parameters
+        ----------
+        periods : int
+            Forcing periods per orbit (2: the period-doubled orbit).
+
+        Returns
+        -------
+        ForcedProblem
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> from liquidrotor.analyses.periodic import rotor_problem
+        >>> prob = rotor_problem(presets.paper().variant("empty")).with_periods(2)
+        >>> prob.periods, prob.period == 4 * 3.141592653589793
+        (2, True)
+        """
         return replace(self, periods=int(periods))
 
     def args(self, lam: float) -> tuple:
+        """The right-hand side's ``args`` at parameter value ``lam`` (``make_args(lam)``).
+
+        Parameters
+        ----------
+        lam : float
+            The parameter's value.
+
+        Returns
+        -------
+        tuple
+        """
         return self.make_args(lam)
 
     def omega(self, lam: float) -> float:
+        """omega_bar at parameter value ``lam`` (``lam`` itself without ``omega_of``).
+
+        Parameters
+        ----------
+        lam : float
+            The parameter's value.
+
+        Returns
+        -------
+        float
+        """
         return float(lam) if self.omega_of is None else float(self.omega_of(lam))
 
     def jacobian(self, lam: float, tau: float, z: np.ndarray) -> np.ndarray:
+        """The right-hand side's Jacobian df/dz at (tau, z).
+
+        Parameters
+        ----------
+        lam : float
+            The parameter's value.
+        tau : float
+            Time (forcing phase), rad.
+        z : numpy.ndarray
+            State.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (n, n).
+
+        Raises
+        ------
+        ShootingError
+            If the right-hand side fails there (nonzero status).
+        """
         dz = np.empty(self.n)
         jac = np.zeros((self.n, self.n))
         st = self.rhs(
@@ -140,8 +215,25 @@ class ForcedProblem:
     def choose_steps(self, lam: float, z: np.ndarray, minimum: int = 256) -> int:
         """RK4 steps per orbit so that |h lambda_max| <= 2.2 at z, at least ``minimum``.
 
-        Raises ShootingError beyond :data:`MAX_STEPS` (the count grows like 1/omega_bar^2 for
-        the rotor: at omega_bar 0.01 a period would need millions of steps and minutes).
+        Parameters
+        ----------
+        lam : float
+            The parameter's value.
+        z : numpy.ndarray
+            A state on (or near) the orbit; the Jacobian is taken there at tau = 0 and pi.
+        minimum : int, optional
+            Accuracy floor of steps per forcing period (default 256).
+
+        Returns
+        -------
+        int
+            Steps per orbit (``periods`` times the steps per forcing period).
+
+        Raises
+        ------
+        ShootingError
+            Beyond :data:`MAX_STEPS` (the count grows like 1/omega_bar^2 for the rotor: at
+            omega_bar 0.01 a period would need millions of steps and minutes).
         """
         rho = max(np.abs(np.linalg.eigvals(self.jacobian(lam, t, z))).max() for t in (0.0, math.pi))
         n = self.periods * max(minimum, math.ceil(TWO_PI * rho / 2.2))
@@ -164,6 +256,7 @@ class PeriodicOrbit:
     param : float
         The problem's parameter (omega_bar for the rotor by default).
     omega_bar : float
+        Speed omega sqrt(C/g) of the orbit.
     z0 : numpy.ndarray
         Shooting states, shape (segments, n); row 0 is the state at tau = 0.
     monodromy : numpy.ndarray
@@ -176,6 +269,13 @@ class PeriodicOrbit:
         Newton iterations and RK4 steps per period.
     residual : float
         max |x(2 pi) - x(0)| at convergence.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> orb = lr.find_periodic_orbit(lr.presets.paper().variant("empty"), 2.0)
+    >>> orb.z0.shape, orb.stable, bool(abs(orb.multipliers).max() < 1)
+    ((1, 8), True, True)
     """
 
     param: float
@@ -314,13 +414,44 @@ def solve_periodic(
 ) -> PeriodicOrbit:
     """Newton's method for x(T) = x(0), T = 2 pi ``problem.periods`` (single/multiple shooting).
 
-    ``nsteps`` are RK4 steps per orbit (default from the Jacobian's spectral radius),
-    ``settle_periods`` forcing periods are simulated from the guess first.
+    Parameters
+    ----------
+    problem : ForcedProblem
+        The forced system.
+    lam : float
+        The parameter's value.
+    z_guess : numpy.ndarray, optional
+        State at tau = 0, or (segments, n) shooting states; default ``problem.guess(lam)``.
+    segments : int, optional
+        Shooting segments (1: single shooting; more for strongly unstable orbits).
+    nsteps : int, optional
+        RK4 steps per orbit (default from the Jacobian's spectral radius,
+        :meth:`ForcedProblem.choose_steps`).
+    settle_periods : int, optional
+        Forcing periods simulated from the guess first (onto a stable orbit).
+    tol : float, optional
+        Newton's tolerance on the correction and (times 1000) on the residual.
+    max_iter : int, optional
+        Most Newton iterations.
+
+    Returns
+    -------
+    PeriodicOrbit
 
     Raises
     ------
     ShootingError
         If Newton does not converge or the right-hand side leaves its domain.
+    ValueError
+        For segments < 1, or no guess for a problem without a default guess.
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> from liquidrotor.analyses.periodic import rotor_problem
+    >>> orb = solve_periodic(rotor_problem(presets.paper().variant("empty")), 2.0, segments=2)
+    >>> orb.z0.shape, orb.residual < 1e-10
+    ((2, 8), True)
     """
     if segments < 1:
         raise ValueError(f"segments must be >= 1, got {segments!r}")

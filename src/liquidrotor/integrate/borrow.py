@@ -43,7 +43,7 @@ def _view(typingctx, arr):
 
 def borrowed(x):
     """Compiled only: ``x`` (an array, a scalar or a nested (named) tuple) with borrowed arrays."""
-    raise NotImplementedError("borrowed() is compiled only")
+    raise TypeError("borrowed() is compiled only: call it inside a numba-compiled function")
 
 
 @overload(borrowed)

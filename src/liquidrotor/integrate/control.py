@@ -31,6 +31,27 @@ KINDS = {"predictive": PREDICTIVE, "pi": PI}
 Controller = namedtuple(
     "Controller", "kind expo safety fac_min fac_max reject_safety reject_min beta1 beta2 h_max"
 )
+Controller.__doc__ = """The step-size controller's kind and constants (built by :func:`controller`).
+
+Parameters
+----------
+kind : int
+    PREDICTIVE or PI.
+expo : float
+    k = 1 / (error order + 1).
+safety : float
+    Safety factor of the step after an accepted one.
+fac_min, fac_max : float
+    Bounds of the factor h_new / h.
+reject_safety : float
+    Safety factor after a rejection.
+reject_min : float
+    Smallest factor after a rejection.
+beta1, beta2 : float
+    Exponents of the PI controller.
+h_max : float
+    Largest step.
+"""
 
 
 def controller(
@@ -41,6 +62,7 @@ def controller(
     Parameters
     ----------
     kind : {"predictive", "pi"}
+        Gustafsson's predictive controller (default, as in Hairer's RODAS) or the PI one.
     expo : float
         1 / (error order + 1) of the method (``Tableau.expo``).
     fac_max : float
@@ -48,6 +70,10 @@ def controller(
         in oil whip, docs/decisions.md).
     h_max : float
         Largest step.
+
+    Returns
+    -------
+    Controller
 
     Raises
     ------

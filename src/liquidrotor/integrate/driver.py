@@ -38,16 +38,69 @@ STEP_COLLAPSE = 3
 OUTSIDE = 4
 
 Tolerances = namedtuple("Tolerances", "rtol atol")
+Tolerances.__doc__ = """Tolerances of the error norm: component i is scaled by atol_i + rtol |y_i|.
+
+Parameters
+----------
+rtol : float
+    Relative tolerance.
+atol : numpy.ndarray
+    Absolute tolerance per state, in the states' units.
+"""
 #: tableau (:data:`~.rosenbrock.Tableau`), controller (:data:`~.control.Controller`), tolerances.
 Method = namedtuple("Method", "tableau controller tolerances")
+Method.__doc__ = """How the engine steps: the method's coefficients, step control and tolerances.
+
+Parameters
+----------
+tableau : Tableau
+    The compiled coefficients (:meth:`~.rosenbrock.RosenbrockMethod.tableau`).
+controller : Controller
+    The step-size controller (:func:`~.control.controller`).
+tolerances : Tolerances
+    rtol and atol of the error norm.
+"""
 #: What one call advances and the next continues: y (states, in place), clock = [t, h],
 #: stats (counters of :mod:`.stepper`), memory = [h_old, err_old] of the controller, and the
 #: scratch arrays (:data:`~.stepper.Work`); built by :func:`new_run`.
 Run = namedtuple("Run", "y clock stats memory work")
+Run.__doc__ = """What one call of :func:`integrate` advances and the next continues.
+
+Parameters
+----------
+y : numpy.ndarray
+    The state, advanced in place.
+clock : numpy.ndarray
+    [t, h]: the time and the next step size (the problem's time unit).
+stats : numpy.ndarray of int64
+    Counters of :mod:`.stepper` (steps, accepted steps, right-hand sides, ...).
+memory : numpy.ndarray
+    [h_old, err_old] of the step-size controller.
+work : Work
+    Scratch arrays of the stepper (:func:`~.stepper.make_work`).
+"""
 
 
 def new_run(y0, h0: float, nd: int, method: Method, t0: float = 0.0) -> Run:
     """A run from (t0, y0) with first step h0 for a problem with nd second-order coordinates.
+
+    Parameters
+    ----------
+    y0 : array_like
+        Initial state (copied).
+    h0 : float
+        First step size (the problem's time unit).
+    nd : int
+        Number of second-order coordinates of the layout z = [q, q', e]
+        (:mod:`.linalg`; 0 for a dense first-order system).
+    method : Method
+        Tableau, controller and tolerances (the scratch arrays are sized by the tableau).
+    t0 : float, optional
+        Initial time (default 0).
+
+    Returns
+    -------
+    Run
 
     Examples
     --------
@@ -82,10 +135,35 @@ def _finish(ws, y, t, h, theta_end, hit):
 def integrate(p, method: Method, run: Run, obs, t_stop: float, t_end: float) -> int:
     """Integrate problem ``p`` from ``run`` towards min(t_stop, t_end); returns the status.
 
-    ``p`` is a problem record (see :mod:`.problem`); ``run`` is advanced in place, ``obs``
-    (:data:`~.observers.Observers`) filled. Returns RUNNING when t_stop < t_end was reached,
-    else DONE, EVENT, OUTSIDE or STEP_COLLAPSE. The compiled loop is :func:`engine_for` the
-    record's class.
+    The compiled loop is :func:`engine_for` the record's class (compiled on first use per
+    record class, then cached).
+
+    Parameters
+    ----------
+    p : namedtuple
+        A problem record for whose class the generic functions of :mod:`.problem` are
+        implemented.
+    method : Method
+        Tableau, controller and tolerances.
+    run : Run
+        The state and clock, advanced in place (call again to continue).
+    obs : Observers
+        The observers (:data:`~.observers.Observers`), filled in place.
+    t_stop : float
+        Where this call stops (a chunk of the run, e.g. for progress reports).
+    t_end : float
+        The end of the whole integration.
+
+    Returns
+    -------
+    int
+        RUNNING when t_stop < t_end was reached, else DONE, EVENT, OUTSIDE or STEP_COLLAPSE.
+
+    Notes
+    -----
+    Model problems with closed-form solutions drive the engine in ``tests/test_integrate.py``
+    (``tests/integrate_problems.py``); the rotor's problem is
+    :mod:`liquidrotor.analyses.runup_integrator`, run by :func:`liquidrotor.runup`.
     """
     return engine_for(type(p))(p, method, run, obs, float(t_stop), float(t_end))
 

@@ -39,19 +39,114 @@ __all__ = [
 TWO_PI = 2.0 * math.pi
 
 Sampling = namedtuple("Sampling", "per_period max_per_step")
+Sampling.__doc__ = """The probe grid on the dense output of each accepted step.
+
+Parameters
+----------
+per_period : float
+    Probes per period of the problem's phase (e.g. per rotor revolution).
+max_per_step : int
+    Most probes in one step.
+"""
 ThresholdEvent = namedtuple("ThresholdEvent", "level bisections")
+ThresholdEvent.__doc__ = """Stop where the problem's ``event_value`` first reaches a level.
+
+Parameters
+----------
+level : float
+    The threshold (e.g. the journal eccentricity where a run-up stops as contact).
+bisections : int
+    Bisections of the dense output that locate the crossing.
+"""
 #: period index, time and rate of the period's last probe, max/min of measure q in
 #: vals[:, 2q], vals[:, 2q + 1]; ``current`` = [period, t, rate, max_0, min_0, ...] (period
 #: -1 before the first probe), ``count`` = [completed periods stored].
 Envelope = namedtuple("Envelope", "period t rate vals current count mbuf")
+Envelope.__doc__ = """Per period of the phase, the max and min of each of the problem's measures.
+
+Built empty by :func:`envelope`, filled by the compiled observers, closed by
+:func:`close_envelope`.
+
+Parameters
+----------
+period : numpy.ndarray of int64
+    Period index (floor of phase / 2 pi) of each stored period.
+t : numpy.ndarray
+    Time of the period's last probe.
+rate : numpy.ndarray
+    Phase rate (e.g. rotor speed) at that probe.
+vals : numpy.ndarray
+    Shape (periods, 2 measures): max of measure q in column 2q, min in 2q + 1.
+current : numpy.ndarray
+    The period being filled: [period, t, rate, max_0, min_0, ...] (period -1 before the
+    first probe).
+count : numpy.ndarray of int64
+    [number of completed periods stored].
+mbuf : numpy.ndarray
+    Scratch for the measures of one probe.
+"""
 Streams = namedtuple("Streams", "t0 dt n next off buf tbuf")
+Streams.__doc__ = """Output streams sampled from the dense output at fixed spacings.
+
+Stream k samples every dt[k] from t0[k], n[k] samples, into rows off[k] + j of ``buf``; the
+columns beyond the states are the problem's ``channels``. Built by :func:`streams`.
+
+Parameters
+----------
+t0 : numpy.ndarray
+    Start time of each stream.
+dt : numpy.ndarray
+    Sample spacing of each stream.
+n : numpy.ndarray of int64
+    Number of samples of each stream.
+next : numpy.ndarray of int64
+    Index of each stream's next sample.
+off : numpy.ndarray of int64
+    First row of each stream in ``buf``.
+buf : numpy.ndarray
+    Samples: states, then channels.
+tbuf : numpy.ndarray
+    Time of each row of ``buf``.
+"""
 Observers = namedtuple("Observers", "sampling event envelope streams")
+Observers.__doc__ = """All observers of a run, passed to :func:`~.driver.integrate`.
+
+Parameters
+----------
+sampling : Sampling
+    The probe grid.
+event : ThresholdEvent
+    The stopping event.
+envelope : Envelope
+    Per-period max and min of the measures.
+streams : Streams
+    The sampled output.
+"""
 
 
 def envelope(n_periods: int, n_measures: int) -> Envelope:
-    """An empty envelope for up to n_periods periods of n_measures measures."""
+    """An empty envelope for up to n_periods periods of n_measures measures.
+
+    Parameters
+    ----------
+    n_periods : int
+        Capacity: periods stored at most (later ones are dropped).
+    n_measures : int
+        Number of the problem's measures per probe.
+
+    Returns
+    -------
+    Envelope
+
+    Examples
+    --------
+    >>> env = envelope(100, 3)
+    >>> env.vals.shape, int(env.count[0])
+    ((100, 6), 0)
+    """
     cur = np.zeros(3 + 2 * n_measures)
     cur[0] = -1.0
+    cur[3::2] = -1e300  # a measure may be negative all the period (a backward whirl's swirl)
     cur[4::2] = 1e300
     return Envelope(
         np.zeros(n_periods, dtype=np.int64), np.zeros(n_periods), np.zeros(n_periods),
@@ -61,7 +156,30 @@ def envelope(n_periods: int, n_measures: int) -> Envelope:
 
 
 def streams(t0, dt, n, width: int) -> Streams:
-    """Output streams (start times, spacings, sample counts) of ``width`` columns each."""
+    """Output streams (start times, spacings, sample counts) of ``width`` columns each.
+
+    Parameters
+    ----------
+    t0 : array_like
+        Start time of each stream.
+    dt : array_like
+        Sample spacing of each stream.
+    n : array_like of int
+        Number of samples of each stream.
+    width : int
+        Columns per sample: the states and the problem's channels.
+
+    Returns
+    -------
+    Streams
+        With every buffer allocated (sum(n) rows).
+
+    Examples
+    --------
+    >>> st = streams([0.0, 1.0], [0.1, 0.01], [10, 5], width=4)
+    >>> st.buf.shape, st.off.tolist()
+    ((15, 4), [0, 10])
+    """
     t0 = np.asarray(t0, dtype=float)
     n = np.asarray(n, dtype=np.int64)
     off = np.concatenate([[0], np.cumsum(n)[:-1]]).astype(np.int64)
@@ -71,7 +189,23 @@ def streams(t0, dt, n, width: int) -> Streams:
 
 
 def close_envelope(env: Envelope) -> int:
-    """Store the last, possibly partial period; returns the number of periods stored."""
+    """Store the last, possibly partial period; returns the number of periods stored.
+
+    Parameters
+    ----------
+    env : Envelope
+        The envelope after the run (modified in place).
+
+    Returns
+    -------
+    int
+        Number of periods stored.
+
+    Examples
+    --------
+    >>> close_envelope(envelope(10, 1))  # nothing was probed
+    0
+    """
     c = int(env.count[0])
     if env.current[0] >= 0 and c < env.period.size:
         env.period[c] = int(env.current[0])
@@ -101,7 +235,7 @@ def envelope_sample(p, env, ts, ys):
             env.count[0] += 1
         cur[0] = period
         for q in range(m):
-            cur[3 + 2 * q] = 0.0
+            cur[3 + 2 * q] = -1e300
             cur[4 + 2 * q] = 1e300
     pb.measures(p, ts, ys, mbuf)
     cur[1] = ts

@@ -38,7 +38,7 @@ def is_record(p, record_class) -> bool:
 
 def _interface(name):
     def stub(*args):
-        raise NotImplementedError(
+        raise TypeError(
             f"{name} is compiled only: implement it with numba's @overload for the problem's "
             "record class (liquidrotor.integrate.problem)"
         )

@@ -29,6 +29,26 @@ __all__ = ["METHODS", "Rodas4", "Rodas5P", "RosenbrockMethod", "Tableau", "metho
 #: The compiled form of a tableau (float64 arrays; see :meth:`RosenbrockMethod.tableau`).
 #: ``expo`` = 1 / (error_order + 1), the exponent of the step-size control.
 Tableau = namedtuple("Tableau", "gamma a cm c d b e dense expo")
+Tableau.__doc__ = """The compiled form of a Rosenbrock method (float64 arrays).
+
+Built and validated by :meth:`RosenbrockMethod.tableau`; the names are those of the module
+docstring's transformed form.
+
+Parameters
+----------
+gamma : float
+    Diagonal coefficient of W = I/(h gamma) - J.
+a, cm : numpy.ndarray
+    The s x s strictly lower triangular A and C.
+c, d : numpy.ndarray
+    Stage times and time-derivative weights.
+b, e : numpy.ndarray
+    Solution and error-estimate weights.
+dense : numpy.ndarray
+    Dense-output rows H.
+expo : float
+    1 / (error_order + 1), the exponent of the step-size control.
+"""
 
 #: name -> method class (filled by subclassing :class:`RosenbrockMethod`).
 METHODS: dict[str, type[RosenbrockMethod]] = {}
@@ -78,12 +98,27 @@ class RosenbrockMethod:
 
     @classmethod
     def stages(cls) -> int:
-        """Number of stages s (right-hand sides per step: s, one of them at the step start)."""
+        """Number of stages s (right-hand sides per step: s, one of them at the step start).
+
+        Returns
+        -------
+        int
+
+        Examples
+        --------
+        >>> Rodas4.stages(), Rodas5P.stages()
+        (6, 8)
+        """
         return len(cls.c)
 
     @classmethod
     def tableau(cls) -> Tableau:
         """The coefficients as float64 arrays for the compiled stepper (validated).
+
+        Returns
+        -------
+        Tableau
+            b and e filled in for a stiffly accurate method.
 
         Raises
         ------
@@ -124,6 +159,16 @@ class RosenbrockMethod:
 
 def method_named(name: str) -> type[RosenbrockMethod]:
     """The method class registered under ``name`` (case-insensitive).
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`METHODS`, e.g. "rodas4" or "Rodas5P".
+
+    Returns
+    -------
+    type
+        The :class:`RosenbrockMethod` subclass.
 
     Raises
     ------

@@ -155,12 +155,54 @@ class LiquidFill:
         return self.mass / (1.0 - self.filling_ratio**2)
 
     def ekman(self, omega: float) -> float:
-        """Ekman number nu_F / (omega a^2) at a rotor speed omega (rad/s)."""
+        """Ekman number nu_F / (omega a^2) at a rotor speed omega.
+
+        Parameters
+        ----------
+        omega : float
+            Rotor speed, rad/s.
+
+        Returns
+        -------
+        float
+            E = nu_F / (omega a^2), dimensionless.
+
+        Examples
+        --------
+        >>> f = LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=1e-3,
+        ...                density=1000.0)
+        >>> f"{f.ekman(1000.0):.1e}"
+        '4.0e-07'
+        """
         return self.kinematic_viscosity / (omega * self.radius**2)
 
     def replace(self, **changes) -> LiquidFill:
-        """A copy with some fields changed (validated again; mass follows density if only
-        density or the geometry changes, unless mass is given)."""
+        """A copy with some fields changed (validated again).
+
+        The mass follows the density if only the density or the geometry changes, unless
+        ``mass`` is given.
+
+        Parameters
+        ----------
+        **changes
+            Field names and their new values (SI).
+
+        Returns
+        -------
+        LiquidFill
+
+        Raises
+        ------
+        ParameterError
+            If the changed filling is not valid (see the class).
+
+        Examples
+        --------
+        >>> f = LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=1e-3,
+        ...                density=1000.0)
+        >>> round(f.replace(length=0.5).mass / f.mass, 12)
+        2.0
+        """
         d = {f.name: getattr(self, f.name) for f in fields(self)}
         d.update(changes)
         if "mass" not in changes:
@@ -174,6 +216,19 @@ class LiquidFill:
         ----------
         rotor : Dimensional
             The rotor the filling goes into (a filled one counts without its ring).
+
+        Returns
+        -------
+        DimensionlessFill
+            delta_F, m_F / (m_B + m_D) and nu_F sqrt(C/g) / a^2.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> f = LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=1e-3,
+        ...                mass=0.7515)
+        >>> round(f.to_dimensionless(lr.presets.paper()).mass, 4)  # m_F / (m_B + m_D)
+        0.6832
         """
         empty = rotor.variant("empty")
         m = empty.m_B + empty.m_D
@@ -214,9 +269,46 @@ class DimensionlessFill:
         )
 
     def to_dimensionless(self, rotor=None) -> DimensionlessFill:
-        """Itself (so that analyses accept either class)."""
+        """Itself (so that analyses accept either class).
+
+        Parameters
+        ----------
+        rotor : Dimensional or Dimensionless, optional
+            Ignored (the groups are already dimensionless).
+
+        Returns
+        -------
+        DimensionlessFill
+            This filling.
+
+        Examples
+        --------
+        >>> f = DimensionlessFill(filling_ratio=0.5, mass=0.3, viscosity=0.0)
+        >>> f.to_dimensionless() is f
+        True
+        """
         return self
 
     def replace(self, **changes) -> DimensionlessFill:
-        """A copy with some fields changed (validated again)."""
+        """A copy with some fields changed (validated again).
+
+        Parameters
+        ----------
+        **changes
+            Field names and their new values.
+
+        Returns
+        -------
+        DimensionlessFill
+
+        Raises
+        ------
+        ParameterError
+            If a changed field is out of range.
+
+        Examples
+        --------
+        >>> DimensionlessFill(filling_ratio=0.5, mass=0.3, viscosity=0.0).replace(mass=0.4).mass
+        0.4
+        """
         return dataclasses.replace(self, **changes)

@@ -61,12 +61,50 @@ class Matrices:
             object.__setattr__(self, "K2", np.zeros_like(self.K0))
 
     def K(self, omega: float) -> np.ndarray:
-        """Symmetric stiffness of eq. (14) with k~ = k_R + k_R2 omega^2 + zeta L omega."""
+        """Symmetric stiffness of eq. (14) with k~ = k_R + k_R2 omega^2 + zeta L omega.
+
+        Parameters
+        ----------
+        omega : float
+            Rotor speed: rad/s for SI matrices, omega_bar for Table 1's (the speed the
+            matrices were built for).
+
+        Returns
+        -------
+        numpy.ndarray
+            K(omega), n x n, symmetric (N/m, or units of m g / C).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from liquidrotor import presets
+        >>> m = matrices(presets.paper().to_dimensionless())
+        >>> bool(np.allclose(m.K(3.0) + m.Z(3.0), m.K0 + 3.0 * m.K1))
+        True
+        """
         k1 = 0.5 * (self.K1 + self.K1.T)
         return self.K0 + omega * k1 + omega * omega * self.K2
 
     def Z(self, omega: float) -> np.ndarray:
-        """Skew-symmetric circulatory matrix of eq. (14)."""
+        """Skew-symmetric circulatory matrix of eq. (14) (from xi L omega).
+
+        Parameters
+        ----------
+        omega : float
+            Rotor speed (rad/s for SI matrices, omega_bar for Table 1's).
+
+        Returns
+        -------
+        numpy.ndarray
+            Z(omega), n x n, skew-symmetric; zero for an empty rotor.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> z = matrices(presets.paper()).Z(100.0)
+        >>> bool((z == -z.T).all()), bool(z.any())
+        (True, True)
+        """
         return omega * 0.5 * (self.K1 - self.K1.T)
 
 

@@ -198,8 +198,12 @@ class Dimensional:
         External damping of the disk, N s/m.
     e_D : float
         Imbalance: offset of the disk's centre of gravity, m.
-    R_B, B_B, C : float
-        Bearing radius, width and radial clearance, m.
+    R_B : float
+        Bearing (journal) radius, m.
+    B_B : float
+        Bearing width, m (B_B < R_B: the short-bearing theory of eq. 6).
+    C : float
+        Radial clearance of the bearing, m (the length scale of Table 1).
     eta_B : float
         Oil viscosity, Pa s.
     m_R : float
@@ -334,15 +338,68 @@ class Dimensional:
         return math.sqrt(self.C / self.g)
 
     def omega_bar(self, f_hz: float) -> float:
-        """Dimensionless speed omega_bar = 2 pi f sqrt(C/g) of a speed in Hz."""
+        """Dimensionless speed omega_bar = 2 pi f sqrt(C/g) of a speed in Hz.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Rotor speed f, Hz.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            omega_bar = omega sqrt(C/g) with this rotor's C and g.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> round(presets.paper().omega_bar(410.0), 3)
+        2.601
+        """
         return hz_to_omega_bar(f_hz, self.C, self.g)
 
     def hz(self, omega_bar: float) -> float:
-        """Rotor speed in Hz of a dimensionless speed."""
+        """Rotor speed in Hz of a dimensionless speed.
+
+        Parameters
+        ----------
+        omega_bar : float or array_like
+            omega sqrt(C/g).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            f = omega / (2 pi), Hz.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> p = presets.paper()
+        >>> round(p.hz(p.omega_bar(410.0)), 9)
+        410.0
+        """
         return omega_bar_to_hz(omega_bar, self.C, self.g)
 
     def rad_s(self, omega_bar: float) -> float:
-        """Rotor speed in rad/s of a dimensionless speed."""
+        """Rotor speed in rad/s of a dimensionless speed.
+
+        Parameters
+        ----------
+        omega_bar : float or array_like
+            omega sqrt(C/g).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            omega = omega_bar sqrt(g/C), rad/s.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> p = presets.paper()
+        >>> round(p.rad_s(1.0) * p.time_scale, 12)
+        1.0
+        """
         return omega_bar_to_rad_s(omega_bar, self.C, self.g)
 
     def replace(self, **changes) -> Dimensional:
@@ -399,7 +456,29 @@ class Dimensional:
         return dataclasses.replace(self, **changes)
 
     def to_dimensionless(self) -> Dimensionless:
-        """The groups of Table 1 (sigma as in ERRATA.md no. 4)."""
+        """The groups of Table 1 (sigma as in ERRATA.md no. 4).
+
+        Masses in m = m_B + m_D (+ m_R), stiffnesses in m g / C, damping in m sqrt(g/C),
+        rho = e_D / C, sigma = eta_B R_B B_B^3 / (2 C^2 m sqrt(C g)); the bearing model is
+        converted along (:meth:`BearingModel.to_dimensionless`).
+
+        Returns
+        -------
+        Dimensionless
+            The same rotor in Table 1's groups.
+
+        Raises
+        ------
+        ParameterError
+            If a group comes out of the magnitudes a float can carry.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> q = presets.paper().to_dimensionless()
+        >>> round(q.m_B + q.m_D + q.m_R, 12)
+        1.0
+        """
         m, C, g = self.m, self.C, self.g
         ts = math.sqrt(C / g)
         kw = dict(
@@ -437,10 +516,27 @@ class Dimensional:
             m_e e_D stays that of the rotor's own disk; m_R, R_R, J_R, k_R, xi, zeta, k_R2 go
             to the ring and R_F = delta_F a.
 
+        Returns
+        -------
+        Dimensional
+            The filled rotor (the ring replaces any ring this rotor had).
+
         Raises
         ------
         ParameterError
-            If m_0 + m_R is not the liquid's mass.
+            If m_0 + m_R is not the liquid's mass, or the arguments are of the wrong types.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> p = lr.presets.paper()
+        >>> fill = lr.LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=1e-3,
+        ...                      mass=1.0)
+        >>> ring = lr.RingParameters(m_0=0.25, m_R=0.75, R_R=0.05, J_R=0.0018, k_R=1.2e8,
+        ...                          xi=3100.0, zeta=1550.0)
+        >>> q = p.with_fill(fill, ring)
+        >>> round(q.m_D - p.m_D, 12), q.m_R, round(q.R_F, 12)  # m_0 on the disk, m_R (kg), R_F (m)
+        (0.25, 0.75, 0.04)
         """
         from .fill import LiquidFill
         from .ring import RingParameters
@@ -473,6 +569,24 @@ class Dimensional:
             Equivalent-mass rotor only (ERRATA.md no. 9): the heavier disk keeps the
             offset e_D (force (m_D + m_R) e_D omega^2, default), or the added liquid mass
             sits on the axis (force m_D e_D omega^2, as for the filled rotor).
+
+        Returns
+        -------
+        Dimensional
+            The variant (this rotor itself for "filled", or "empty" of an empty rotor).
+
+        Raises
+        ------
+        ParameterError
+            For an unknown name or imbalance, or a filled variant of an empty rotor.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> p = presets.paper()
+        >>> eqm = p.variant("equivalent_mass")
+        >>> eqm.is_filled, round(eqm.m_D - p.m_D - p.m_R, 12), eqm.m == p.m
+        (False, 0.0, True)
         """
         _check_variant(self, name, imbalance)
         if name == "filled" or (name == "empty" and not self.is_filled):
@@ -575,7 +689,23 @@ class Dimensionless:
         return self.m_R > 0.0
 
     def S_m(self, omega_bar: float) -> float:
-        """Modified Sommerfeld number S_m = sigma * omega_bar (Table 1)."""
+        """Modified Sommerfeld number S_m = sigma * omega_bar (Table 1, ERRATA.md no. 4).
+
+        Parameters
+        ----------
+        omega_bar : float or array_like
+            Speed omega sqrt(C/g).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            S_m; the bearing force in units of m g is S_m f (eq. 8).
+
+        Examples
+        --------
+        >>> Dimensionless(m_B=0.1, m_D=0.9, k_D=18.4, d_a=0.0, rho=0.0, sigma=2.0).S_m(3.0)
+        6.0
+        """
         return self.sigma * omega_bar
 
     def replace(self, **changes) -> Dimensionless:
@@ -614,7 +744,19 @@ class Dimensionless:
         return dataclasses.replace(self, **changes)
 
     def to_dimensionless(self) -> Dimensionless:
-        """Itself (so that analyses accept either class)."""
+        """Itself (so that analyses accept either class).
+
+        Returns
+        -------
+        Dimensionless
+            This rotor.
+
+        Examples
+        --------
+        >>> q = Dimensionless(m_B=0.1, m_D=0.9, k_D=18.4, d_a=0.0, rho=0.0, sigma=2.0)
+        >>> q.to_dimensionless() is q
+        True
+        """
         return self
 
     def variant(self, name: Variant, imbalance: Imbalance = "whole_disk") -> Dimensionless:
@@ -622,6 +764,32 @@ class Dimensionless:
 
         The empty rotor is normalised by its own mass m_B + m_D, so every group
         that contains m is rescaled by 1 / (1 - m_R). See :meth:`Dimensional.variant`.
+
+        Parameters
+        ----------
+        name : {"empty", "filled", "equivalent_mass"}
+            The variant (section 3).
+        imbalance : {"whole_disk", "liquid_on_axis"}
+            Equivalent-mass rotor only (ERRATA.md no. 9): the imbalance force is
+            (m_D + m_R) rho omega_bar^2 (default) or m_D rho omega_bar^2.
+
+        Returns
+        -------
+        Dimensionless
+            The variant in its own Table 1 groups.
+
+        Raises
+        ------
+        ParameterError
+            For an unknown name or imbalance, or a filled variant of an empty rotor.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> q = presets.paper().to_dimensionless()
+        >>> e = q.variant("empty")
+        >>> round(e.m_B, 12) == round(q.m_B / (1 - q.m_R), 12), e.is_filled
+        (True, False)
         """
         _check_variant(self, name, imbalance)
         if name == "filled" or (name == "empty" and not self.is_filled):

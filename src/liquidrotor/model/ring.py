@@ -134,6 +134,14 @@ class RingParameters:
     k_R2 : float
         Speed-squared spring of the speed-dependent variant, k = k_R + k_R2 omega^2, kg
         (0: the paper's constant spring).
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> ring = lr.RingParameters(m_0=0.25, m_R=0.75, R_R=0.05, J_R=0.0018, k_R=1.2e8,
+    ...                          xi=3100.0, zeta=1550.0)
+    >>> ring.m_0 + ring.m_R  # the liquid's mass, kg
+    1.0
     """
 
     m_0: float
@@ -146,5 +154,17 @@ class RingParameters:
     k_R2: float = 0.0
 
     def as_dict(self) -> dict[str, float]:
-        """The fields as a dictionary."""
+        """The fields as a dictionary.
+
+        Returns
+        -------
+        dict of str to float
+            Field name -> value (SI units as in the class's attributes).
+
+        Examples
+        --------
+        >>> RingParameters(m_0=0.25, m_R=0.75, R_R=0.05, J_R=0.0018, k_R=1.2e8, xi=3100.0,
+        ...                zeta=1550.0).as_dict()["k_R2"]
+        0.0
+        """
         return {f: getattr(self, f) for f in self.__dataclass_fields__}

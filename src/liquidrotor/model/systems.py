@@ -84,14 +84,18 @@ class ConstantSpeedSystem:
 
     @property
     def n_dof(self) -> int:
+        """Number of coordinates: 6 (filled) or 4 (empty, equivalent mass)."""
         return self.minv.size
 
     @property
     def n_states(self) -> int:
+        """Length of the state z = [x, x'], twice :attr:`n_dof`."""
         return 2 * self.minv.size
 
     @property
     def state_labels(self) -> tuple[str, ...]:
+        """Names of the states: the coordinates of :data:`~liquidrotor.model.DOFS`, then their
+        tau-derivatives (``"x_B'"``)."""
         d = DOFS[: self.n_dof]
         return d + tuple(s + "'" for s in d)
 
@@ -101,7 +105,27 @@ class ConstantSpeedSystem:
         return self.p.m_e * self.p.rho * self.omega_bar**2
 
     def args(self, rho: float | None = None) -> tuple:
-        """Arguments of :func:`rhs_dimensionless` after (tau, z)."""
+        """Arguments of the compiled ``rhs_dimensionless`` after (tau, z).
+
+        Parameters
+        ----------
+        rho : float, optional
+            Imbalance e_D / C to use instead of the rotor's (0 for the balanced rotor).
+
+        Returns
+        -------
+        tuple
+            (minv, C, K0, K1, omega_bar, S_m, gravity, imbalance, bearing code, bearing
+            data), in the kernel's order (:mod:`liquidrotor.model.kernels`).
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> sys = ConstantSpeedSystem(presets.paper(), 3.0)
+        >>> a = sys.args(rho=0.0)
+        >>> a[4], a[7]  # omega_bar and the imbalance amplitude m_e rho omega_bar^2
+        (3.0, 0.0)
+        """
         imb = self.imbalance if rho is None else self.p.m_e * rho * self.omega_bar**2
         w = float(self.omega_bar)
         fb = self.p.sigma * w
@@ -118,11 +142,63 @@ class ConstantSpeedSystem:
         return dz, jac
 
     def rhs(self, tau: float, z: np.ndarray) -> np.ndarray:
-        """dz/dtau."""
+        """Right-hand side dz/dtau of eq. (15a) with the imbalance forcing at angle tau.
+
+        Parameters
+        ----------
+        tau : float
+            Dimensionless time omega t (the rotor angle), rad.
+        z : numpy.ndarray
+            State [x, x'] in clearance units (velocities d/dtau).
+
+        Returns
+        -------
+        numpy.ndarray
+            dz/dtau, shape (:attr:`n_states`,).
+
+        Raises
+        ------
+        BearingContactError
+            If the journal lies outside the bearing model's domain (eps_B >= 1).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from liquidrotor import presets
+        >>> sys = ConstantSpeedSystem(presets.paper(), 3.0)
+        >>> sys.rhs(0.0, np.zeros(sys.n_states)).shape
+        (12,)
+        """
         return self._eval(tau, z, False)[0]
 
     def jac(self, tau: float, z: np.ndarray) -> np.ndarray:
-        """Analytic Jacobian d(dz/dtau)/dz."""
+        """Analytic Jacobian d(dz/dtau)/dz of :meth:`rhs`.
+
+        Parameters
+        ----------
+        tau : float
+            Dimensionless time omega t, rad.
+        z : numpy.ndarray
+            State [x, x'] in clearance units.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (:attr:`n_states`, :attr:`n_states`).
+
+        Raises
+        ------
+        BearingContactError
+            If the journal lies outside the bearing model's domain.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from liquidrotor import presets
+        >>> sys = ConstantSpeedSystem(presets.paper(), 3.0)
+        >>> sys.jac(0.0, np.zeros(sys.n_states)).shape
+        (12, 12)
+        """
         return self._eval(tau, z, True)[1]
 
 
@@ -180,25 +256,45 @@ class DimensionalSystem:
 
     @property
     def n_dof(self) -> int:
+        """Number of coordinates: 6 (filled) or 4 (empty, equivalent mass)."""
         return self.minv.size
 
     @property
     def n_states(self) -> int:
+        """Length of the state: 2 :attr:`n_dof`, plus the ring's spin angle and rate if filled."""
         return 2 * self.n_dof + (2 if self.p.is_filled else 0)
 
     @property
     def state_labels(self) -> tuple[str, ...]:
+        """Names of the states: coordinates, their time derivatives, (``"phi_R"``,
+        ``"phi_R'"``)."""
         d = DOFS[: self.n_dof]
         extra = ("phi_R", "phi_R'") if self.p.is_filled else ()
         return d + tuple(s + "'" for s in d) + extra
 
     @property
     def spin_rate(self) -> float:
+        """Relaxation rate xi L R_R^2 / J_R of the ring's spin towards the rotor's (eq. 11b),
+        1/s (0 for an empty rotor)."""
         p = self.p
         return p.xi * p.L * p.R_R**2 / p.J_R if p.is_filled else 0.0
 
     def args(self) -> tuple:
-        """Arguments of :func:`rhs_dimensional` after (t, z, phi, om, al)."""
+        """Arguments of the compiled ``rhs_dimensional`` after (t, z, phi, omega, alpha).
+
+        Returns
+        -------
+        tuple
+            (minv, C, K0, K1, K2, bearing force scale, C, gravity, m_e e_D, spin rate,
+            bearing code, bearing data), in the kernel's order (:mod:`liquidrotor.model.kernels`).
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> a = DimensionalSystem(presets.paper()).args()
+        >>> a[6]  # the clearance C, m
+        1e-05
+        """
         p = self.p
         fb = bearing_scale(p.R_B, p.B_B, p.C, p.eta_B)
         code, data = kernel_data(p.bearing, force_scale=fb, lscale=p.C, velocity_scale=1.0)
@@ -219,9 +315,74 @@ class DimensionalSystem:
         return dz, jac
 
     def rhs(self, t, z, phi, omega, alpha) -> np.ndarray:
-        """dz/dt in SI units."""
+        """Right-hand side dz/dt of eqs. (11a, b) in SI units.
+
+        Parameters
+        ----------
+        t : float
+            Time, s.
+        z : numpy.ndarray
+            State: positions (m), velocities (m/s), and for a filled rotor the ring's spin
+            angle (rad) and rate (rad/s).
+        phi : float
+            Rotor angle phi_D at t, rad (the imbalance direction).
+        omega : float
+            Rotor speed phi_D' at t, rad/s.
+        alpha : float
+            Angular acceleration phi_D'' at t, rad/s^2.
+
+        Returns
+        -------
+        numpy.ndarray
+            dz/dt, shape (:attr:`n_states`,).
+
+        Raises
+        ------
+        BearingContactError
+            If the journal lies outside the bearing model's domain.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from liquidrotor import presets
+        >>> sys = DimensionalSystem(presets.paper())
+        >>> float(sys.rhs(0.0, np.zeros(sys.n_states), 0.0, 0.0, 0.0)[6])  # x_B'' = g at rest
+        9.81
+        """
         return self._eval(t, z, phi, omega, alpha, False)[0]
 
     def jac(self, t, z, phi, omega, alpha) -> np.ndarray:
-        """Analytic Jacobian d(dz/dt)/dz."""
+        """Analytic Jacobian d(dz/dt)/dz of :meth:`rhs`.
+
+        Parameters
+        ----------
+        t : float
+            Time, s.
+        z : numpy.ndarray
+            State in SI units (see :meth:`rhs`).
+        phi : float
+            Rotor angle, rad.
+        omega : float
+            Rotor speed, rad/s.
+        alpha : float
+            Angular acceleration, rad/s^2.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (:attr:`n_states`, :attr:`n_states`).
+
+        Raises
+        ------
+        BearingContactError
+            If the journal lies outside the bearing model's domain.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from liquidrotor import presets
+        >>> sys = DimensionalSystem(presets.paper())
+        >>> sys.jac(0.0, np.zeros(sys.n_states), 0.0, 600.0, 0.0).shape
+        (14, 14)
+        """
         return self._eval(t, z, phi, omega, alpha, True)[1]

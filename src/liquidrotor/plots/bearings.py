@@ -10,7 +10,21 @@ __all__ = ["plot_bearing_characteristics"]
 
 
 def plot_bearing_characteristics(curves: dict, field=None):
-    """Static load curves (eps and attitude against Sommerfeld number), optional pressure field."""
+    """Static load curves (eps and attitude against Sommerfeld number), optional pressure field.
+
+    Parameters
+    ----------
+    curves : dict
+        name -> Dataset of ``liquidrotor.bearings.film_solver.static_characteristics``
+        (``sommerfeld``, ``eps``, ``attitude`` in rad).
+    field : object, optional
+        A pressure field of ``liquidrotor.bearings.film_solver.solve_reynolds`` (``phi``,
+        ``zbar``, ``pressure``), drawn in a third panel.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     n = 3 if field is not None else 2
     fig, axes = subplots(1, n, figsize=(4.8 * n, 4.2))
     for k, (name, ds) in enumerate(curves.items()):

@@ -26,13 +26,21 @@ def plot_branch(branch, ax=None, label=None, style=None, measure="max_disk",
     Parameters
     ----------
     branch : Branch
+        A branch of :func:`liquidrotor.continue_periodic` (or of any forced problem).
     ax : matplotlib Axes, optional
         Draw into it (several variants on one axes).
     label : str, optional
         Legend name of the curve (its colour).
+    style : dict, optional
+        Line properties; ``color`` is used.
     measure : {"max_disk", "max_eps"}
+        Max disk radius / C (default) or max journal eccentricity on the orbit.
     units : "dimensionless", "SI" or :class:`liquidrotor.units.Scales`
         SI needs the rotor's clearance in ``branch.attrs`` (a Dimensional rotor) or a Scales.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if ax is None:
         fig, ax = subplots(figsize=(6.4, 4.5))
@@ -85,8 +93,25 @@ def _measure_at(bif, branch, measure, y, sc):
 def plot_codim2(curve, ax=None, label=None, style=None, units="dimensionless", attrs=None):
     """Fig. 4 right: a curve of bifurcation points in two parameters, events marked.
 
-    ``attrs`` (the rotor's ``rotor_C``, ``rotor_g``) or a Scales in ``units`` put omega_bar in
-    Hz or rpm; the second parameter stays a Table 1 group.
+    Parameters
+    ----------
+    curve : Codim2Curve
+        A curve of :func:`liquidrotor.continue_ns_curve`.
+    ax : matplotlib Axes, optional
+        Draw into it.
+    label : str, optional
+        Legend name of the curve.
+    style : dict, optional
+        Line properties; ``color`` is used.
+    units : "dimensionless", "SI" or Scales
+        With ``attrs`` (or a Scales) omega_bar is drawn in Hz or rpm; the second parameter
+        stays a Table 1 group.
+    attrs : dict, optional
+        The rotor's ``rotor_C`` and ``rotor_g`` for SI units (e.g. ``curve.attrs``).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if ax is None:
         fig, ax = subplots(figsize=(6.4, 4.5))

@@ -40,15 +40,23 @@ def plot_campbell(cd, units="dimensionless", speed=None, ax=None, threshold=None
     Parameters
     ----------
     cd : Campbell
+        The diagram (:func:`liquidrotor.campbell`).
     units : "dimensionless", "SI" or :class:`liquidrotor.units.Scales`
         SI draws speeds in Hz (or the Scales' unit) and frequencies in the same unit.
     speed : float, optional
         An operating speed (omega_bar) drawn as a vertical line.
     ax : pair of Axes, optional
+        Draw into them.
     threshold : float, optional
         Log decrement threshold drawn in the lower panel.
     orders : tuple of float
         Speed lines (multiples of the rotor speed) in the upper panel.
+    title : str, optional
+        The figure's title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if ax is None:
         fig, ax = subplots(2, 1, sharex=True, figsize=(7.2, 7.0), height_ratios=(2.2, 1))
@@ -79,9 +87,11 @@ def plot_campbell(cd, units="dimensionless", speed=None, ax=None, threshold=None
         ax[1].set_ylim(min(-0.2, finite.min() * 1.1 - 0.05), hi)
     handles = [Line2D([], [], marker=m, ls="none", color="0.3", label=f"{k} whirl")
                for k, m in _WHIRL_MARK.items() if (whirl == k).any()]  # fmt: skip
-    handles.append(Line2D([], [], marker="o", ls="none", mfc="none", mec="k", ms=8,
-                          label="unstable (log dec < 0)"))  # fmt: skip
-    handles.append(Line2D([], [], ls=":", color="0.35", label="speed lines (1x, 0.5x)"))
+    if (finite < 0.0).any():
+        handles.append(Line2D([], [], marker="o", ls="none", mfc="none", mec="k", ms=8,
+                              label="unstable (log dec < 0)"))  # fmt: skip
+    lines = ", ".join(f"{o:g}x" for o in sorted(orders, reverse=True))
+    handles.append(Line2D([], [], ls=":", color="0.35", label=f"speed lines ({lines})"))
     if threshold is not None:
         ax[1].axhline(threshold, color="0.3", ls="--", lw=0.9)
         handles.append(Line2D([], [], ls="--", color="0.3",

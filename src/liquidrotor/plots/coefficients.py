@@ -12,8 +12,23 @@ _ENTRIES = {(0, 0): ("xx", "C0"), (0, 1): ("xy", "C1"), (1, 0): ("yx", "C2"), (1
 def plot_coefficients(table, units="SI", axes=None, label=None, ls="-"):
     """K (left) and D (right), the four entries each (colour per entry), against speed.
 
-    ``units="SI"`` draws N/m and N s/m against Hz (a Dimensional rotor), ``"dimensionless"``
-    K C/W and D C omega/W against omega_bar.
+    Parameters
+    ----------
+    table : CoefficientTable
+        The table (:func:`liquidrotor.coefficient_table`).
+    units : "SI", "dimensionless" or Scales
+        "SI" draws N/m and N s/m against Hz (a Dimensional rotor), "dimensionless" K C/W and
+        D C omega/W against omega_bar.
+    axes : pair of matplotlib Axes, optional
+        Draw into them (several models on one figure).
+    label : str, optional
+        Prefix of the legend entries.
+    ls : str, optional
+        Line style.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if axes is None:
         fig, axes = subplots(1, 2, figsize=(11, 4.2))

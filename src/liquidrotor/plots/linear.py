@@ -14,6 +14,23 @@ def plot_balanced_stability(result, ax=None, label=None, style=None, units="dime
 
     The onset speed is a dash-dotted vertical line; a scan that is unstable from its lower end
     says so in the top panel.
+
+    Parameters
+    ----------
+    result : BalancedStability
+        The scan (:func:`liquidrotor.balanced_stability`).
+    ax : pair of matplotlib Axes, optional
+        Draw into them.
+    label : str, optional
+        Legend name.
+    style : dict, optional
+        Line properties.
+    units : "dimensionless", "SI" or Scales
+        Speeds in omega_bar or Hz, growth rates in sqrt(g/C) or 1/s.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if ax is None:
         fig, ax = subplots(2, 1, sharex=True, figsize=(6.4, 5.2))

@@ -10,7 +10,23 @@ __all__ = ["plot_liquid_stability", "plot_stability_chart"]
 
 
 def plot_liquid_stability(result, axes=None, label=None, style=None):
-    """Growth rate (top) and signed whirl ratio (bottom) of the least stable mode; bands shaded."""
+    """Growth rate (top) and signed whirl ratio (bottom) of the least stable mode; bands shaded.
+
+    Parameters
+    ----------
+    result : ContinuumStability
+        The scan (:func:`liquidrotor.continuum_stability`).
+    axes : pair of matplotlib Axes, optional
+        Draw into them.
+    label : str, optional
+        Legend name (default the model).
+    style : dict, optional
+        Line properties (``color`` also shades the bands).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     if axes is None:
         fig, axes = subplots(2, 1, sharex=True, figsize=(6.4, 5.2))
     else:
@@ -34,8 +50,23 @@ def plot_liquid_stability(result, axes=None, label=None, style=None):
 def plot_stability_chart(x, y, continuum, ring, xlabel, ylabel, title=None, ax=None):
     """Stability chart: unstable region of the continuous model (filled) and the ring's limit.
 
-    ``continuum`` and ``ring`` are arrays (len(y), len(x)) of the stability margin (largest
-    growth above the floor; > 0 unstable) or booleans (True: unstable).
+    Parameters
+    ----------
+    x, y : array_like
+        The chart's axes (e.g. speed in Hz and shaft-stiffness factor).
+    continuum, ring : array_like
+        (len(y), len(x)) stability margins of the continuous model and of the ring (largest
+        growth above the floor; > 0 unstable) or booleans (True: unstable).
+    xlabel, ylabel : str
+        Axis labels with units.
+    title : str, optional
+        The axes' title.
+    ax : matplotlib Axes, optional
+        Draw into it.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if ax is None:
         fig, ax = subplots(figsize=(6.4, 4.6))

@@ -11,7 +11,19 @@ __all__ = ["plot_hysteresis", "plot_torus_section"]
 
 
 def plot_torus_section(section, axes=None):
-    """Stroboscopic section: disk plane (left) and the critical plane w with the orbit (right)."""
+    """Stroboscopic section: disk plane (left) and the critical plane w with the orbit (right).
+
+    Parameters
+    ----------
+    section : TorusSection
+        The section (:func:`liquidrotor.torus_section`).
+    axes : pair of matplotlib Axes, optional
+        Draw into them.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     if axes is None:
         fig, axes = subplots(1, 2, figsize=(10.5, 4.6))
     else:
@@ -61,7 +73,21 @@ def _branch_lines(ax, branch, x_of, label, color, measure="max_disk"):
 
 
 def plot_hysteresis(result, ax=None, measure: str = "disk"):
-    """Run-up and run-down envelopes with the continued branches (a :class:`Hysteresis`)."""
+    """Run-up and run-down envelopes with the continued branches (a :class:`Hysteresis`).
+
+    Parameters
+    ----------
+    result : Hysteresis
+        The loop (:func:`liquidrotor.hysteresis`).
+    ax : matplotlib Axes, optional
+        Draw into it.
+    measure : {"disk", "journal"}
+        Disk radius / C or journal eccentricity.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     if ax is None:
         fig, ax = subplots(figsize=(8.0, 5.2))
     else:

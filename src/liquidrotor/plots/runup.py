@@ -22,7 +22,21 @@ def _first_attrs(runs: dict) -> dict:
 
 
 def plot_envelopes(runs: dict, axes=None, units="dimensionless"):
-    """Fig. 2: per-revolution max and min radius of disk (left) and journal (right)."""
+    """Fig. 2: per-revolution max and min radius of disk (left) and journal (right).
+
+    Parameters
+    ----------
+    runs : dict
+        name (variant) -> run-up Dataset (:func:`liquidrotor.runup`).
+    axes : pair of matplotlib Axes, optional
+        Draw into them.
+    units : "dimensionless", "SI" or Scales
+        omega_bar and clearances, or Hz and um.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     if axes is None:
         fig, axes = subplots(1, 2, figsize=(11, 4.4))
     else:
@@ -38,7 +52,8 @@ def plot_envelopes(runs: dict, axes=None, units="dimensionless"):
             a.plot(w, hi, lw=1.0, color=c, label=name)
             a.plot(w, lo, lw=0.5, color=c, alpha=0.7, label="_nolegend_")
             if w.size and ds.attrs.get("status", "completed") != "completed":
-                mark_truncation(a, w[-1], hi[-1], ds.attrs["status"], ds.attrs.get("message", ""))
+                mark_truncation(a, w[-1], hi[-1], ds.attrs["status"], ds.attrs.get("message", ""),
+                                label=name)
                 truncated = True
     axes[0].set_ylabel(sc.length_label("disk radius |x_D|"))
     axes[1].set_ylabel(sc.length_label("journal radius |x_B|"))
@@ -85,7 +100,24 @@ def ax_top_hz(ax, runs):
 
 
 def plot_orbits(runs: dict, units="dimensionless"):
-    """Fig. 3: disk orbits at each recorded speed, one panel per speed (x down)."""
+    """Fig. 3: disk orbits at each recorded speed, one panel per speed (x down).
+
+    Parameters
+    ----------
+    runs : dict
+        name (variant) -> run-up Dataset with orbit snapshots.
+    units : "dimensionless", "SI" or Scales
+        Clearances or um.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        If none of the run-ups recorded an orbit snapshot.
+    """
     speeds = sorted(
         {float(w) for ds in runs.values() if "snapshot" in ds.coords for w in ds["snapshot"].values}
     )
@@ -113,7 +145,21 @@ def plot_orbits(runs: dict, units="dimensionless"):
 
 
 def plot_spectrogram(da, ax=None, orders=(0.5, 1.0)):
-    """Frequency content against rotor speed (dB re 1 unit of the series), with order lines."""
+    """Frequency content against rotor speed (dB re 1 unit of the series), with order lines.
+
+    Parameters
+    ----------
+    da : xarray.DataArray
+        A spectrogram (:func:`liquidrotor.postprocess.spectrogram`).
+    ax : matplotlib Axes, optional
+        Draw into it.
+    orders : tuple of float
+        Order lines (multiples of the rotor speed).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     if ax is None:
         fig, ax = subplots(figsize=(7, 4.5))
     else:

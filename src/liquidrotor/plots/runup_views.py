@@ -17,9 +17,21 @@ __all__ = ["plot_centreline", "plot_full_spectrum", "plot_time_traces", "plot_wa
 def plot_centreline(lines: dict, units="dimensionless", axes=None):
     """Journal-centre locus against speed in the clearance circle (left) and zoomed (right).
 
-    ``lines``: name -> centreline Dataset of :func:`liquidrotor.analyses.runup_views.centreline`.
     x points down, y to the right (the rotor turns from x towards y). Dots mark speeds along each
     locus, labelled in the speed unit.
+
+    Parameters
+    ----------
+    lines : dict
+        name -> centreline Dataset of :func:`liquidrotor.centreline`.
+    units : "dimensionless", "SI" or Scales
+        Clearances or um, speeds in omega_bar or Hz.
+    axes : pair of matplotlib Axes, optional
+        Draw into them.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if axes is None:
         fig, axes = subplots(1, 2, figsize=(11.0, 5.4))
@@ -38,7 +50,8 @@ def plot_centreline(lines: dict, units="dimensionless", axes=None):
             a.plot(y, x, color=c, lw=1.2, label=name)
         _label_speeds(axes[1], cl, x, y, sc, c)
         if x.size and cl.attrs.get("status", "completed") != "completed":
-            mark_truncation(axes[1], y[-1], x[-1], cl.attrs["status"], cl.attrs.get("message", ""))
+            mark_truncation(axes[1], y[-1], x[-1], cl.attrs["status"], cl.attrs.get("message", ""),
+                            label=name)
             truncated = True
     axes[0].set_xlim(-1.1 * r, 1.1 * r)
     axes[0].set_ylim(1.1 * r, -1.1 * r)  # x points down
@@ -89,6 +102,21 @@ def plot_full_spectrum(da, units="dimensionless", ax=None, orders=(-1.0, -0.5, 0
     """Full-spectrum cascade: forward (> 0) and backward (< 0) whirl against rotor speed.
 
     Colour is 20 log10 of the circle radius (dB re 1 C, or re 1 um in SI units).
+
+    Parameters
+    ----------
+    da : xarray.DataArray
+        A full spectrum (:func:`liquidrotor.full_spectrum`).
+    units : "dimensionless", "SI" or Scales
+        Frequencies and amplitudes in omega_bar and C, or Hz and um.
+    ax : matplotlib Axes, optional
+        Draw into it.
+    orders : tuple of float
+        Order lines (signed multiples of the rotor speed).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if ax is None:
         fig, ax = subplots(figsize=(7.4, 4.8))
@@ -117,7 +145,22 @@ def plot_full_spectrum(da, units="dimensionless", ax=None, orders=(-1.0, -0.5, 0
 def plot_waterfall(da, units="dimensionless", ax=None, n_lines=24, span=2.0):
     """Waterfall (cascade) of full spectra: one line per speed, offset by that speed.
 
-    ``span`` limits the frequency axis to +/- span times the highest rotor speed.
+    Parameters
+    ----------
+    da : xarray.DataArray
+        A full spectrum (:func:`liquidrotor.full_spectrum`).
+    units : "dimensionless", "SI" or Scales
+        Frequencies and amplitudes in omega_bar and C, or Hz and um.
+    ax : matplotlib Axes, optional
+        Draw into it.
+    n_lines : int
+        Spectra drawn at most (evenly spaced windows).
+    span : float
+        The frequency axis spans +/- span times the highest rotor speed.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if ax is None:
         fig, ax = subplots(figsize=(7.4, 6.0))
@@ -145,7 +188,23 @@ def plot_waterfall(da, units="dimensionless", ax=None, n_lines=24, span=2.0):
 
 
 def plot_time_traces(ds, units="dimensionless", t_range=None, axes=None):
-    """Disk and journal positions, journal eccentricity and rotor speed against time."""
+    """Disk and journal positions, journal eccentricity and rotor speed against time.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A run-up.
+    units : "dimensionless", "SI" or Scales
+        Clearances or um, speed in omega_bar or Hz.
+    t_range : tuple of float, optional
+        (t0, t1) in s (default the whole run).
+    axes : sequence of matplotlib Axes, optional
+        Draw into them.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     if axes is None:
         fig, axes = subplots(3, 1, sharex=True, figsize=(8.0, 7.0))
     else:

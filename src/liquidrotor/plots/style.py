@@ -78,7 +78,34 @@ def subplots(*args, figsize=None, **kw):
 
 
 def save_figure(fig, path) -> Path:
-    """Save a figure as PNG, PDF or SVG (by the suffix); another suffix is refused."""
+    """Save a figure as PNG, PDF or SVG (by the suffix); another suffix is refused.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure (150 dpi for PNG, tight bounding box).
+    path : str or path
+        The file; its suffix picks the format (:data:`FORMATS`).
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Raises
+    ------
+    ParameterError
+        For another suffix.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure()
+    >>> _ = fig.add_subplot().plot([0, 1], [0, 1])
+    >>> save_figure(fig, pathlib.Path(tempfile.mkdtemp()) / "line.svg").suffix
+    '.svg'
+    """
     path = Path(path)
     if path.suffix.lower() not in FORMATS:
         raise ParameterError(f"figure format must be one of {FORMATS}, got {path.suffix!r}")
@@ -150,12 +177,23 @@ def variant_handles(names) -> list:
     return [Line2D([], [], color=style_of(n, k)["color"], label=n) for k, n in enumerate(names)]
 
 
-def mark_truncation(ax, x, y, status: str, message: str, color="C3") -> None:
-    """Mark where a run ended early (not 'completed') and write why, at (x, y)."""
+def mark_truncation(ax, x, y, status: str, message: str, color="C3", label: str = "") -> None:
+    """Mark where a run ended early (not 'completed') and say why, at (x, y).
+
+    The note is the message's first clause (where and what, e.g. "step size collapsed at
+    t = 48.3 s, 976 Hz, eps_B = 0.998"), prefixed by ``label``; notes of several runs in one
+    axes are stacked below each other instead of on top of each other.
+    """
     if status in ("completed", "", None):
         return
     marker(ax, "end", [x], [y], color=color, ms=9, zorder=5)
-    text = "\n".join(textwrap.wrap(f"{status}: {message}", 48)[:3])
-    ax.annotate(text, (x, y), xytext=(-8, -10), textcoords="offset points", ha="right",
-                va="top", fontsize=6.5, color=color,
+    head = (message or status.replace("_", " ")).split(": ")[0].split(" (")[0]
+    text = "\n".join(textwrap.wrap(f"{label}: {head}" if label else head, 44)[:2])
+    k = getattr(ax, "_liquidrotor_truncations", 0)
+    ax._liquidrotor_truncations = k + 1
+    x0, x1 = ax.get_xlim()
+    left = (x - x0) < 0.5 * (x1 - x0)  # a point in the left half gets its note on its right
+    ax.annotate(text, (x, y), xytext=(10 if left else -10, -12 - 26 * k),
+                textcoords="offset points", ha="left" if left else "right", va="top",
+                fontsize=6.5, color=color,
                 bbox={"boxstyle": "round", "fc": "white", "ec": color, "alpha": 0.85})  # fmt: skip

@@ -10,7 +10,26 @@ __all__ = ["plot_sweep_map"]
 
 
 def plot_sweep_map(ds, var: str | None = None, x: str | None = None, y: str | None = None):
-    """Stability map: a result over two swept parameters, a panel per variant, one colour scale."""
+    """Stability map: a result over two swept parameters, a panel per variant, one colour scale.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        A sweep's result (:func:`liquidrotor.sweep`) over (variant, two parameters).
+    var : str, optional
+        The result drawn (default the first one).
+    x, y : str, optional
+        The parameters on the axes (default the sweep's second and first).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        If the result does not have two swept dimensions and x, y are not given.
+    """
     var = var or next(v for v in ds.data_vars if v not in ("status", "error", "seconds"))
     params = [d for d in ds[var].dims if d != "variant"]
     if len(params) != 2 and (x is None or y is None):

@@ -42,6 +42,13 @@ def plot_bode(responses: dict, dof: str = "x_D", units="dimensionless", axes=Non
     dof : str
         Coordinate ("x_D", "y_D", "x_B", ...).
     units : "dimensionless", "SI" or Scales
+        omega_bar and clearances, or Hz and um.
+    axes : pair of matplotlib Axes, optional
+        Draw into them.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if axes is None:
         fig, axes = subplots(2, 1, sharex=True, figsize=(7.0, 6.0))
@@ -84,7 +91,22 @@ def _unwrap_deg(lag):
 def plot_polar(responses: dict, dof: str = "x_D", units="dimensionless", ax=None, labels=6):
     """Polar plot of the 1x vector (radius amplitude, angle phase lag, clockwise from the top).
 
-    ``labels`` speeds along each curve are written beside it.
+    Parameters
+    ----------
+    responses : dict
+        name -> :class:`~liquidrotor.analyses.unbalance.UnbalanceResponse`.
+    dof : str
+        Coordinate ("x_D", "y_D", "x_B", ...).
+    units : "dimensionless", "SI" or Scales
+        Amplitudes in clearances or um.
+    ax : polar matplotlib Axes, optional
+        Draw into it.
+    labels : int
+        Speeds written along each curve.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     if ax is None:
         fig, ax = subplots(figsize=(6.2, 6.2), subplot_kw={"projection": "polar"})

@@ -75,6 +75,7 @@ class Target:
 
     @property
     def label(self) -> str:
+        """The target's name in reports, e.g. "fixed_frequency[0] (filled)"."""
         extra = f"[{self.options['index']}]" if "index" in self.options else ""
         return f"{self.kind}{extra} ({self.variant})"
 
@@ -143,7 +144,13 @@ class CalibrationResult:
     evaluations: int
 
     def report(self) -> str:
-        """A Markdown table of targets against achieved values."""
+        """A Markdown table of targets against achieved values.
+
+        Returns
+        -------
+        str
+            Columns target, value, achieved, relative residual, met.
+        """
         lines = ["| target | value | achieved | rel. residual | met |", "|---|---|---|---|---|"]
         for label, v, a, r, ok in self.table:
             a_s = "n/a" if a is None else f"{a:.5g}"

@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from ..analyses.quantities import get_quantity
+from ..errors import replace_options
 from ..io import prepare_output_dir, write_netcdf
 from ..model import presets
 from ..model.parameters import VARIANTS, Dimensional
@@ -84,10 +85,12 @@ class ReproduceOptions:
 
     @property
     def run_time(self) -> float:
+        """Simulated time of each run-up, s (``t_end_quick`` when ``quick``)."""
         return self.t_end_quick if self.quick else self.t_end
 
     @property
     def factor(self) -> float:
+        """Half-width factor of the sigma range of the first-bifurcation curves."""
         return self.sigma_factor_quick if self.quick else self.sigma_factor
 
 
@@ -162,6 +165,7 @@ class Reproduction:
     rotor : Dimensional
         The rotor reproduced.
     options : ReproduceOptions
+        What was computed.
     rows : list of Comparison
         The table.
     runs, branches, curves : dict
@@ -190,10 +194,17 @@ class Reproduction:
 
     @property
     def agreeing(self) -> int:
+        """How many compared quantities agree within their tolerance."""
         return sum(r.agrees for r in self.rows)
 
     def table(self) -> str:
-        """The comparison as a Markdown table."""
+        """The comparison as a Markdown table.
+
+        Returns
+        -------
+        str
+            One row per compared quantity: paper, reproduced, residual, agrees, how measured.
+        """
         head = [
             "| quantity | paper | reproduced | residual | agrees | how it is measured |",
             "|---|---|---|---|---|---|",
@@ -201,7 +212,13 @@ class Reproduction:
         return "\n".join(head + [r.row() for r in self.rows])
 
     def report(self) -> str:
-        """The Markdown report: setting, table, figures, what agrees and what does not."""
+        """The Markdown report: setting, table, figures, what agrees and what does not.
+
+        Returns
+        -------
+        str
+            The text of ``report.md``.
+        """
         from .report_text import report_markdown
 
         return report_markdown(self)
@@ -311,10 +328,10 @@ def reproduce(
         NetCDF files of every run-up, branch and curve.
     options : ReproduceOptions, optional
         What to compute.
-    **option_kw
-        Override fields of ``options`` (quick=True, ...).
     progress : callable, optional
         Called with a short text at every stage (and run-up chunk).
+    **option_kw
+        Override fields of ``options`` (quick=True, ...).
 
     Returns
     -------
@@ -324,31 +341,39 @@ def reproduce(
     ------
     ValueError
         For a rotor that is not a filled Dimensional one.
+    ParameterError
+        For an unknown option (with a "did you mean").
     OutputLocationError
         If ``out`` cannot take the results (checked before any computation).
 
     Examples
     --------
+    Not run by the doctests: even the quick version runs three run-ups and three continuations
+    (15-30 s on 2 cores); ``tests/test_reproduce.py`` runs it end to end.
+
     >>> res = reproduce(out="results/reproduce", quick=True)  # doctest: +SKIP
     >>> print(res.table())  # doctest: +SKIP
     """
-    from ..analyses.branches import continue_ns_curve, continue_periodic
-    from ..continuation.shooting import ShootingError
-    from ..plots import VARIANT_STYLE, plot_branch, plot_codim2, plot_envelopes, plot_orbits
-    from ..plots import save_figure as save
-    from .parallel import runup_variants
-
     rotor = presets.paper() if rotor is None else rotor
     if not isinstance(rotor, Dimensional) or not rotor.is_filled:
         raise ValueError(
             "reproduce needs a filled Dimensional rotor (the three variants and SI units)"
         )
-    opts = ReproduceOptions(**{**(options or ReproduceOptions()).__dict__, **option_kw})
+    opts = replace_options(options or ReproduceOptions(), "reproduce", **option_kw)
     out = prepare_output_dir(out, expected_bytes=50_000_000)
     say = progress or (lambda s: log.info(s))
     res = Reproduction(rotor, opts)
-
     say("eigenfrequencies")
+    _linear_rows(res)
+    _runup_stage(res, out, say)
+    _continuation_stage(res, out, say)
+    _write_comparison(res, out)
+    return res
+
+
+def _linear_rows(res: Reproduction) -> None:
+    """The fixed-bearing eigenfrequencies (section 3) and the oil-whirl onset."""
+    rotor = res.rotor
     reported = {"empty": (4.52,), "filled": (3.37, 17.58), "equivalent_mass": (3.41,)}
     fixed = get_quantity("fixed_frequency")
     for name, vals in reported.items():
@@ -366,12 +391,21 @@ def reproduce(
         "linear stability of the balanced rotor's equilibrium (Hopf point)",
     ))  # fmt: skip
 
+
+def _runup_stage(res: Reproduction, out: Path, say: Callable[[str], None]) -> None:
+    """The three run-ups of eq. (19): files, rows, figs. 2 and 3."""
+    from ..plots import plot_envelopes, plot_orbits
+    from ..plots import save_figure as save
+    from .parallel import runup_variants
+
+    opts = res.options
+
     def report(name, t, f_hz):
         say(f"run-up {name}: t = {t:.1f} s, {f_hz:.0f} Hz")
 
     res.runs = runup_variants(
-        rotor, VARIANTS, jobs=opts.jobs, report=report, t_end=opts.run_time, rtol=opts.rtol,
-        snapshots=(3.87, 6.41),
+        res.rotor, VARIANTS, jobs=opts.jobs, report=report, t_end=opts.run_time,
+        rtol=opts.rtol, snapshots=(3.87, 6.41),
     )  # fmt: skip
     for name, ds in res.runs.items():
         res.files.append(write_netcdf(ds, out / f"runup_{name}.nc"))
@@ -385,31 +419,21 @@ def reproduce(
     except ValueError as exc:
         res.notes.append(f"no fig. 3: {exc}")
 
-    lo, hi = opts.omega_range
+
+def _continuation_stage(res: Reproduction, out: Path, say: Callable[[str], None]) -> None:
+    """Fig. 4: the periodic branches (left) and the first-bifurcation curves (right)."""
+    from ..plots import VARIANT_STYLE, plot_branch, plot_codim2
+    from ..plots import save_figure as save
+
     fig = fig2 = None
     for name in VARIANTS:
-        say(f"continuation {name}")
-        q = rotor.variant(name).to_dimensionless()
-        br = continue_periodic(rotor.variant(name), lo, hi)  # SI attributes: f_D in the file
-        res.branches[name] = br
-        res.notes.append(f"branch {name}: {br.message}")
-        _save(res, br, out / f"branch_{name}.nc", name)
-        ax = None if fig is None else fig.axes[0]
-        fig = plot_branch(br, ax=ax, label=name, style=VARIANT_STYLE[name])
-        say(f"first-bifurcation curve {name}")
-        try:
-            span = (q.sigma / opts.factor, q.sigma * opts.factor)
-            curve = continue_ns_curve(
-                rotor.variant(name), lo, hi, kind="first", second_range=span, branch=br
-            )
-        except (ShootingError, ValueError) as exc:
-            res.notes.append(f"curve {name}: none ({exc})")
-            continue
-        res.curves[name] = curve
-        res.notes.append(f"curve {name}: {curve.kind}, {len(curve.l1)} points, {curve.message}")
-        _save(res, curve, out / f"curve_{name}.nc", name)
-        ax = None if fig2 is None else fig2.axes[0]
-        fig2 = plot_codim2(curve, ax=ax, label=name, style=VARIANT_STYLE[name])
+        style = VARIANT_STYLE[name]
+        br = _branch(res, name, out, say)
+        fig = plot_branch(br, ax=None if fig is None else fig.axes[0], label=name, style=style)
+        curve = _first_curve(res, name, br, out, say)
+        if curve is not None:
+            ax = None if fig2 is None else fig2.axes[0]
+            fig2 = plot_codim2(curve, ax=ax, label=name, style=style)
     save(fig, out / "fig4_left_branches.png")
     res.files.append(out / "fig4_left_branches.png")
     if fig2 is not None:
@@ -417,6 +441,45 @@ def reproduce(
         res.files.append(out / "fig4_right_curves.png")
     _continuation_rows(res)
 
+
+def _branch(res: Reproduction, name: str, out: Path, say: Callable[[str], None]):
+    """The periodic branch of variant ``name`` over the options' speed range (saved)."""
+    from ..analyses.branches import continue_periodic
+
+    say(f"continuation {name}")
+    lo, hi = res.options.omega_range
+    br = continue_periodic(res.rotor.variant(name), lo, hi)  # SI attributes: f_D in the file
+    res.branches[name] = br
+    res.notes.append(f"branch {name}: {br.message}")
+    _save(res, br, out / f"branch_{name}.nc", name)
+    return br
+
+
+def _first_curve(res: Reproduction, name: str, br, out: Path, say: Callable[[str], None]):
+    """The first-bifurcation curve in (omega_bar, sigma) of variant ``name``, None if none."""
+    from ..analyses.branches import continue_ns_curve
+    from ..continuation.shooting import ShootingError
+
+    say(f"first-bifurcation curve {name}")
+    opts = res.options
+    lo, hi = opts.omega_range
+    q = res.rotor.variant(name).to_dimensionless()
+    try:
+        span = (q.sigma / opts.factor, q.sigma * opts.factor)
+        curve = continue_ns_curve(
+            res.rotor.variant(name), lo, hi, kind="first", second_range=span, branch=br
+        )
+    except (ShootingError, ValueError) as exc:
+        res.notes.append(f"curve {name}: none ({exc})")
+        return None
+    res.curves[name] = curve
+    res.notes.append(f"curve {name}: {curve.kind}, {len(curve.l1)} points, {curve.message}")
+    _save(res, curve, out / f"curve_{name}.nc", name)
+    return curve
+
+
+def _write_comparison(res: Reproduction, out: Path) -> None:
+    """``comparison.json`` (one row per compared quantity) and ``report.md``, atomically."""
     rows = [
         {"quantity": r.quantity, "reported": r.reported, "reproduced": r.reproduced,
          "residual": r.residual, "agrees": r.agrees, "how": r.how}
@@ -425,7 +488,6 @@ def reproduce(
     _atomic_text(out / "comparison.json", json.dumps(rows, indent=1))
     _atomic_text(out / "report.md", res.report())
     res.files += [out / "comparison.json", out / "report.md"]
-    return res
 
 
 def _save(res: Reproduction, obj, path: Path, variant: str) -> None:

@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import hashlib
 import itertools
 import json
 import logging
@@ -162,7 +163,21 @@ class SweepSpec:
             )
 
     def points(self) -> tuple[dict[str, np.ndarray], list[dict]]:
-        """Coordinates of the sweep and the list of parameter dictionaries, in store order."""
+        """Coordinates of the sweep and the list of parameter dictionaries, in store order.
+
+        Returns
+        -------
+        tuple
+            (coordinates: name -> values, points: one dict name -> value per point).
+
+        Examples
+        --------
+        >>> spec = SweepSpec("onset", {"sigma": [1.0, 2.0], "mass_ratio": [0.5]},
+        ...                  store="map.zarr")
+        >>> coords, points = spec.points()
+        >>> coords["sigma"].tolist(), len(points)
+        ([1.0, 2.0], 2)
+        """
         names = list(self.parameters)
         vals = {k: _values(k, v) for k, v in self.parameters.items()}
         if self.mode == "grid":
@@ -337,7 +352,7 @@ def evaluate_point(analysis: str, rotor: str, variant: str, params: dict, option
 
 # ------------------------------------------------------------------ the store
 #: Layout version of the Zarr store; a store of another layout cannot be resumed.
-STORE_FORMAT = 2
+STORE_FORMAT = 3
 
 
 def _fingerprint(spec: SweepSpec, coords: dict) -> dict:
@@ -350,6 +365,7 @@ def _fingerprint(spec: SweepSpec, coords: dict) -> dict:
         "store_format": STORE_FORMAT,
         "analysis": spec.analysis,
         "liquidrotor_version": __version__,
+        "analysis_code": analysis_code_digest(),
         "variants": list(spec.variants),
         "mode": spec.mode,
         "coordinates": {k: np.asarray(v).tolist() for k, v in coords.items()},
@@ -358,6 +374,37 @@ def _fingerprint(spec: SweepSpec, coords: dict) -> dict:
         "samples": spec.samples,
         "seed": spec.seed,
     }
+
+
+#: The layers a sweep's quantities are computed by (an edit in any of them changes results).
+ANALYSIS_LAYERS = ("analyses", "bearings", "continuation", "integrate", "model", "units.py")
+
+
+@functools.cache
+def analysis_code_digest() -> str:
+    """SHA-256 (16 hex digits) of the source of the layers that compute a sweep's quantities.
+
+    Stored in a sweep's fingerprint, so that a sweep is not resumed with an edited analysis
+    (the package version alone does not change with an edit).
+
+    Returns
+    -------
+    str
+        The digest.
+
+    Examples
+    --------
+    >>> len(analysis_code_digest())
+    16
+    """
+    root = Path(__file__).resolve().parent.parent
+    h = hashlib.sha256()
+    for layer in ANALYSIS_LAYERS:
+        files = [root / layer] if layer.endswith(".py") else sorted((root / layer).rglob("*.py"))
+        for f in files:
+            h.update(f.relative_to(root).as_posix().encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()[:16]
 
 
 def _differences(stored: dict, now: dict) -> list[str]:
@@ -399,9 +446,10 @@ def _open_store(spec: SweepSpec, coords: dict, n_points: int, resume: bool):
     root.attrs.update(spec=json.dumps(finger), analysis=spec.analysis)
     root.create_array("status", shape=shape, dtype="i1", fill_value=0)
     root.create_array("seconds", shape=shape, dtype="f8", fill_value=0.0)
-    root.create_array("error", shape=shape, dtype=f"<U{ERR_LEN}", fill_value="")
+    # text as variable-length UTF-8 (zarr v3 has a specification for it, not for fixed <U)
+    root.create_array("error", shape=shape, dtype=str, fill_value="")
     for name, unit in QUANTITIES[spec.analysis].outputs.items():
-        dt, fill = ("<U16", "") if unit == "" else ("f8", math.nan)
+        dt, fill = (str, "") if unit == "" else ("f8", math.nan)
         root.create_array(name, shape=shape, dtype=dt, fill_value=fill)
     for k, v in coords.items():
         root.create_array(f"coord_{k}", data=np.asarray(v))
@@ -438,7 +486,10 @@ def _to_dataset(spec: SweepSpec, root, coords: dict, points: list) -> xr.Dataset
     outputs = QUANTITIES[spec.analysis].outputs
     units = {k: u for k, u in outputs.items() if u} | {"seconds": "s"}
     for name in (*outputs, "status", "error", "seconds"):
-        ds[name] = (dims, np.asarray(root[name][...]).reshape(shape))
+        values = np.asarray(root[name][...])
+        if values.dtype.kind == "T":  # numpy's variable-length strings: NetCDF takes str
+            values = values.astype(object).astype(str)
+        ds[name] = (dims, values.reshape(shape))
         if name in units:
             ds[name].attrs["units"] = units[name]
     ds["status"].attrs["flag_meanings"] = "0 missing, 1 done, 2 failed"
@@ -597,6 +648,9 @@ def sweep(
 
     Examples
     --------
+    Not run as a doctest (``+SKIP``): the call starts a Dask LocalCluster whose worker
+    processes take seconds to start; ``tests/test_sweeps.py`` runs sweeps.
+
     >>> import tempfile, pathlib
     >>> store = str(pathlib.Path(tempfile.mkdtemp()) / "s.zarr")
     >>> ds = sweep(SweepSpec("fixed_frequency", {"k_D": [10.0, 20.0]}, variants=["empty"],
