@@ -97,14 +97,14 @@ def _is_runup(p):
     return pb.is_record(p, RunupParams)
 
 
-@overload(pb.rhs, inline="always")
+@overload(pb.rhs)
 def _rhs(p, t, y, out):
     if _is_runup(p):
         return lambda p, t, y, out: rotor_f(p, t, y, out)
     return None
 
 
-@overload(pb.rhs_jac_dt, inline="always")
+@overload(pb.rhs_jac_dt)
 def _rhs_jac_dt(p, t, y, f, J, dT):
     if _is_runup(p):
         return lambda p, t, y, f, J, dT: rotor_fjt(p, t, y, f, J, dT)

@@ -505,7 +505,7 @@ class ContactBearing(BearingModel):
 
 
 # ------------------------------------------------------------------ compiled kernel
-@nb.njit(cache=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def contact_kernel(d, x, y, u, v, w, want_jac):
     """Film (held at eps_clip) plus wall contact and friction: the 12 kernel values."""
     eps, cg, sg, ur, vt = journal_frame(x, y, u, v)

@@ -89,7 +89,7 @@ def bearing_eval(code, data, x, y, u, v, w, want_jac):
     return _other_models(code, data, x, y, u, v, w, want_jac)
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _other_models(code, data, x, y, u, v, w, want_jac):
     if code == CONTACT:
         return contact_kernel(data, x, y, u, v, w, want_jac)

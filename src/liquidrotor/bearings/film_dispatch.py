@@ -15,7 +15,7 @@ from .short import _kernel
 __all__ = ["film_eval"]
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def film_eval(code, data, x, y, u, v, w, want_jac):
     """Force and Jacobian (12 values) of the film model ``code`` with its ``data``."""
     if code == SHORT:

@@ -152,7 +152,7 @@ def _save(path: Path, key: str, table: np.ndarray) -> None:
 
 # The two table kernels are not inlined: they cost microseconds anyway, and inlining their loops
 # into every stage of the integrator nearly tripled its compile time (140 s instead of ~50 s).
-@nb.njit(cache=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def finite_kernel(d, x, y, u, v, w, want_jac):
     """Guembel force of the tabulated finite bearing and its Jacobian (compiled).
 
@@ -331,7 +331,7 @@ def _node(d, base, i, n, stride):
     return d[base + i * stride]
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def reynolds_kernel(d, x, y, u, v, w, want_jac):
     """Reynolds-condition force of the tabulated finite bearing and its Jacobian (compiled).
 

@@ -15,20 +15,21 @@ from Python are); a borrowed array must not be returned to Python or outlive its
 from __future__ import annotations
 
 from numba.core import cgutils, ir_utils, types
-from numba.extending import intrinsic, overload
+from numba.extending import intrinsic
 
 __all__ = ["borrowed"]
 
 
-@intrinsic
-def _view(typingctx, arr):
-    """The array's data, shape and strides without its memory-info (owner) pointer."""
-    if not isinstance(arr, types.Array):
-        return None
+def _view_value(context, builder, ty, val):
+    """LLVM value of ``val`` (numba type ``ty``) with every array's owner pointer nulled.
 
-    def codegen(context, builder, sig, args):
-        src = context.make_array(arr)(context, builder, value=args[0])
-        dst = context.make_array(arr)(context, builder)
+    Arrays get their data, shape and strides without the memory-info (owner) pointer; tuples
+    and named tuples are rebuilt element by element; any other value is passed on with a new
+    reference (the result is a new value to numba, which releases it as its own).
+    """
+    if isinstance(ty, types.Array):
+        src = context.make_array(ty)(context, builder, value=val)
+        dst = context.make_array(ty)(context, builder)
         dst.meminfo = cgutils.get_null_value(dst.meminfo.type)
         dst.parent = cgutils.get_null_value(dst.parent.type)
         dst.nitems = src.nitems
@@ -37,29 +38,29 @@ def _view(typingctx, arr):
         dst.shape = src.shape
         dst.strides = src.strides
         return dst._getvalue()
+    if isinstance(ty, types.BaseTuple):
+        out = cgutils.get_null_value(val.type)
+        for i, item_ty in enumerate(ty):
+            item = _view_value(context, builder, item_ty, builder.extract_value(val, i))
+            out = builder.insert_value(out, item, i)
+        return out
+    context.nrt.incref(builder, ty, val)
+    return val
 
-    return arr(arr), codegen
 
+@intrinsic
+def borrowed(typingctx, x):
+    """Compiled only: ``x`` (an array, a scalar or a nested (named) tuple) with borrowed arrays.
 
-def borrowed(x):
-    """Compiled only: ``x`` (an array, a scalar or a nested (named) tuple) with borrowed arrays."""
-    raise TypeError("borrowed() is compiled only: call it inside a numba-compiled function")
+    One intrinsic for the whole nested record, generated in place: an overload compiled a
+    function per nested tuple type and per array type (1.8 s of the first run-up's compile,
+    measured, docs/decisions.md).
+    """
 
+    def codegen(context, builder, sig, args):
+        return _view_value(context, builder, sig.args[0], args[0])
 
-@overload(borrowed)
-def _borrowed(x):
-    if isinstance(x, types.Array):
-        return lambda x: _view(x)
-    if isinstance(x, types.BaseTuple):
-        items = ", ".join(f"borrowed(x[{i}])" for i in range(len(x)))
-        if isinstance(x, types.BaseNamedTuple):
-            src = f"def impl(x):\n    return cls({items})\n"
-        else:
-            src = f"def impl(x):\n    return ({items}{',' if len(x) == 1 else ''})\n"
-        ns = {"cls": getattr(x, "instance_class", None), "borrowed": borrowed}
-        exec(src, ns)
-        return ns["impl"]
-    return lambda x: x
+    return x(x), codegen
 
 
 def _aliases_its_argument(lhs, args, alias_map, arg_aliases):

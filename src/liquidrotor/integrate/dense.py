@@ -30,7 +30,7 @@ def dense_coefficients(tab, ws):
     return 0
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def dense_eval(theta, y0, y1, kd, out):
     """The dense output at t + theta h into ``out``."""
     th1 = 1.0 - theta
