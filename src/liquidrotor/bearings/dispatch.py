@@ -1,23 +1,36 @@
 """The bearing interface, compiled side: one dispatcher for every analysis.
 
-Inside the compiled kernels a model is its code (:mod:`.codes`) and a float array
-(``model.kernel_data(...)``, see :mod:`.base`); :func:`bearing_eval` dispatches on the code and
-:func:`outside` tells where a model cannot be evaluated. :func:`kernel_data` is the Python side:
-it refuses a model whose code the dispatcher does not implement, so an unknown model never gets
-another model's answer.
+Inside the compiled kernels a model is its code (:mod:`.codes`, wrapped in its family:
+:func:`~.codes.kernel_code`) and a float array (``model.kernel_data(...)``, see :mod:`.base`);
+:func:`bearing_eval` dispatches on the code and :func:`outside` tells where a model cannot be
+evaluated. The family is a type, so numba compiles the table and contact kernels only into the
+kernels of rotors that use them. :func:`kernel_data` is the Python side: it refuses a model
+whose code the dispatcher does not implement, so an unknown model never gets another model's
+answer.
 """
 
 from __future__ import annotations
 
 import numba as nb
 import numpy as np
+from numba.core import types
+from numba.extending import overload
 
 from ..errors import BearingContactError, ParameterError
 from . import codes
 from .base import BearingModel, shaped
-from .codes import CONTACT, FINITE_GUMBEL, FINITE_SWIFT_STIEBER, RIGID, SHORT
+from .codes import (
+    CONTACT,
+    FINITE_GUMBEL,
+    FINITE_SWIFT_STIEBER,
+    RIGID,
+    SHORT,
+    ClosedFormCode,
+    KernelCode,
+    kernel_code,
+)
 from .contact import contact_kernel
-from .film_dispatch import film_eval
+from .film_dispatch import closed_form_eval, film_eval
 from .short import _kernel
 
 __all__ = ["bearing_eval", "bearing_force", "journal_pinned", "kernel_data", "outside"]
@@ -43,7 +56,8 @@ def kernel_data(
 
     Returns
     -------
-    code : int
+    code : ClosedFormCode or KernelCode
+        The model's code in its family (:func:`~.codes.kernel_code`).
     data : numpy.ndarray
         Contiguous float array.
 
@@ -51,7 +65,7 @@ def kernel_data(
     --------
     >>> from liquidrotor.bearings import ShortBearing
     >>> kernel_data(ShortBearing(), force_scale=1.0, lscale=1.0, velocity_scale=1.0)
-    (0, array([1.]))
+    (ClosedFormCode(code=0), array([1.]))
     """
     if not isinstance(b, BearingModel):
         raise TypeError(f"not a bearing model: {b!r}")
@@ -67,26 +81,47 @@ def kernel_data(
     )
     if data.ndim != 1 or data.size == 0:
         raise TypeError(f"{type(b).__name__}.kernel_data must return a non-empty 1-d array")
-    return code, data
+    return kernel_code(code), data
 
 
 @nb.njit(cache=True, inline="always")
 def bearing_eval(code, data, x, y, u, v, w, want_jac):
     """Journal force of the model ``code`` and its Jacobian: 12 values as ``short._kernel``.
 
-    (fx, fy, fx_x, fx_y, fx_u, fx_v, fy_x, fy_y, fy_u, fy_v, fx_w, fy_w). The short bearing (the
-    hot path) is inlined; the other models are one out-of-line call (inlining their loops into
-    every integrator stage multiplied the compile time). A rigid bearing returns zeros (the
-    equations pin the journal instead, :func:`journal_pinned`).
+    (fx, fy, fx_x, fx_y, fx_u, fx_v, fy_x, fy_y, fy_u, fy_v, fx_w, fy_w); ``code`` is a
+    :data:`~.codes.ClosedFormCode` or :data:`~.codes.KernelCode`. The short bearing (the hot
+    path) is inlined; the other models are one out-of-line call (inlining their loops into
+    every integrator stage multiplied the compile time), compiled only for a
+    :data:`~.codes.KernelCode`. A rigid bearing returns zeros (the equations pin the journal
+    instead, :func:`journal_pinned`).
     """
-    if code == SHORT:
+    c = code.code
+    if c == SHORT:
         r = _kernel(x, y, u, v, w, want_jac)
         k = data[0]
         if k == 1.0:
             return r
         return (k * r[0], k * r[1], k * r[2], k * r[3], k * r[4], k * r[5], k * r[6],
                 k * r[7], k * r[8], k * r[9], k * r[10], k * r[11])  # fmt: skip
-    return _other_models(code, data, x, y, u, v, w, want_jac)
+    return _beyond_short(code, data, x, y, u, v, w, want_jac)
+
+
+def _beyond_short(code, data, x, y, u, v, w, want_jac):
+    raise TypeError("_beyond_short is compiled only")
+
+
+@overload(_beyond_short)
+def _beyond_short_family(code, data, x, y, u, v, w, want_jac):
+    """The models but the short bearing, as far as the code's family can hold them."""
+    if isinstance(code, types.BaseNamedTuple) and code.instance_class is ClosedFormCode:
+        return lambda code, data, x, y, u, v, w, want_jac: closed_form_eval(
+            code.code, data, x, y, u, v, w, want_jac
+        )
+    if isinstance(code, types.BaseNamedTuple) and code.instance_class is KernelCode:
+        return lambda code, data, x, y, u, v, w, want_jac: _other_models(
+            code.code, data, x, y, u, v, w, want_jac
+        )
+    return None
 
 
 @nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
@@ -99,18 +134,19 @@ def _other_models(code, data, x, y, u, v, w, want_jac):
 @nb.njit(cache=True, inline="always")
 def journal_pinned(code):
     """True for a model without a film whose journal the equations hold at the centre."""
-    return code == RIGID
+    return code.code == RIGID
 
 
 @nb.njit(cache=True, inline="always")
 def outside(code, data, x, y):
     """True where the kernel cannot evaluate: eps >= 1, or beyond a finite table's end."""
     e2 = x * x + y * y
-    if code == RIGID:
+    c = code.code
+    if c == RIGID:
         return False
-    if code == FINITE_GUMBEL or code == FINITE_SWIFT_STIEBER:
+    if c == FINITE_GUMBEL or c == FINITE_SWIFT_STIEBER:
         return e2 > data[6] * data[6]
-    if code == CONTACT:
+    if c == CONTACT:
         return e2 >= data[7] * data[7]
     return e2 >= 1.0
 
