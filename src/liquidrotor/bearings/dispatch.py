@@ -30,8 +30,7 @@ from .codes import (
     kernel_code,
 )
 from .contact import contact_kernel
-from .film_dispatch import closed_form_eval, film_eval
-from .short import _kernel
+from .film_dispatch import closed_form_eval, film_eval, short_scaled
 
 __all__ = ["bearing_eval", "bearing_force", "journal_pinned", "kernel_data", "outside"]
 
@@ -95,14 +94,8 @@ def bearing_eval(code, data, x, y, u, v, w, want_jac):
     :data:`~.codes.KernelCode`. A rigid bearing returns zeros (the equations pin the journal
     instead, :func:`journal_pinned`).
     """
-    c = code.code
-    if c == SHORT:
-        r = _kernel(x, y, u, v, w, want_jac)
-        k = data[0]
-        if k == 1.0:
-            return r
-        return (k * r[0], k * r[1], k * r[2], k * r[3], k * r[4], k * r[5], k * r[6],
-                k * r[7], k * r[8], k * r[9], k * r[10], k * r[11])  # fmt: skip
+    if code.code == SHORT:
+        return short_scaled(data, x, y, u, v, w, want_jac)
     return _beyond_short(code, data, x, y, u, v, w, want_jac)
 
 

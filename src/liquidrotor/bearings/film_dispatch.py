@@ -12,7 +12,7 @@ from .codes import FINITE_GUMBEL, FINITE_SWIFT_STIEBER, LINEAR, RIGID, SHORT
 from .finite_tables import finite_kernel, reynolds_kernel
 from .short import _kernel
 
-__all__ = ["closed_form_eval", "film_eval"]
+__all__ = ["closed_form_eval", "film_eval", "short_scaled"]
 
 
 @nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
@@ -26,13 +26,21 @@ def film_eval(code, data, x, y, u, v, w, want_jac):
 
 
 @nb.njit(cache=True, inline="always")
+def short_scaled(data, x, y, u, v, w, want_jac):
+    """The short bearing's 12 values times its force factor ``data[0]``."""
+    r = _kernel(x, y, u, v, w, want_jac)
+    k = data[0]
+    if k == 1.0:
+        return r
+    return (k * r[0], k * r[1], k * r[2], k * r[3], k * r[4], k * r[5], k * r[6],
+            k * r[7], k * r[8], k * r[9], k * r[10], k * r[11])  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
 def closed_form_eval(code, data, x, y, u, v, w, want_jac):
     """Force and Jacobian (12 values) of a closed-form model (short, linear, rigid)."""
     if code == SHORT:
-        r = _kernel(x, y, u, v, w, want_jac)
-        k = data[0]
-        return (k * r[0], k * r[1], k * r[2], k * r[3], k * r[4], k * r[5], k * r[6],
-                k * r[7], k * r[8], k * r[9], k * r[10], k * r[11])  # fmt: skip
+        return short_scaled(data, x, y, u, v, w, want_jac)
     if code == LINEAR:
         fx = -(data[0] * x + data[1] * y + data[4] * u + data[5] * v)
         fy = -(data[2] * x + data[3] * y + data[6] * u + data[7] * v)

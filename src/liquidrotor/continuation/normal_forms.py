@@ -192,7 +192,7 @@ class Derivatives:
         return Derivatives(self.jacobian, self.x0, self.A0, h)
 
 
-def eigen_triplet(A: np.ndarray, target: complex, adjoint_sign: int = 1):
+def eigen_triplet(A: np.ndarray, target: complex):
     """(mu, q, p): the eigenvalue of A nearest ``target``, right vector q (|q| = 1) and the
     adjoint vector p with A^H p = conj(mu) p and p^H q = 1."""
     w, vl, vr = scipy.linalg.eig(A, left=True, right=True)

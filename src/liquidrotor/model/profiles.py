@@ -41,6 +41,18 @@ def _check_speeds(name: str, f: np.ndarray) -> None:
         raise ParameterError(f"{name}: the speed must be >= 0 Hz, got {float(f[i])!r} Hz")
 
 
+def _check_points(name: str, t, f) -> tuple[np.ndarray, np.ndarray]:
+    """(t, f) as float arrays of one length >= 2, t finite and increasing, f valid speeds."""
+    t = np.asarray(t, dtype=float)
+    f = np.asarray(f, dtype=float)
+    if t.ndim != 1 or t.shape != f.shape or t.size < 2:
+        raise ParameterError(f"{name}: t and f must be 1-d arrays of the same length >= 2")
+    if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0.0):
+        raise ParameterError(f"{name}: times must be finite and strictly increasing")
+    _check_speeds(name, f)
+    return t, f
+
+
 @dataclass(frozen=True)
 class SpeedProfile:
     """Rotor angle phi_D(t) as a piecewise polynomial (local coordinate t - breaks[i]).
@@ -161,13 +173,7 @@ class SpeedProfile:
         >>> round(float(prof.f_hz(2.5)), 9), round(float(prof.f_hz(9.0)), 9)
         (350.0, 600.0)
         """
-        t = np.asarray(t, dtype=float)
-        f = np.asarray(f, dtype=float)
-        if t.ndim != 1 or t.shape != f.shape or t.size < 2:
-            raise ParameterError("table: t and f must be 1-d arrays of the same length >= 2")
-        if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0.0):
-            raise ParameterError("table: times must be finite and strictly increasing")
-        _check_speeds("table", f)
+        t, f = _check_points("table", t, f)
         spline = CubicSpline(t, TWO_PI * f, bc_type="not-a-knot" if t.size > 3 else "natural")
         if np.any(spline(np.linspace(t[0], t[-1], 20 * t.size)) < -1e-9 * TWO_PI * f.max()):
             raise ParameterError("table: the interpolated speed becomes negative between points")
@@ -209,15 +215,7 @@ class SpeedProfile:
         >>> [round(float(prof.f_hz(x)), 9) for x in (5.0, 11.0, 17.0, 30.0)]
         [400.0, 500.0, 400.0, 300.0]
         """
-        t = np.asarray(t, dtype=float)
-        f = np.asarray(f, dtype=float)
-        if t.ndim != 1 or t.shape != f.shape or t.size < 2:
-            raise ParameterError(
-                "piecewise_linear: t and f must be 1-d arrays of the same length >= 2"
-            )
-        if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0.0):
-            raise ParameterError("piecewise_linear: times must be finite and strictly increasing")
-        _check_speeds("piecewise_linear", f)
+        t, f = _check_points("piecewise_linear", t, f)
         slope = np.r_[np.diff(f) / np.diff(t), 0.0]
         c = np.zeros((5, t.size))
         c[2] = np.pi * slope
