@@ -15,7 +15,7 @@ from liquidrotor.studies.report_text import FIGURES
 
 def test_reproduce_quick_writes_every_figure_and_the_report(tmp_path):
     out = tmp_path / "rep"
-    res = CliRunner().invoke(app, ["reproduce", "--quick", "--out", str(out)])
+    res = CliRunner().invoke(app, ["reproduce", "--quick", "--jobs", "1", "--out", str(out)])
     assert res.exit_code == 0, res.output
     for fname, _ in FIGURES:
         assert (out / fname).stat().st_size > 10_000, fname

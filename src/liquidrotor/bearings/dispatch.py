@@ -58,7 +58,7 @@ def kernel_data(
     code : ClosedFormCode or KernelCode
         The model's code in its family (:func:`~.codes.kernel_code`).
     data : numpy.ndarray
-        Contiguous float array.
+        Contiguous, read-only float array (one array type for all models).
 
     Examples
     --------
@@ -80,6 +80,11 @@ def kernel_data(
     )
     if data.ndim != 1 or data.size == 0:
         raise TypeError(f"{type(b).__name__}.kernel_data must return a non-empty 1-d array")
+    if data.flags.writeable:
+        # one array type for every model: numba compiles a kernel once per read-only flag, and
+        # the finite bearing's cached table is read-only (a second 20-s run-up engine otherwise)
+        data = data.copy()
+        data.setflags(write=False)
     return kernel_code(code), data
 
 

@@ -85,10 +85,13 @@ def flow(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx
     for _ in range(nsteps):
         for s in range(4):
             c = 0.0 if s == 0 else (1.0 if s == 3 else 0.5)
-            if s == 0:
-                zt[:] = z
+            if s == 0:  # loops: a slice assignment compiles numba's shape-error formatting
+                for i in range(n):
+                    zt[i] = z[i]
                 if want_M:
-                    Pt[:, :] = Phi
+                    for i in range(m):
+                        for j in range(m):
+                            Pt[i, j] = Phi[i, j]
             if _stage(rhs, tau + c * h, zt, Pt, args, K[s], jac, P[s], want_M, half) != 0:
                 return 1
             if s < 3:

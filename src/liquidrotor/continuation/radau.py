@@ -94,6 +94,14 @@ def lu_solve(W, piv, b):
 
 
 @nb.njit(cache=False, inline="always")
+def _copy_matrix(src, dst):
+    """dst[:, :] = src by loops (a slice assignment compiles numba's shape-error formatting)."""
+    for r in range(src.shape[0]):
+        for s in range(src.shape[1]):
+            dst[r, s] = src[r, s]
+
+
+@nb.njit(cache=False, inline="always")
 def _block_matrix(W, h, Js):
     """W = I - h [a_ij J_j] (3n x 3n) from the stage Jacobians Js[j] (or J0 three times)."""
     A = A_RADAU
@@ -117,7 +125,7 @@ def _stages(rhs, tau, h, z, args, work):
     if rhs(tau, z, args, F[0], jac, True) != 0:
         return 1
     for j in range(3):
-        Js[j, :, :] = jac
+        _copy_matrix(jac, Js[j])
     _block_matrix(W, h, Js)
     if not lu_factor(W, piv):
         return 2
@@ -163,7 +171,7 @@ def _sensitivity(rhs, tau, h, z, args, work, Phi):
             Y[r] = z[r] + Z[i, r]
         if rhs(tau + C_RADAU[i] * h, Y, args, F[i], jac, True) != 0:
             return 1
-        Js[i, :, :] = jac
+        _copy_matrix(jac, Js[i])
     _block_matrix(W, h, Js)
     if not lu_factor(W, piv):
         return 2
@@ -183,7 +191,7 @@ def _sensitivity(rhs, tau, h, z, args, work, Phi):
             for k in range(n):
                 s += D[r, k] * Phi[k, q]
             Pn[r, q] = s
-    Phi[:, :] = Pn
+    _copy_matrix(Pn, Phi)
     return 0
 
 

@@ -129,10 +129,12 @@ def rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, bcode, bdata,
     )  # fmt: skip
     if st != 0:
         return st
-    dz[:n] = qd
+    for i in range(n):  # loops: a slice assignment compiles numba's shape-error formatting
+        dz[i] = qd[i]
     if want_jac:
-        jac[:n, :] = 0.0
         for i in range(n):
+            for j in range(jac.shape[1]):
+                jac[i, j] = 0.0
             jac[i, n + i] = 1.0
     return 0
 
