@@ -32,7 +32,6 @@ import math
 from collections import namedtuple
 
 import numba as nb
-import numpy as np
 from numba.extending import overload
 
 from ..bearings.dispatch import outside
@@ -52,10 +51,29 @@ STATUS_NAMES = {DONE: "completed", EVENT: "contact", OUTSIDE: "contact",
                 STEP_COLLAPSE: "step_size_collapse"}  # fmt: skip
 
 
+@nb.njit(cache=True)
+def _segment(breaks, t):
+    """The last i with breaks[i] <= t (0 before the first break), by bisection.
+
+    The same as ``max(np.searchsorted(breaks, t, side="right") - 1, 0)``, whose generic
+    implementation added 0.4 s to the first run-up's compile. Not inlined: numba's SSA
+    reconstruction mishandles the loop's variables inlined through the ``phase`` overload.
+    """
+    lo = 0
+    hi = breaks.size
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if breaks[mid] <= t:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo - 1 if lo > 0 else 0
+
+
 @nb.njit(cache=True, inline="always")
 def _profile(t, breaks, coefs):
     """phi, phi', phi'', phi''' of the piecewise quartic profile at t."""
-    i = max(np.searchsorted(breaks, t, side="right") - 1, 0)
+    i = _segment(breaks, t)
     s = t - breaks[i]
     c0 = coefs[0, i]
     c1 = coefs[1, i]
