@@ -20,9 +20,13 @@ Prints, in one run (medians; the targets of issue 18 beside the figures):
 3. how the cost grows: us/rev against rtol 1e-4 .. 1e-9 (work-precision, both methods) and
    against the simulated revolutions (it must be flat: the cost is linear);
 4. the cold compile time: a fresh process with an empty numba cache directory runs the first
-   run-up; target < 15 s on 2 cores.
+   run-up (median of ``--compile-repeats``, default 3); target < 15 s on 2 cores. With
+   ``--baseline SRC`` (e.g. ``git archive <rev> src | tar -x -C /tmp/base``, then
+   ``--baseline /tmp/base/src``) another tree is measured alternately in the same minutes: the
+   machine's speed drifts by 20-50 % within an hour, so only that ratio compares two trees.
 
 Run:  python bench/bench_runup.py [--t-end 70] [--method rodas4] [--skip-full] [--skip-compile]
+      [--compile-repeats 3] [--baseline /tmp/base/src]
 """
 
 from __future__ import annotations
@@ -261,15 +265,18 @@ def print_growth() -> None:
 
 
 COLD = (
-    "import time; t = time.perf_counter(); import liquidrotor as lr; "
+    "import time; t = time.perf_counter(); import liquidrotor as lr; t1 = time.perf_counter(); "
     "lr.runup(lr.presets.paper().variant('empty'), t_end=0.01, f0=100.0, rate=0.0, method='{m}'); "
-    "print(time.perf_counter() - t)"
+    "print(t1 - t, time.perf_counter() - t1)"
 )
 
 
-def print_compile(method: str) -> None:
+def _cold_once(method: str, src: str | None) -> tuple[float, float, float, float]:
+    """(first run-up s, import s, all with the interpreter s, again from the cache s)."""
     with tempfile.TemporaryDirectory() as cache:
         env = {**os.environ, "NUMBA_CACHE_DIR": cache}
+        if src:
+            env.update(PYTHONPATH=src, PYTHONDONTWRITEBYTECODE="1")
         t0 = time.perf_counter()
         out = subprocess.run([sys.executable, "-c", COLD.format(m=method)], env=env,
                              capture_output=True, text=True, check=True)  # fmt: skip
@@ -278,10 +285,26 @@ def print_compile(method: str) -> None:
         subprocess.run([sys.executable, "-c", COLD.format(m=method)], env=env, check=True,
                        capture_output=True)  # fmt: skip
         warm = time.perf_counter() - t0
-    first = float(out.stdout.split()[-1])
-    print(f"\n4. cold start ({method}): first run-up in a fresh process with an empty numba cache "
-          f"{first:.1f} s ({wall:.1f} s with the interpreter; target < 15 s on 2 cores), "
-          f"the same process again from the cache {warm:.1f} s")  # fmt: skip
+    imp, first = (float(v) for v in out.stdout.split()[-2:])
+    return first, imp, wall, warm
+
+
+def print_compile(method: str, repeats: int = 3, baseline: str | None = None) -> None:
+    """Cold compile, medians of ``repeats`` runs (this tree and a baseline tree alternately)."""
+    runs: dict[str | None, list] = {None: [], baseline: []} if baseline else {None: []}
+    for _ in range(repeats):
+        for src in runs:
+            runs[src].append(_cold_once(method, src))
+    first, imp, wall, warm = np.median(np.array(runs[None]), axis=0)
+    spread = ", ".join(f"{r[0]:.1f}" for r in runs[None])
+    print(f"\n4. cold start ({method}): first run-up (its compile) in a fresh process with an "
+          f"empty numba cache {first:.1f} s (median of {repeats}: {spread}; target < 15 s on 2 "
+          f"cores); import liquidrotor {imp:.1f} s, the process in all {wall:.1f} s; the same "
+          f"process again from the cache {warm:.1f} s")
+    if baseline:
+        b = np.median(np.array(runs[baseline]), axis=0)[0]
+        print(f"   baseline tree {baseline}, alternately in the same minutes: {b:.1f} s "
+              f"({b / first:.2f}x this tree)")
 
 
 def main() -> None:
@@ -292,9 +315,12 @@ def main() -> None:
     ap.add_argument("--skip-growth", action="store_true")
     ap.add_argument("--skip-compile", action="store_true")
     ap.add_argument("--skip-contact", action="store_true")
+    ap.add_argument("--compile-repeats", type=int, default=3)
+    ap.add_argument("--baseline", help="source tree (the folder holding liquidrotor/) whose cold "
+                    "compile is measured alternately with this one's")
     args = ap.parse_args()
     if not args.skip_compile:
-        print_compile(args.method)
+        print_compile(args.method, args.compile_repeats, args.baseline)
     if not args.skip_full:
         print_full(args.t_end, args.method)
     if not args.skip_contact:
