@@ -204,3 +204,24 @@ def test_fast_reynolds_condition_model_against_the_direct_complementarity_solve(
         )
         ana = np.array([J[2 + i], J[6 + i]]) if i < 4 else np.array([J[10], J[11]])
         np.testing.assert_allclose(ana, num, atol=1e-6 * (1 + np.abs(num).max()))
+
+
+def test_every_bearing_model_hands_the_kernels_one_array_type():
+    """The kernels are compiled per argument type, read-only flag included: the finite
+    bearing's cached table is read-only, so writable data of another model compiled the general
+    run-up engine (~20 s) a second time in the same process (found in session 7)."""
+    import numba as nb
+
+    rotor = presets.paper().variant("empty")
+    models = (lr.ShortBearing(), lr.FiniteBearing(), lr.LinearBearing([[1e7, 0], [0, 1e7]]),
+              lr.RigidBearing(), lr.ContactBearing(film=lr.ShortBearing()),
+              lr.ContactBearing(film=lr.FiniteBearing()))  # fmt: skip
+    types = set()
+    for b in models:
+        bdata = lr.DimensionalSystem(rotor.replace(bearing=b)).args()[-1]
+        assert not bdata.flags.writeable and bdata.flags.c_contiguous
+        types.add(nb.typeof(bdata))
+    assert len(types) == 1, types
+    # a model's own arrays are not frozen on the way
+    own = lr.ShortBearing().kernel_data(force_scale=1.0, lscale=1.0, velocity_scale=1.0)
+    assert own.flags.writeable
