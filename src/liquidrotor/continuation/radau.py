@@ -101,9 +101,13 @@ def _copy_matrix(src, dst):
             dst[r, s] = src[r, s]
 
 
-@nb.njit(cache=False, inline="always")
+@nb.njit(cache=True)
 def _block_matrix(W, h, Js):
-    """W = I - h [a_ij J_j] (3n x 3n) from the stage Jacobians Js[j] (or J0 three times)."""
+    """W = I - h [a_ij J_j] (3n x 3n) from the stage Jacobians Js[j] (or J0 three times).
+
+    Called, not inlined (arrays only, once per step): each inlined copy cost every Radau flow
+    about 0.5 s of compilation.
+    """
     A = A_RADAU
     n = Js.shape[1]
     for i in range(3):
