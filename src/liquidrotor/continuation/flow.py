@@ -40,6 +40,14 @@ __all__ = ["flow", "generic_flow"]
 
 
 @nb.njit(cache=False, inline="always")
+def copy_matrix(src, dst):
+    """dst[:, :] = src by loops (a slice assignment compiles numba's shape-error formatting)."""
+    for r in range(src.shape[0]):
+        for s in range(src.shape[1]):
+            dst[r, s] = src[r, s]
+
+
+@nb.njit(cache=False, inline="always")
 def _stage(rhs, tau, z, Phi, args, dz, jac, dPhi, want_M, half):
     st = rhs(tau, z, args, dz, jac, want_M)
     if st != 0 or not want_M:
@@ -89,9 +97,7 @@ def flow(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx
                 for i in range(n):
                     zt[i] = z[i]
                 if want_M:
-                    for i in range(m):
-                        for j in range(m):
-                            Pt[i, j] = Phi[i, j]
+                    copy_matrix(Phi, Pt)
             if _stage(rhs, tau + c * h, zt, Pt, args, K[s], jac, P[s], want_M, half) != 0:
                 return 1
             if s < 3:

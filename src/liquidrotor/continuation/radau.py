@@ -29,6 +29,8 @@ import math
 import numba as nb
 import numpy as np
 
+from .flow import copy_matrix
+
 __all__ = ["flow_radau", "generic_radau_flow"]
 
 _S6 = math.sqrt(6.0)
@@ -93,14 +95,6 @@ def lu_solve(W, piv, b):
         b[i] = s / W[i, i]
 
 
-@nb.njit(cache=False, inline="always")
-def _copy_matrix(src, dst):
-    """dst[:, :] = src by loops (a slice assignment compiles numba's shape-error formatting)."""
-    for r in range(src.shape[0]):
-        for s in range(src.shape[1]):
-            dst[r, s] = src[r, s]
-
-
 @nb.njit(cache=True)
 def _block_matrix(W, h, Js):
     """W = I - h [a_ij J_j] (3n x 3n) from the stage Jacobians Js[j] (or J0 three times).
@@ -129,7 +123,7 @@ def _stages(rhs, tau, h, z, args, work):
     if rhs(tau, z, args, F[0], jac, True) != 0:
         return 1
     for j in range(3):
-        _copy_matrix(jac, Js[j])
+        copy_matrix(jac, Js[j])
     _block_matrix(W, h, Js)
     if not lu_factor(W, piv):
         return 2
@@ -175,7 +169,7 @@ def _sensitivity(rhs, tau, h, z, args, work, Phi):
             Y[r] = z[r] + Z[i, r]
         if rhs(tau + C_RADAU[i] * h, Y, args, F[i], jac, True) != 0:
             return 1
-        _copy_matrix(jac, Js[i])
+        copy_matrix(jac, Js[i])
     _block_matrix(W, h, Js)
     if not lu_factor(W, piv):
         return 2
@@ -195,7 +189,7 @@ def _sensitivity(rhs, tau, h, z, args, work, Phi):
             for k in range(n):
                 s += D[r, k] * Phi[k, q]
             Pn[r, q] = s
-    _copy_matrix(Pn, Phi)
+    copy_matrix(Pn, Phi)
     return 0
 
 
