@@ -18,8 +18,13 @@ returns an xarray Dataset with:
 Attributes record the rotor, the profile, tolerances, counters and the status:
 ``completed``, ``contact`` (eps_B reached ``eps_contact`` or the bearing model's limit; time
 and speed in ``contact_time``, ``contact_f_D``, ``contact_omega_bar``), ``liquid_limit`` (a
-filled rotor's speed fell to sqrt(g/R_F), below which the liquid is no ring), ``interrupted``
-or ``step_size_collapse``. With a :class:`~liquidrotor.bearings.ContactBearing` the series also
+filled rotor's speed fell to sqrt(g/R_F), below which the liquid is no ring), ``film_limit``
+(the journal came so close to the wall that the film is thinner than
+:data:`FILM_VALIDITY_FRACTION` of the clearance and the integrator could go no further: the
+film model does not hold there, the paper's "beyond this point the model is not valid";
+``min_film`` gives the film in m, and a :class:`~liquidrotor.bearings.ContactBearing`
+(``runup --contact``) goes on through contact), ``interrupted`` or ``step_size_collapse``
+(a numerical failure away from the wall). With a :class:`~liquidrotor.bearings.ContactBearing` the series also
 hold the wall's contact force, friction force and torque and a contact flag, and the envelope a
 contact state per revolution (``rev_contact``).
 """
@@ -44,7 +49,12 @@ from .linear import equilibrium
 from .runup_dataset import Outcome, Setup, runup_dataset
 from .runup_integrator import STATUS_NAMES, RunupParams
 
-__all__ = ["RunupOptions", "initial_state", "runup"]
+__all__ = ["FILM_VALIDITY_FRACTION", "RunupOptions", "initial_state", "runup"]
+
+#: A run-up whose steps collapse with the film thinner than this fraction of the clearance
+#: (eps_B > 0.99: 0.1 um for C = 10 um) ends with status ``film_limit``, a physical limit
+#: (the film model of eqs. 4-8 does not hold at contact), not a numerical failure.
+FILM_VALIDITY_FRACTION = 0.01
 
 log = logging.getLogger(__name__)
 
@@ -258,6 +268,8 @@ def runup(
     outcome = _integrate(setup, method, run, obs, progress)
     if t_liquid is not None and outcome.status == "completed":
         outcome = replace(outcome, status="liquid_limit")
+    if outcome.status == "step_size_collapse" and _film_exhausted(rotor, outcome.y):
+        outcome = replace(outcome, status="film_limit")
     ds = runup_dataset(setup, outcome, obs)
     ds.attrs["start"] = "equilibrium" if state0 is None else "state0"
     return ds
@@ -304,6 +316,14 @@ def _check_size(setup) -> None:
             f"fs_out = {opts.fs_out:g} Hz over t_end = {setup.t_end:g} s, {revs:.3g} "
             f"revolutions), more than {MAX_RESULT_BYTES / 1e9:g} GB: lower fs_out or t_end"
         )
+
+
+def _film_exhausted(rotor: Dimensional, y: np.ndarray) -> bool:
+    """Whether a plain film bearing's journal is within the film-validity limit of the wall."""
+    b = rotor.bearing
+    if not b.has_film or b.eps_limit > 1.0:  # a wall model goes on through contact
+        return False
+    return 1.0 - math.hypot(y[0], y[1]) / rotor.C < FILM_VALIDITY_FRACTION
 
 
 def _liquid_limit(rotor: Dimensional, prof: SpeedProfile, t_end: float) -> float | None:

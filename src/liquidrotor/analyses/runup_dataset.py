@@ -70,7 +70,7 @@ def runup_dataset(setup: Setup, out: Outcome, obs: Observers) -> xr.Dataset:
     ds = _snapshots(setup, obs, ds)
     msg = _message(setup, out)
     ds.attrs.update(_attrs(setup, out, msg))
-    if out.status in ("completed", "contact", "liquid_limit"):
+    if out.status in ("completed", "contact", "liquid_limit", "film_limit"):
         log.info(msg)
     elif out.status == "step_size_collapse":
         log.warning(msg)
@@ -218,13 +218,14 @@ def _message(setup: Setup, out: Outcome) -> str:
                 "below it the liquid is no ring (section 2.3) and the model does not hold; "
                 "stopped")  # fmt: skip
     eps = math.hypot(out.y[0], out.y[1]) / rotor.C
-    wall = (
-        " (the journal is practically at the wall, where the film force is too stiff "
-        "to integrate; read it as contact)"
-        if eps > 0.99
-        else ""
-    )
-    return f"step size collapsed at {where}, eps_B = {eps:.6g}: the integrator cannot proceed{wall}"
+    if out.status == "film_limit":
+        film_um = (1.0 - eps) * rotor.C * 1e6
+        return (f"film {film_um:.3g} um thin at {where} (eps_B = {eps:.5g}): the journal "
+                "touches the bearing, where the film model does not hold (section 3.1); "
+                "stopped. A contact bearing goes on through contact (runup --contact, or "
+                "bearing=ContactBearing(film=...))")  # fmt: skip
+    return (f"step size collapsed at {where}, eps_B = {eps:.6g}: the integrator cannot "
+            "proceed (a numerical failure: try a smaller rtol or another method)")  # fmt: skip
 
 
 def _stop_reason(setup: Setup) -> str:
@@ -252,6 +253,7 @@ def _attrs(setup: Setup, out: Outcome, msg: str) -> dict:
         "status": out.status,
         "message": msg,
         "contact": int(out.status == "contact"),
+        "min_film_final": (1.0 - math.hypot(out.y[0], out.y[1]) / rotor.C) * rotor.C,
         "t_final": t,
         "state_final": np.array(out.y),
         "f_D_final": f_end,

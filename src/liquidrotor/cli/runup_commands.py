@@ -178,6 +178,9 @@ def summary(runs: dict, t_end: float) -> None:
         return
     if early:
         say(f"ended before t_end = {t_end:g} s: " + "; ".join(early), style="yellow")
+        if any(ds.attrs["status"] == "film_limit" for ds in runs.values()):
+            say("the film model does not hold at the wall (film limit); --contact runs on "
+                "through contact", style="yellow")
     else:
         say(f"all variants reached t_end = {t_end:g} s", style="green")
 
