@@ -30,7 +30,7 @@ def test_a_collapse_at_the_wall_is_the_film_limit_with_the_film_in_um():
     assert ru._film_exhausted(rotor, out.y)
     msg = _message(_setup(rotor), Outcome(**{**out.__dict__, "status": "film_limit"}))
     film_um = (1 - 0.9984) * rotor.C * 1e6  # 0.016 um, computed here from the clearance
-    assert f"film {film_um:.3g} um" in msg
+    assert f"film {film_um:.3g} µm" in msg
     assert "does not hold" in msg and "--contact" in msg
     assert "step size" not in msg
 

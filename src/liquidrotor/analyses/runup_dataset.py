@@ -220,7 +220,7 @@ def _message(setup: Setup, out: Outcome) -> str:
     eps = math.hypot(out.y[0], out.y[1]) / rotor.C
     if out.status == "film_limit":
         film_um = (1.0 - eps) * rotor.C * 1e6
-        return (f"film {film_um:.3g} um thin at {where} (eps_B = {eps:.5g}): the journal "
+        return (f"film {film_um:.3g} µm thin at {where} (eps_B = {eps:.5g}): the journal "
                 "touches the bearing, where the film model does not hold (section 3.1); "
                 "stopped. A contact bearing goes on through contact (runup --contact, or "
                 "bearing=ContactBearing(film=...))")  # fmt: skip
