@@ -215,9 +215,9 @@ def test_unwritable_and_full_output_locations_are_refused_before_any_work(tmp_pa
 
 
 def test_stale_part_files_are_removed_and_never_read(tmp_path):
-    stale = tmp_path / ".runup_empty.nc.999999999.ab12cd34.part"
+    stale = tmp_path / ".runup_empty.nc.lrtmp.999999999.ab12cd34.part"
     stale.write_text("half a file")
-    mine = tmp_path / f".runup_filled.nc.{os.getpid()}.ab12cd34.part"
+    mine = tmp_path / f".runup_filled.nc.lrtmp.{os.getpid()}.ab12cd34.part"
     mine.write_text("being written")
     lr.io.prepare_output_dir(tmp_path)
     assert not stale.exists() and mine.exists()

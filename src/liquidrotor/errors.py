@@ -6,6 +6,8 @@
   (eps >= 1: the journal touches the wall).
 * :class:`OutputLocationError` - an output folder cannot take the results (not a folder, not
   writable, not enough space): found before any computation starts.
+* :class:`OutputWriteError` - a result file could not be written after all (a full disk, a
+  vanished folder): the message names the file and why; nothing half-written is left.
 * :class:`ShortBearingWarning` - B_B >= R_B: the short-bearing assumption of eq. (6) is
   questionable.
 """
@@ -19,6 +21,7 @@ from collections.abc import Iterable
 __all__ = [
     "BearingContactError",
     "OutputLocationError",
+    "OutputWriteError",
     "ParameterError",
     "ShortBearingWarning",
     "check_keys",
@@ -80,6 +83,23 @@ class OutputLocationError(ParameterError):
     ... except lr.errors.OutputLocationError as exc:
     ...     print("refused")
     refused
+    """
+
+
+class OutputWriteError(OSError):
+    """A result file could not be written (no space left, a vanished folder ...).
+
+    The message names the file and the reason; the temporary file is removed, so nothing
+    half-written is left and an earlier file of that name is kept.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr, xarray as xr
+    >>> try:
+    ...     lr.io.write_netcdf(xr.Dataset({"a": ("x", [1.0])}), "/proc/x/a.nc")
+    ... except lr.errors.OutputWriteError as exc:
+    ...     print(str(exc).split(":")[0])
+    could not write /proc/x/a.nc
     """
 
 

@@ -30,7 +30,8 @@ import tomli_w
 
 from .bearings import bearing_to_dict
 from .bearings.base import bearing_from_tables
-from .errors import OutputLocationError, ParameterError, check_keys
+from .errors import OutputLocationError, OutputWriteError, ParameterError, check_keys
+from .files import PART, atomic_write, process_alive, remove_stale_temporaries
 from .model.fill import DimensionlessFill, LiquidFill
 from .model.parameters import Dimensional, Dimensionless, numeric_fields
 
@@ -268,39 +269,12 @@ def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless:
     return rotor_from_dict(read_toml(path, "rotor file"), source=str(path))
 
 
-#: Suffix of the temporary files of atomic writes: ``.<name>.<pid>.<random>.part``.
-PART = ".part"
-
-
-def process_alive(pid: int) -> bool:
-    """True while the process ``pid`` exists (on this machine).
-
-    Parameters
-    ----------
-    pid : int
-        Process id.
-
-    Returns
-    -------
-    bool
-
-    Examples
-    --------
-    >>> import os
-    >>> process_alive(os.getpid())
-    True
-    """
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:  # another user's live process
-        return True
-    return True
-
-
 def remove_stale_parts(folder: str | os.PathLike) -> list[Path]:
-    """Delete the temporary files of atomic writes whose writing process is gone.
+    """Delete this package's temporary files whose writing process is gone (nothing else).
+
+    The same as :func:`liquidrotor.files.remove_stale_temporaries`: only files named
+    ``.<name>.lrtmp.<pid>.<random>.part`` by :func:`liquidrotor.files.atomic_write` are
+    recognised; a user's ``.notes.part`` is kept.
 
     Parameters
     ----------
@@ -316,18 +290,11 @@ def remove_stale_parts(folder: str | os.PathLike) -> list[Path]:
     --------
     >>> import tempfile, pathlib
     >>> d = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (d / ".runup.nc.999999999.abc.part").write_text("half")
+    >>> _ = (d / ".runup.nc.lrtmp.999999999.abc12345.part").write_text("half")
     >>> [p.name for p in remove_stale_parts(d)]
-    ['.runup.nc.999999999.abc.part']
+    ['.runup.nc.lrtmp.999999999.abc12345.part']
     """
-    removed = []
-    for f in Path(folder).glob(f".*{PART}"):
-        parts = f.name.split(".")  # "", name..., pid, random, "part"
-        pid = int(parts[-3]) if len(parts) >= 4 and parts[-3].isdigit() else None
-        if pid is None or not process_alive(pid):
-            f.unlink(missing_ok=True)
-            removed.append(f)
-    return removed
+    return remove_stale_temporaries(folder)
 
 
 def prepare_output_dir(path: str | os.PathLike, expected_bytes: int = 0) -> Path:
@@ -365,7 +332,8 @@ def prepare_output_dir(path: str | os.PathLike, expected_bytes: int = 0) -> Path
         raise OutputLocationError(f"output location {path} exists and is not a folder")
     try:
         path.mkdir(parents=True, exist_ok=True)
-        fd, probe = tempfile.mkstemp(dir=path, prefix=f".write-test.{os.getpid()}.", suffix=PART)
+        fd, probe = tempfile.mkstemp(dir=path, prefix=f".write-test.lrtmp.{os.getpid()}.",
+                                     suffix=PART)  # fmt: skip
         os.close(fd)
         os.unlink(probe)
     except OSError as exc:
@@ -381,18 +349,25 @@ def prepare_output_dir(path: str | os.PathLike, expected_bytes: int = 0) -> Path
 
 
 def _atomic_write(path: Path, write) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.{os.getpid()}.", suffix=PART)
-    os.close(fd)
+    """Write ``path`` atomically; a failure says which file and why (:class:`OutputWriteError`)."""
     try:
-        write(tmp)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp creates 0600; give the file normal permissions
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        atomic_write(path, write)
+    except OSError as exc:
+        raise OutputWriteError(_write_failure(path, exc)) from None
+    except RuntimeError as exc:  # netCDF4 reports a full disk as "NetCDF: HDF error"
+        raise OutputWriteError(_write_failure(path, exc)) from None
+
+
+def _write_failure(path: Path, exc: BaseException) -> str:
+    reason = getattr(exc, "strerror", None) or str(exc)
+    if "HDF error" in reason:  # netCDF4 does not say why
+        reason += " (the file system refused the write: a full disk or a file size limit)"
+    try:
+        free = shutil.disk_usage(path.parent).free
+        room = f"; {free / 1e3:.0f} kB free in {path.parent}"
+    except OSError:
+        room = ""
+    return f"could not write {path}: {reason}{room}"
 
 
 def save_rotor(

@@ -22,11 +22,12 @@ filled rotor's speed fell to sqrt(g/R_F), below which the liquid is no ring), ``
 (the journal came so close to the wall that the film is thinner than
 :data:`FILM_VALIDITY_FRACTION` of the clearance and the integrator could go no further: the
 film model does not hold there, the paper's "beyond this point the model is not valid";
-``min_film`` gives the film in m, and a :class:`~liquidrotor.bearings.ContactBearing`
+``min_film_final`` gives the film in m, and a :class:`~liquidrotor.bearings.ContactBearing`
 (``runup --contact``) goes on through contact), ``interrupted`` or ``step_size_collapse``
-(a numerical failure away from the wall). With a :class:`~liquidrotor.bearings.ContactBearing` the series also
-hold the wall's contact force, friction force and torque and a contact flag, and the envelope a
-contact state per revolution (``rev_contact``).
+(a numerical failure away from the wall). With a
+:class:`~liquidrotor.bearings.ContactBearing` the series also hold the wall's contact force,
+friction force and torque and a contact flag, and the envelope a contact state per
+revolution (``rev_contact``).
 """
 
 from __future__ import annotations

@@ -41,6 +41,7 @@ import numba as nb
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from ..files import atomic_write
 from .short import journal_frame
 
 log = logging.getLogger(__name__)
@@ -142,10 +143,11 @@ def _save(path: Path, key: str, table: np.ndarray) -> None:
     meta = {"format": CACHE_FORMAT, "key": key, "size": int(table.size),
             "sha256": hashlib.sha256(table.tobytes()).hexdigest()}  # fmt: skip
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.part.npz")
-        np.savez(tmp, table=table, meta=np.array(json.dumps(meta)))
-        os.replace(tmp, path)
+        def write(tmp):  # a file object: np.savez would append ".npz" to a name
+            with open(tmp, "wb") as fh:
+                np.savez(fh, table=table, meta=np.array(json.dumps(meta)))
+
+        atomic_write(path, write)  # created exclusively: a planted symlink is not followed
     except OSError as exc:  # a read-only home is no reason to fail
         log.warning("could not cache the bearing table in %s: %s", path.parent, exc)
 

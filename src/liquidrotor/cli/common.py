@@ -26,7 +26,7 @@ from rich.table import Table
 from rich.text import Text
 
 from ..bearings import CHOICES
-from ..errors import ParameterError
+from ..errors import OutputWriteError, ParameterError
 from ..io import prepare_output_dir, write_csv, write_netcdf
 from ..model.parameters import VARIANTS
 from ..units import LENGTH_UNITS, SPEED_UNITS, Scales, parse_speed, rotor_scales, speed_to_omega_bar
@@ -89,6 +89,8 @@ def computing(what: str = "") -> Iterator[None]:
     """Computation stage: refused input exits with 2, a failed computation with 1."""
     try:
         yield
+    except typer.Exit:  # a RuntimeError to click: an exit already decided and reported
+        raise
     except ParameterError as exc:
         fail(f"{what}{exc}", EXIT_INPUT)
     except (RuntimeError, ValueError, ArithmeticError, OSError) as exc:
@@ -220,33 +222,51 @@ def start(rotor_path, bearing, variant, speed_unit=None, length_unit=None, **uni
 
 
 # ------------------------------------------------------------------ outputs
+#: Room a figure needs at most, by format (150-dpi views of this package: 60-300 kB as PNG).
+FIGURE_BYTES = {"png": 500_000, "pdf": 800_000, "svg": 3_000_000}
+#: Room every command needs besides its estimate (tables, reports, small result files).
+OUTPUT_FLOOR = 1_000_000
+
+
 class Output:
     """An output folder checked before the computation; it records what was written.
 
-    Raises ``typer.Exit(2)`` when the folder cannot take the results (a file, not writable,
-    too little space for ``expected_bytes``).
+    The room checked for is ``expected_bytes`` (the data) plus ``figures`` times
+    :data:`FIGURE_BYTES` of the format plus :data:`OUTPUT_FLOOR`. Raises ``typer.Exit(2)`` when
+    the folder cannot take the results (a file, not writable, too little space), and
+    ``typer.Exit(1)`` with the file and the reason when a write fails anyway (nothing
+    half-written is left).
     """
 
-    def __init__(self, path: Path, fmt=FigureFormat.png, expected_bytes: int = 0):
-        with checking("--out: "):
-            self.path = prepare_output_dir(path, expected_bytes)
+    def __init__(self, path: Path, fmt=FigureFormat.png, expected_bytes: int = 0,
+                 figures: int = 4):  # fmt: skip
         self.fmt = value(fmt)
+        need = int(expected_bytes) + figures * FIGURE_BYTES.get(self.fmt, 500_000) + OUTPUT_FLOOR
+        with checking("--out: "):
+            self.path = prepare_output_dir(path, need)
         self.written: list[str] = []
 
-    def netcdf(self, ds, name: str) -> None:
-        write_netcdf(ds, self.path / name)
+    def _write(self, name: str, write, *args) -> None:
+        try:
+            write(*args)
+        except OSError as exc:  # OutputWriteError names the file; a figure's OSError does not
+            why = exc if isinstance(exc, OutputWriteError) else (
+                f"could not write {self.path / name}: {exc.strerror or exc}")
+            self.report()
+            fail(why, EXIT_FAILED)
         self.written.append(name)
 
+    def netcdf(self, ds, name: str) -> None:
+        self._write(name, write_netcdf, ds, self.path / name)
+
     def csv(self, name: str, header, rows) -> None:
-        write_csv(self.path / name, header, rows)
-        self.written.append(name)
+        self._write(name, write_csv, self.path / name, header, rows)
 
     def figure(self, fig, stem: str) -> None:
         from ..plots import save_figure
 
         name = f"{stem}.{self.fmt}"
-        save_figure(fig, self.path / name)
-        self.written.append(name)
+        self._write(name, save_figure, fig, self.path / name)
 
     def report(self) -> None:
         if self.written:

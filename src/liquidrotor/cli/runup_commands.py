@@ -142,7 +142,7 @@ def runup(
         kw["snapshots"] = tuple(u.omega_bar(s, "--snapshot") for s in snapshot)
     check_runup(p, names, kw)
     size = int(len(names) * (t_end * fs_out + 1) * SERIES * 8)
-    o = Output(out, fmt, expected_bytes=size)
+    o = Output(out, fmt, expected_bytes=size, figures=3 + 3 * len(names))
     jobs_n = max(1, min(jobs or (os.cpu_count() or 1), len(names)))
     runs: dict = {}
     with interruptible(o):

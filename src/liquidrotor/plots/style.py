@@ -24,6 +24,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..errors import ParameterError
+from ..files import atomic_write
 from ..units import Scales
 
 __all__ = [
@@ -109,8 +110,10 @@ def save_figure(fig, path) -> Path:
     path = Path(path)
     if path.suffix.lower() not in FORMATS:
         raise ParameterError(f"figure format must be one of {FORMATS}, got {path.suffix!r}")
-    fig.savefig(path, dpi=150, bbox_inches="tight")
-    return path
+    fmt = path.suffix.lower().lstrip(".")
+    # atomic: a kill mid-figure leaves no 0-byte file, a symlink at path is replaced
+    return atomic_write(path, lambda tmp: fig.savefig(tmp, format=fmt, dpi=150,
+                                                      bbox_inches="tight"))  # fmt: skip
 
 
 def style_of(name: str, k: int) -> dict:

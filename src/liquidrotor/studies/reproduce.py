@@ -28,6 +28,7 @@ import numpy as np
 
 from ..analyses.quantities import get_quantity
 from ..errors import replace_options
+from ..files import atomic_write
 from ..io import prepare_output_dir, write_netcdf
 from ..model import presets
 from ..model.parameters import VARIANTS, Dimensional
@@ -497,6 +498,4 @@ def _save(res: Reproduction, obj, path: Path, variant: str) -> None:
 
 
 def _atomic_text(path: Path, text: str) -> None:
-    tmp = path.with_suffix(path.suffix + ".part")
-    tmp.write_text(text)
-    tmp.replace(path)
+    atomic_write(path, lambda tmp: Path(tmp).write_text(text))
