@@ -14,8 +14,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.integrate import quad, solve_bvp
-from scipy.optimize import newton
-from scipy.special import iv, kv
+from scipy.optimize import brentq, newton
+from scipy.special import digamma, factorial, ive, kve
 
 import liquidrotor as lr
 from liquidrotor.analyses.liquid import RingLiquid, Structure, eigenvalues
@@ -227,34 +227,81 @@ def test_whirl_ratio_in_the_unstable_band_is_the_inviscid_closed_form_s():
 
 
 # --------------------------------------------------------------------------- viscous model
-def _bessel_conditions(sigma, nu, W, d):
-    """5 x 5 matrix of the exact solution psi = A r + B/r + C I1(kr) + D K1(kr), surface H,
-    fixed cavity, rotating frame, growth sigma (independent of the collocation code)."""
-    k = np.sqrt(sigma / nu)
+_M = np.arange(40)
+_P = 2.0 * _M + 1.0  # powers of r in the series
+_EM = 1.0 / (factorial(_M) * factorial(_M + 1))  # I1(x) = (x/2) sum_m _EM[m] (x^2/4)^m
+_FM = digamma(_M + 1.0) + digamma(_M + 2.0)  # A&S 9.6.11
 
-    def parts(r, c):
-        A, B, C, D, _ = c
+
+def _rotational_parts(k, r, d, series=None):
+    """Two solutions f of L1 f = k^2 f (the rotational part of psi): (f, f', L1 f, (L1 f)').
+
+    |k| >= 1: I1(kr)/I1(k) and K1(kr)/K1(kd) (exponentially scaled). |k| < 1 (high viscosity):
+    I1 and K1 approach the potential parts r and 1/r, so the series of
+    g3 = 8 (2 I1(kr)/k - r)/k^2 -> r^3 and g4 = 2 (k K1(kr) - 1/r - ln(k/2) k I1(kr))/k^2
+    = r e ln r - (r/2) sum F_m E_m (kr/2)^2m (A&S 9.6.11, e = 2 I1(kr)/(kr)), with
+    L1 g3 = 8 r e and L1 g4 = 2/r + k^2 g4: no cancellation."""
+    if not (abs(k) < 1.0 if series is None else series):
         x = k * r
-        i1, k1 = iv(1, x), kv(1, x)
-        i1p, k1p = iv(0, x) - i1 / x, -kv(0, x) - k1 / x
-        psi = A * r + B / r + C * i1 + D * k1
-        dpsi = A - B / r**2 + k * (C * i1p + D * k1p)
-        l1 = k * k * (C * i1 + D * k1)
-        dl1 = k**3 * (C * i1p + D * k1p)
-        d2psi = l1 - dpsi / r + psi / r**2
-        return psi, dpsi, d2psi, dl1
+        sI = np.exp(k.real * (r - 1.0)) / ive(1, k)
+        sK = np.exp(-k * (r - d)) / kve(1, k * d)
+        f = np.array([ive(1, x) * sI, kve(1, x) * sK])
+        fp = k * np.array([(ive(0, x) - ive(1, x) / x) * sI, (-kve(0, x) - kve(1, x) / x) * sK])
+        return f, fp, k * k * f, k * k * fp
+    q = k * k / 4.0
+    a, b = _EM * q**_M, 2.0 * _EM[1:] * q ** _M[:-1]
+    rp, rp1, ln = r**_P, r ** (_P - 1.0), np.log(r)
+    g3, g3p = (b * rp[1:]).sum(), (b * _P[1:] * rp1[1:]).sum()
+    g4 = (a * rp).sum() * ln - (0.5 * _FM * a * rp).sum()
+    g4p = (a * (_P * rp1 * ln + rp1)).sum() - (0.5 * _FM * a * _P * rp1).sum()
+    return (np.array([g3, g4]), np.array([g3p, g4p]),
+            np.array([8.0 * (a * rp).sum(), 2.0 / r + k * k * g4]),
+            np.array([8.0 * (a * _P * rp1).sum(), -2.0 / r**2 + k * k * g4p]))  # fmt: skip
 
-    def conds(c):
-        H = c[4]
-        p1, dp1, _, _ = parts(1.0, c)
-        p, dp, d2p, dl1 = parts(d, c)
-        ut, ur = -dp, -1j * p / d
-        urp = -1j * (dp / d - p / d**2)
-        lv_ut = -dl1 + 2 * p / d**3
-        P = -1j * d * (sigma * ut + 2 * W * ur - nu * (lv_ut - 2j * ur / d**2))
-        return [p1, dp1, d2p - dp / d + p / d**2, sigma * H - ur, W * W * d * H + P - 2 * nu * urp]
 
-    return np.array([conds(e) for e in np.eye(5)]).T
+def _annulus_matrix(lam, W, nu, d, rotor=None, series=None):
+    """The exact viscous annulus, derived here from the equations of model/continuum.py's
+    docstring (not from the collocation): with e^{lam t} (inertial; sigma = lam - i W in the
+    rotating frame), psi = A r + B/r + C f1 + D f2 solves sigma L1 psi = nu L1^2 psi exactly
+    (k = sqrt(sigma/nu)). Rows: psi(1) = psi'(1) = 0; no shear at d; kinematic sigma H = u_r(d);
+    normal stress W^2 d H + P(d) - d lam^2 Z - 2 nu u_r'(d) = 0 with
+    P = -i r [sigma u_t + 2 W u_r - nu (L_v u_t - 2 i u_r/r^2)], u_t = -psi', u_r = -i psi/r,
+    L_v u_t = -(L1 psi)' + 2 psi/r^3; and, with ``rotor`` = (m_D, k_D, d_a, m_F) on rigid
+    supports, the disk (C2): (m_D + m_F) z'' + d_a z' + k_D z = m_F c H_I'', c = d^2/(1 - d^2).
+    Unknowns (A, B, C, D, H[, Z])."""
+    s = lam - 1j * W
+    k = np.sqrt(s / nu)
+
+    def fields(r):
+        f, fp, lf, lfp = _rotational_parts(k, r, d, series)
+        psi, dpsi = np.array([r, 1.0 / r, *f]), np.array([1.0, -1.0 / r**2, *fp])
+        l1, dl1 = np.array([0.0, 0.0, *lf]), np.array([0.0, 0.0, *lfp])
+        return psi, dpsi, l1 - dpsi / r + psi / r**2, dl1
+
+    n = 5 if rotor is None else 6
+    M = np.zeros((n, n), dtype=complex)
+    M[0, :4], M[1, :4], _, _ = fields(1.0)
+    p, dp, d2p, dl1 = fields(d)
+    M[2, :4] = d2p - dp / d + p / d**2
+    ur, ut, urp = -1j * p / d, -dp, -1j * (dp / d - p / d**2)
+    P = -1j * d * (s * ut + 2.0 * W * ur - nu * (-dl1 + 2.0 * p / d**3 - 2j * ur / d**2))
+    M[3, :4], M[3, 4] = -ur, s
+    M[4, :4], M[4, 4] = P - 2.0 * nu * urp, W * W * d
+    if rotor is not None:
+        m_D, k_D, d_a, mu = rotor
+        M[4, 5] = -d * lam**2
+        M[5, 4] = -mu * d * d / (1.0 - d * d) * lam**2
+        M[5, 5] = (m_D + mu) * lam**2 + d_a * lam + k_D
+    return M
+
+
+def _bessel_root(guess, W, nu, d, rotor=None, series=None):
+    """The root of the exact determinant (rows equilibrated) nearest ``guess`` (secant)."""
+    def det(lam):
+        M = _annulus_matrix(lam, W, nu, d, rotor, series)
+        return np.linalg.det(M / np.abs(M).max(axis=1, keepdims=True))
+
+    return newton(det, complex(guess), tol=1e-14 * abs(guess), maxiter=100)
 
 
 def test_viscous_collocation_against_the_exact_bessel_solution():
@@ -266,10 +313,82 @@ def test_viscous_collocation_against_the_exact_bessel_solution():
     inv = liquid_eigenvalues(InviscidLiquid(fill.replace(viscosity=0.0)), W)
     for target in inv:  # the slow and the fast wave
         coll = lam[np.argmin(np.abs(lam - target))]
-        det = lambda s: np.linalg.det(_bessel_conditions(s, nu, W, d))  # noqa: E731
-        sigma = newton(det, coll - 1j * W, tol=1e-13, maxiter=100)
-        assert abs(sigma + 1j * W - coll) < 1e-6 * abs(coll)
+        exact = _bessel_root(coll, W, nu, d)
+        assert abs(exact - coll) < 1e-6 * abs(coll)
         assert -0.2 < coll.real < 0.0
+
+
+# the rotor of the band tests: rigid supports, disk damping, delta 0.6, m_F 0.3
+BAND_ROTOR = dict(m_B=0.1, m_D=0.9, k_D=14.4, d_a=0.05, rho=0.0, sigma=1.0, bearing=RIGID)
+BAND_DISK = (0.9, 14.4, 0.05, 0.3)  # (m_D, k_D, d_a, m_F) for _annulus_matrix
+
+
+def test_exact_annulus_tends_to_the_inviscid_quartic_and_its_two_forms_agree():
+    """The reference first: nu -> 0 its roots tend to the closed-form quartic's as sqrt(nu);
+    the Bessel and the series forms of the rotational parts give the same roots."""
+    d, (m_D, k_D, d_a, mu) = 0.6, BAND_DISK
+    W = 5.0
+    kap, ck = (1 - d * d) / (1 + d * d), d * d / (1 + d * d)
+    poly = np.polymul([m_D + mu, d_a, k_D], [1.0, -2j * W * (1 + kap), -W * W * (1 + kap)])
+    poly[0] -= mu * ck
+    for x in np.roots(poly):
+        errs = [abs(_bessel_root(x, W, nu, d, BAND_DISK) - x) / abs(x) for nu in (1e-6, 1e-8)]
+        assert errs[1] < 0.13 * errs[0] and errs[1] < 1e-4
+    for nu, W in ((0.3, 3.3), (1.0, 5.0)):  # |k| 0.4 and 1.2: both forms usable
+        x = _bessel_root(3.25j, W, nu, d, BAND_DISK, series=False)
+        y = _bessel_root(3.25j, W, nu, d, BAND_DISK, series=True)
+        assert abs(x - y) < 1e-12 * abs(x)
+
+
+def _exact_edge(a, b, g, nu):
+    """Band edge of the exact annulus-rotor: Re lam(W) = g W, Brent in [a, b], the least stable
+    root tracked from independent guesses (the quartic's roots, iW, the rigid filling's
+    whirl) at a."""
+    d, (m_D, k_D, d_a, mu) = 0.6, BAND_DISK
+    kap, ck = (1 - d * d) / (1 + d * d), d * d / (1 + d * d)
+    poly = np.polymul([m_D + mu, d_a, k_D], [1.0, -2j * a * (1 + kap), -a * a * (1 + kap)])
+    poly[0] -= mu * ck
+    w_rigid = math.sqrt(k_D / (m_D + mu / (1 - d * d)))
+    roots = []
+    for x in (*np.roots(poly), 1j * w_rigid, 1j * a):
+        try:
+            roots.append(_bessel_root(x, a, nu, d, BAND_DISK))
+        except RuntimeError:
+            pass
+    last = [max(roots, key=lambda x: x.real)]
+
+    def growth(W):
+        last[0] = _bessel_root(last[0], W, nu, d, BAND_DISK)
+        return last[0].real - g * W
+
+    return brentq(growth, a, b, xtol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("nu", "min_growth", "brackets"),
+    [
+        (1e-2, 0.0, [(3.8, 4.0), (6.9, 7.0)]),
+        (1e-2, 1e-3, [(3.8, 4.0), (6.8, 6.9)]),
+        (10.0, 0.0, [(3.2, 3.3), (3.6, 3.65)]),
+        (10.0, 1e-3, [(3.25, 3.3), (3.55, 3.65)]),
+        (100.0, 0.0, [(3.2, 3.3), (3.47, 3.49)]),
+        (100.0, 1e-3, [(3.38, 3.43), (3.45, 3.475)]),
+        (1000.0, 0.0, [(3.2, 3.3), (3.455, 3.475)]),
+    ],
+)
+def test_viscous_bands_against_the_exact_bessel_solution(nu, min_growth, brackets):
+    """Band edges (omega_bar) of the viscous continuum on rigid supports against those of the
+    exact annulus-rotor determinant, 1e-5 relative: strict bands (min_growth 0; at high
+    viscosity the weak instability of the rotating damping above Kollmann's speed, growth
+    ~1/nu, below the old floor 1e-9 max|Im lambda| ~ 4e-5 nu) and the floor 1e-3 per radian."""
+    q = lr.Dimensionless(**BAND_ROTOR)
+    span = (3.0, 8.0, 26) if nu < 1.0 else (3.0, 4.0, 41)  # the narrow bands need a finer scan
+    res = lr.continuum_stability(q, lr.DimensionlessFill(0.6, 0.3, nu), *span,
+                                 unit="omega_bar", min_growth=min_growth)  # fmt: skip
+    assert res.status == "ok", res.message
+    exact = [_exact_edge(a, b, min_growth, nu) for a, b in brackets]
+    assert len(res.bands) == 1, res.bands
+    np.testing.assert_allclose(res.bands[0], exact, rtol=1e-5)
 
 
 def test_viscous_tends_to_inviscid_growth_and_strong_band():

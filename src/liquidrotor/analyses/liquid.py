@@ -169,9 +169,53 @@ def eigenvalues(st: Structure, model: LiquidModel, w: float, vectors: bool = Fal
     M = np.linalg.solve(E, A)
     lam = np.linalg.eigvals(M)
     lam = lam[np.argsort(-lam.real, kind="stable")]
+    if model.name == "viscous":
+        for i in range(min(REFINED, lam.size)):
+            lam[i] = _refine(E, A, lam[i])
+        lam = lam[np.argsort(-lam.real, kind="stable")]
     if not vectors:
         return lam
     return lam, _whirl_ratio(st, M, lam, w)
+
+
+REFINED = 4  # least stable eigenvalues of the viscous model refined on the equilibrated pencil
+
+
+def _refine(E: np.ndarray, A: np.ndarray, lam: complex, steps: int = 4) -> complex:
+    """An eigenvalue of A x = lam E x refined by Newton's method on the row-equilibrated pencil.
+
+    The viscous rows of A are of order nu_bar N^4 (the collocated L1^2), the rotor's and the
+    surface's of order one, so the eigenvalues of E^-1 A carry an absolute round-off of about
+    eps nu_bar N^4: relative 1e-6..1e-2 in the growth of the slow modes at nu_bar >= 10 or
+    N >= 64, although the discretisation has converged. Scaled to rows of unit size, the
+    pencil's residual (A - lam E) x has a relative round-off of eps in every row, and Newton's
+    method on [(A - lam E) x = 0, c.x = 1] (bordered, quadratic convergence) finds the
+    eigenvalue to that accuracy. The step is kept only if it converged to a nearby value.
+    """
+    s = 1.0 / np.maximum(np.abs(A).max(axis=1), abs(lam) * np.abs(E).max(axis=1))
+    As, Es = A * s[:, None], E * s[:, None]
+    n = A.shape[0]
+    try:
+        x = np.linalg.solve(As - lam * Es, Es @ np.ones(n))
+    except np.linalg.LinAlgError:
+        return lam  # lam is an eigenvalue to working precision
+    x /= np.linalg.norm(x)
+    c, mu, B = x.conj(), complex(lam), np.zeros((n + 1, n + 1), dtype=complex)
+    B[n, :n] = c
+    step = np.inf
+    for _ in range(steps):
+        B[:n, :n] = As - mu * Es
+        B[:n, n] = -Es @ x
+        rhs = -np.concatenate([B[:n, :n] @ x, [c @ x - 1.0]])
+        try:
+            dx = np.linalg.solve(B, rhs)
+        except np.linalg.LinAlgError:
+            break
+        x, mu, step = x + dx[:n], mu + dx[n], abs(dx[n])
+        if not np.isfinite(mu):
+            return lam
+    ok = step < 1e-10 * max(1.0, abs(mu)) and abs(mu - lam) < 1e-3 * max(1.0, abs(lam))
+    return mu if ok else lam
 
 
 def _whirl_ratio(st: Structure, M: np.ndarray, lam: np.ndarray, w: float) -> float:
@@ -219,7 +263,8 @@ class ContinuumStability:
         "ok", or "unresolved" when the viscous collocation's least stable eigenvalue changed by
         more than 1e-3 of its modulus on refinement (message: where and how much).
     attrs : dict
-        Provenance: the rotor's parameters, the filling's groups, the collocation size.
+        Provenance: the rotor's parameters, the filling's groups, the collocation size
+        (``n_cheb``) and its estimated relative error (``resolution_error``, viscous only).
 
     Examples
     --------
@@ -364,8 +409,15 @@ def _scan(st: Structure, model: LiquidModel, grid: np.ndarray):
 
 def _threshold(lam: np.ndarray, w: float, min_growth: float) -> float:
     """Growth counted as instability: min_growth per radian of rotation, and at least the
-    round-off of neutral modes (1e-9 of the largest frequency)."""
-    return max(1e-9 * max(1.0, float(np.max(np.abs(lam.imag)))), min_growth * w)
+    round-off of a neutral mode, 1e-9 of the modulus of the eigenvalue under test (lam[0], the
+    least stable one) or of the speed.
+
+    The floor is relative to the physical mode tested, never to the largest frequency of the
+    spectrum: the viscous collocation's fast modes (|lam| up to about 4e4 nu_bar at N = 16, and
+    growing as N^4) are spurious and would lift the floor above the slow wave's growth (strict
+    bands lost or shrunk at nu_bar >= 10).
+    """
+    return max(1e-9 * max(1.0, abs(complex(lam[0])), w), min_growth * w)
 
 
 def _growth(st, model, w, min_growth=0.0) -> float:
@@ -401,9 +453,11 @@ def _edge(st, model, a, b, min_growth) -> float:
     return brentq(f, a, b, xtol=1e-9 * b, rtol=1e-12)
 
 
-def _check_resolution(st, fill, model, grid) -> tuple[str, str]:
+def _check_resolution(st, fill, model, grid) -> tuple[str, str, float | None]:
+    """Status, message and the estimated relative error of the least stable eigenvalue at the
+    highest speed (N against 1.5 N + 1; None for the closed-form models)."""
     if model.name != "viscous":
-        return "ok", ""
+        return "ok", "", None
     w = grid[-1]
     ref = liquid_model(fill, "viscous", n=int(1.5 * model.n) + 1)
     a = eigenvalues(st, model, w)[0]
@@ -413,9 +467,10 @@ def _check_resolution(st, fill, model, grid) -> tuple[str, str]:
         return "unresolved", (
             f"viscous collocation with N = {model.n} not converged at omega_bar = {w:.4g}: the "
             f"largest growth rate changes by {err:.2e} of the eigenvalue's modulus with "
-            f"N = {ref.n}; raise n_cheb"
-        )
-    return "ok", f"collocation N = {model.n}; largest growth rate converged to {err:.1e}"
+            f"N = {ref.n} (Stokes layers thinner than the collocation resolves)"
+        ), err
+    return "ok", (f"collocation N = {model.n}; largest growth rate converged to {err:.1e} "
+                  f"(against N = {ref.n})"), err  # fmt: skip
 
 
 def continuum_stability(
@@ -495,7 +550,7 @@ def _result(rotor, st, lm, speed, grid, unit, fq, min_growth=0.0) -> ContinuumSt
     with threadpool_limits(1, "blas"):  # small dense problems: one BLAS thread is fastest
         lams, ratios = _scan(st, lm, grid)
         bands_w = find_bands(st, lm, grid, lams, min_growth)
-        status, message = _check_resolution(st, fq, lm, grid)
+        status, message, err = _check_resolution(st, fq, lm, grid)
     bands = [(_to_unit(rotor, a, unit), _to_unit(rotor, b, unit)) for a, b in bands_w]
     if not bands_w:
         message = ("stable throughout; " + message).rstrip("; ")
@@ -505,6 +560,8 @@ def _result(rotor, st, lm, speed, grid, unit, fq, min_growth=0.0) -> ContinuumSt
                  "viscosity_group": fq.viscosity}  # fmt: skip
     if getattr(lm, "n", None):
         attrs["n_cheb"] = lm.n
+    if err is not None:
+        attrs["resolution_error"] = err
     return ContinuumStability(
         grid, speed, unit, lams, lams[:, 0].real, ratios, bands, bands_w, lm.name, st.rigid,
         status, message, attrs,
