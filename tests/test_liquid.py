@@ -391,6 +391,20 @@ def test_viscous_bands_against_the_exact_bessel_solution(nu, min_growth, bracket
     np.testing.assert_allclose(res.bands[0], exact, rtol=1e-5)
 
 
+@pytest.mark.parametrize("nu", [1e-2, 100.0])
+def test_viscous_growth_does_not_degrade_as_the_collocation_is_refined(nu):
+    """The least stable growth rate against the exact determinant's at N = 16, 32, 64: the
+    round-off of the collocated nu L1^2 (order nu N^4) must not reach the slow mode's growth
+    (before: 7e-5 at N = 64 for nu 1e-2, 0.18 for nu 100)."""
+    s = Structure.of(lr.Dimensionless(**BAND_ROTOR), 0.3)
+    W = 5.0 if nu < 1.0 else 3.3
+    exact = None
+    for n in (16, 32, 64):
+        lam = eigenvalues(s, ViscousLiquid(lr.DimensionlessFill(0.6, 0.3, nu), n=n), W)[0]
+        exact = exact or _bessel_root(lam, W, nu, 0.6, BAND_DISK)
+        assert abs(lam.real - exact.real) < 1e-5 * abs(exact.real), n
+
+
 def test_viscous_tends_to_inviscid_growth_and_strong_band():
     """nu -> 0: growth rates converge to the potential-flow ones, and so do the edges of the
     strongly unstable band (growth above 1e-3 per radian); a weak instability of order nu

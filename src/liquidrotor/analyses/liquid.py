@@ -181,7 +181,7 @@ def eigenvalues(st: Structure, model: LiquidModel, w: float, vectors: bool = Fal
 REFINED = 4  # least stable eigenvalues of the viscous model refined on the equilibrated pencil
 
 
-def _refine(E: np.ndarray, A: np.ndarray, lam: complex, steps: int = 4) -> complex:
+def _refine(E: np.ndarray, A: np.ndarray, lam: complex, steps: int = 6) -> complex:
     """An eigenvalue of A x = lam E x refined by Newton's method on the row-equilibrated pencil.
 
     The viscous rows of A are of order nu_bar N^4 (the collocated L1^2), the rotor's and the
@@ -190,7 +190,10 @@ def _refine(E: np.ndarray, A: np.ndarray, lam: complex, steps: int = 4) -> compl
     N >= 64, although the discretisation has converged. Scaled to rows of unit size, the
     pencil's residual (A - lam E) x has a relative round-off of eps in every row, and Newton's
     method on [(A - lam E) x = 0, c.x = 1] (bordered, quadratic convergence) finds the
-    eigenvalue to that accuracy. The step is kept only if it converged to a nearby value.
+    eigenvalue to that accuracy: against the exact Bessel solution, the growth error at
+    nu_bar = 100, N = 32 fell from 3e-3 to 7e-9 (relative), at nu_bar = 1e-2, N = 64 from
+    7e-5 to 7e-8. The result is kept only if the steps reached the round-off (1e-6 of |lam|
+    at most) and stayed near the start (2e-2).
     """
     s = 1.0 / np.maximum(np.abs(A).max(axis=1), abs(lam) * np.abs(E).max(axis=1))
     As, Es = A * s[:, None], E * s[:, None]
@@ -202,7 +205,7 @@ def _refine(E: np.ndarray, A: np.ndarray, lam: complex, steps: int = 4) -> compl
     x /= np.linalg.norm(x)
     c, mu, B = x.conj(), complex(lam), np.zeros((n + 1, n + 1), dtype=complex)
     B[n, :n] = c
-    step = np.inf
+    step = np.inf  # smallest Newton step: it stalls at the round-off (1e-9 at N = 64)
     for _ in range(steps):
         B[:n, :n] = As - mu * Es
         B[:n, n] = -Es @ x
@@ -211,10 +214,10 @@ def _refine(E: np.ndarray, A: np.ndarray, lam: complex, steps: int = 4) -> compl
             dx = np.linalg.solve(B, rhs)
         except np.linalg.LinAlgError:
             break
-        x, mu, step = x + dx[:n], mu + dx[n], abs(dx[n])
+        x, mu, step = x + dx[:n], mu + dx[n], min(step, abs(dx[n]))
         if not np.isfinite(mu):
             return lam
-    ok = step < 1e-10 * max(1.0, abs(mu)) and abs(mu - lam) < 1e-3 * max(1.0, abs(lam))
+    ok = step < 1e-6 * max(1.0, abs(mu)) and abs(mu - lam) < 2e-2 * max(1.0, abs(lam))
     return mu if ok else lam
 
 
@@ -504,10 +507,13 @@ def continuum_stability(
     model : {"auto", "inviscid", "viscous"}
         Potential flow (closed form) or linearised Navier-Stokes; "auto" by the viscosity.
     n_cheb : int, optional
-        Chebyshev intervals of the viscous model (default from the Ekman number at f_max).
+        Chebyshev intervals of the viscous model (default from the Ekman number at f_max: the
+        fewest that resolve the Stokes layers; more only add round-off, see
+        :mod:`liquidrotor.model.continuum`). The estimated error is ``attrs["resolution_error"]``.
     min_growth : float
         Growth per radian of rotation, Re(lambda)/omega, below which a speed counts as stable
-        for ``bands`` (default 0: strict linear stability). A viscous liquid without external
+        for ``bands`` (default 0: strict linear stability, up to the round-off of a neutral
+        mode, 1e-9 of the tested eigenvalue's modulus). A viscous liquid without external
         damping is weakly unstable at every speed above Kollmann's critical speed (growth of
         order nu); a small floor such as 1e-3 isolates the strongly unstable band.
 

@@ -88,6 +88,17 @@ condition gives H'' = (u_r(delta))' + i Omega u_r(delta) - Omega^2 H. The viscou
 (C4) as nu_bar -> 0 (boundary layers of width sqrt(nu / Omega)) and to a rigid body turning with
 the cavity (F = -m_F z'') as nu_bar -> infinity.
 
+Conditioning. The collocated nu_bar L1^2 has entries and fast (spurious) eigenvalues of order
+nu_bar N^4 / (1 - delta)^4 (about 4e4 nu_bar at N = 16), the physical modes are of order
+Omega, and the strict instability of a viscous filling is weak (growth ~ 1/nu_bar at high
+viscosity). The eigenvalues of E^-1 A therefore carry an absolute round-off of about
+eps nu_bar N^4, so more points make the physical growth rates *worse* once the Stokes layers
+are resolved. :func:`liquidrotor.analyses.liquid.eigenvalues` refines the least stable
+eigenvalues by Newton's method on the row-equilibrated pencil, which brings the round-off down
+to that of each row (measured against the exact Bessel solution: growth rates to 1e-9 at
+N = 16-32, 5e-7 at N = 64), and :func:`default_points` takes the fewest points that resolve
+the layers: choose ``n`` by it, not larger.
+
 Both liquids are :class:`LiquidModel` s: they return complex descriptor blocks for the
 first-order system E y' = A y of the liquid's states, coupled to the disk's velocity v = z'
 (:meth:`LiquidModel.blocks`); :mod:`liquidrotor.analyses.liquid` joins them to the rotor.
@@ -248,6 +259,9 @@ class InviscidLiquid(LiquidModel):
 
 def default_points(fill: DimensionlessFill, omega_bar: float) -> int:
     """Collocation intervals resolving the Stokes layers at omega_bar (16..128).
+
+    The fewest that resolve them: beyond, round-off of order eps nu_bar N^4 grows (module
+    docstring, "Conditioning"), so a larger N is not a safer one.
 
     The first Chebyshev interval, (1 - delta) pi^2 / (4 N^2), is made a third of the layer
     width sqrt(nu_bar / (3 omega_bar)) of a wave at three times the rotor speed in the rotating
