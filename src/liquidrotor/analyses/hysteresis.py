@@ -11,12 +11,22 @@ state the run-up reached. It continues, over the same speed range,
   fold is the predicted jump *down* - below it no whirl exists. For a subcritical onset the
   predicted loop is [fold, onset].
 
-The simulated jump speeds are read from the per-revolution envelope of the disk: up, the first
-revolution of the rising part whose envelope exceeds the threshold (half way between the
-envelope at the start and the largest envelope); down, the last revolution of the falling part
-above it. A finite rate delays both jumps (the slow passage through a bifurcation: the motion
-needs some revolutions to grow or decay), so the simulated loop is wider than the predicted one
-and narrows as the rate falls.
+A jump is a discontinuity, not a threshold crossing. The run's per-revolution envelope of the
+disk (its largest radius in each revolution), taken in time order and reduced to an upper
+envelope over 200 equal groups of revolutions, *jumps* where, within a window of 1, 2, 4, 8 or
+16 % of the run, it changes by more than a quarter of its level (the largest envelope over the
+window and its two flanks) and by more than three times what the trend of either flank (a
+window's length before and after) predicts for the window. A smooth rise, however far it
+carries the envelope across any level, is no jump: its change over a window is what the
+flanks' slope predicts. The jump speed is the first revolution past the middle of the change
+(half way between the levels before and after). The run-up and the run-down are also compared
+at equal speeds (upper envelopes over 100 bins of the range): where they differ by more than a
+quarter of the larger over at least 2 % of the range, the sweeps form a *loop* (hysteresis).
+The first increase is the jump up, the first decrease after it the jump down; either may fall
+on the other sweep (an onset whose growth is delayed past the hold jumps up on the run-down).
+A finite rate delays both jumps (the slow passage through a bifurcation: the motion needs some
+revolutions to grow or decay), so the simulated loop is wider than the predicted one and
+narrows as the rate falls.
 """
 
 from __future__ import annotations
@@ -24,6 +34,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -63,12 +74,15 @@ class Hysteresis:
         Simulated jump speeds up and down in Hz.
     rate : float
         Hz/s.
-    threshold : float
-        The envelope level that counts as "jumped" (disk radius / C).
     status, message : str
-        How the simulation ended (the run-up's status) and in words.
+        How the run ended (the run-up's status, or "interrupted" when Ctrl-C stopped the run or
+        the continuations) and in words, with the jumps found and how a jump was judged.
     notes : list of str
         Remarks on the comparison (e.g. no jump in the range).
+    jumps : list of Jump
+        Every discontinuity of the disk envelope, in time order (see the module).
+    loop : Loop or None
+        Where the run-up and the run-down differ (hysteresis), the widest such interval.
 
     Examples
     --------
@@ -89,10 +103,11 @@ class Hysteresis:
     predicted: tuple
     simulated: tuple
     rate: float
-    threshold: float
     status: str = "completed"
     message: str = ""
     notes: list = field(default_factory=list)
+    jumps: list = field(default_factory=list)
+    loop: Loop | None = None
 
     @property
     def up(self):
@@ -157,7 +172,10 @@ class Hysteresis:
         -------
         xarray.Dataset
             The run-up Dataset; attributes ``predicted_up_hz``, ``predicted_down_hz``,
-            ``jump_up_hz``, ``jump_down_hz`` (NaN where none), rate, threshold, status.
+            ``jump_up_hz``, ``jump_down_hz`` (NaN where none), ``loop_low_hz``,
+            ``loop_high_hz``, ``loop_difference`` (the loop's ends and largest difference of
+            the sweeps, disk radius / C; NaN without a loop), rate, status, message and
+            ``jump_criterion`` (how a jump was judged).
 
         Examples
         --------
@@ -171,8 +189,11 @@ class Hysteresis:
         for name in ("predicted_up", "predicted_down", "jump_up", "jump_down"):
             v = getattr(self, name)
             ds.attrs[f"{name}_hz"] = np.nan if v is None else v
-        ds.attrs.update(hysteresis_rate=self.rate, hysteresis_threshold=self.threshold,
-                        hysteresis_status=self.status, hysteresis_message=self.message)  # fmt: skip
+        lp = self.loop or Loop(math.nan, math.nan, math.nan)
+        ds.attrs.update(loop_low_hz=lp.f_low, loop_high_hz=lp.f_high,
+                        loop_difference=lp.difference, hysteresis_rate=self.rate,
+                        hysteresis_status=self.status, hysteresis_message=self.message,
+                        jump_criterion=CRITERION)  # fmt: skip
         return ds
 
     def plot(self, ax=None, measure: str = "disk"):
@@ -196,24 +217,167 @@ class Hysteresis:
         return plot_hysteresis(self, ax=ax, measure=measure)
 
 
-def _jumps(up, down, var: str = "disk_max"):
-    """Simulated jump speeds (Hz) and the threshold from the envelopes."""
-    if up.sizes.get("revolution", 0) < 4:
-        return None, None, math.nan
-    eu = up[var].values
-    low = float(np.median(eu[: max(3, eu.size // 20)]))
-    high = max(float(eu.max()), float(down[var].max()) if down.sizes.get("revolution") else 0.0)
-    thr = 0.5 * (low + high)
-    f_up = f_down = None
-    above = np.flatnonzero(eu > thr)
-    if above.size and high > 2.0 * low:
-        f_up = float(up["rev_f_D"].values[above[0]])
-    if down.sizes.get("revolution", 0):
-        ed = down[var].values
-        above = np.flatnonzero(ed > thr)
-        if above.size and above[-1] < ed.size - 1:
-            f_down = float(down["rev_f_D"].values[above[-1]])
-    return f_up, f_down, thr
+#: A jump changes the envelope by more than this fraction of its level...
+JUMP_LEVEL = 0.25
+#: ... and by more than this many times what the trends on either side predict.
+JUMP_FACTOR = 3.0
+#: Window lengths of the jump test, fractions of the run (its revolutions).
+JUMP_WINDOWS = (0.01, 0.02, 0.04, 0.08, 0.16)
+#: Groups of revolutions (upper envelopes) of the jump test; speed bins of the loop test.
+N_GROUPS, N_BINS = 200, 100
+#: The loop test's shortest interval, fraction of the speed range.
+LOOP_WIDTH = 0.02
+
+CRITERION = (
+    f"a jump is a change of the disk's per-revolution envelope by more than "
+    f"{JUMP_LEVEL:.0%} of its level within {JUMP_WINDOWS[0]:.0%}-{JUMP_WINDOWS[-1]:.0%} of the "
+    f"run and more than {JUMP_FACTOR:g} x what the trend on either side predicts; a loop is "
+    f"where the run-up and the run-down differ by more than {JUMP_LEVEL:.0%} over "
+    f"{LOOP_WIDTH:.0%} of the speed range or more; crossing a level is neither"
+)
+
+
+class Jump(NamedTuple):
+    """A discontinuity of the disk envelope (see :mod:`liquidrotor.analyses.hysteresis`).
+
+    Attributes
+    ----------
+    direction : str
+        "up" (the envelope grows) or "down".
+    f_hz : float
+        Speed at the first revolution past the middle of the change, Hz.
+    t : float
+        Its time, s.
+    sweep : str
+        "run-up" or "run-down" (before or after the middle of the hold).
+    before, after : float
+        The envelope before and after the change (disk radius / C).
+    """
+
+    direction: str
+    f_hz: float
+    t: float
+    sweep: str
+    before: float
+    after: float
+
+
+class Loop(NamedTuple):
+    """Where the run-up and the run-down differ (hysteresis): the widest such interval.
+
+    Attributes
+    ----------
+    f_low, f_high : float
+        Its ends, Hz.
+    difference : float
+        The largest difference of the two sweeps' envelopes over it (disk radius / C).
+    """
+
+    f_low: float
+    f_high: float
+    difference: float
+
+
+def _groups(a: np.ndarray) -> tuple[np.ndarray, int]:
+    """Upper envelopes of consecutive groups of revolutions and the group size."""
+    m = max(1, a.size // N_GROUPS)
+    n = a.size // m
+    return a[: n * m].reshape(n, m).max(axis=1), m
+
+
+def _changes(env: np.ndarray) -> list[tuple[int, int]]:
+    """(first, last) group of every discontinuous change, merged over the windows."""
+    n = env.size
+    spans = []
+    for frac in JUMP_WINDOWS:
+        w = max(1, round(frac * n))
+        need = max(1, w // 2)  # the shortest flank that still shows a trend
+        for k in range(need, n - w - need):
+            lo, hi = max(0, k - w), min(n - 1, k + 2 * w)
+            change = env[k + w] - env[k]
+            trend = max(abs(env[k] - env[lo]) / (k - lo), abs(env[hi] - env[k + w]) / (hi - k - w))
+            level = float(env[lo : hi + 1].max())
+            if abs(change) > JUMP_LEVEL * level and abs(change) > JUMP_FACTOR * w * trend:
+                spans.append((k, k + w, 1 if change > 0 else -1))
+    merged: list[list[int]] = []
+    for a, b, sign in sorted(spans):
+        if merged and merged[-1][2] == sign and a <= merged[-1][1]:
+            merged[-1][1] = max(merged[-1][1], b)
+        else:
+            merged.append([a, b, sign])
+    return [(a, b) for a, b, _ in merged]
+
+
+def _discontinuities(run, turn: float, var: str = "disk_max") -> list[Jump]:
+    """The run's jumps in time order (the module's test on its per-revolution envelope)."""
+    if run.sizes.get("revolution", 0) < 8:
+        return []
+    a, f, t = (run[k].values[1:] for k in (var, "rev_f_D", "rev_t"))  # the first: a transient
+    env, m = _groups(a)
+    out = []
+    for g0, g1 in _changes(env):
+        before, after = float(env[g0]), float(env[g1])
+        mid = 0.5 * (before + after)
+        i0, i1 = g0 * m, min(a.size, (g1 + 1) * m)
+        seg = a[i0:i1]
+        past = np.flatnonzero(seg > mid if after > before else seg < mid)
+        i = i0 + int(past[0]) if past.size else (i0 + i1) // 2
+        out.append(Jump("up" if after > before else "down", float(f[i]), float(t[i]),
+                        "run-up" if t[i] <= turn else "run-down", before, after))  # fmt: skip
+    return out
+
+
+def _speed_envelope(part, var: str, edges: np.ndarray) -> np.ndarray:
+    """Upper envelope of a sweep in speed bins (NaN where the sweep has no revolution)."""
+    env = np.full(edges.size - 1, -np.inf)
+    if part.sizes.get("revolution", 0):
+        i = np.searchsorted(edges, part["rev_f_D"].values, side="right") - 1
+        ok = (i >= 0) & (i < env.size)
+        np.maximum.at(env, i[ok], part[var].values[ok])
+    env[np.isinf(env)] = np.nan
+    return env
+
+
+def _loop(up, down, f_min: float, f_max: float, var: str = "disk_max") -> Loop | None:
+    """The widest interval where the sweeps differ by more than JUMP_LEVEL of the larger."""
+    edges = np.linspace(f_min, f_max, N_BINS + 1)
+    eu, ed = _speed_envelope(up, var, edges), _speed_envelope(down, var, edges)
+    diff = np.abs(ed - eu)
+    with np.errstate(invalid="ignore"):
+        apart = diff > JUMP_LEVEL * np.fmax(eu, ed)
+    best = None
+    need = max(2, math.ceil(LOOP_WIDTH * N_BINS))
+    for a, b in _runs(apart):
+        if b - a >= need and (best is None or b - a > best[1] - best[0]):
+            best = (a, b)
+    if best is None:
+        return None
+    a, b = best
+    return Loop(float(edges[a]), float(edges[b]), float(np.nanmax(diff[a:b])))
+
+
+def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """[start, stop) of the runs of True."""
+    d = np.diff(np.concatenate(([0], mask.astype(np.int8), [0])))
+    return list(zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1), strict=True))
+
+
+def _verdict(jumps: list[Jump], loop: Loop | None) -> tuple[float | None, float | None, str]:
+    """Jump up and down (Hz) and the sentence that says what was found."""
+    ups = [j for j in jumps if j.direction == "up"]
+    up = ups[0] if ups else None
+    downs = [j for j in jumps if j.direction == "down" and (up is None or j.t > up.t)]
+    down = downs[0] if downs else None
+    said = [f"jump {j.direction} at {j.f_hz:.1f} Hz on the {j.sweep} ({j.before:.3g} -> "
+            f"{j.after:.3g} C)" for j in (up, down) if j is not None]  # fmt: skip
+    if loop is not None:
+        said.append(f"the sweeps differ by up to {loop.difference:.3g} C over "
+                    f"{loop.f_low:.1f}-{loop.f_high:.1f} Hz (hysteresis)")  # fmt: skip
+    if not said:
+        said.append("no jump: the disk envelope changed continuously and the run-up and "
+                    "run-down agree")  # fmt: skip
+    return (None if up is None else up.f_hz, None if down is None else down.f_hz,
+            "; ".join(said))  # fmt: skip
 
 
 def _first_loss(branch: Branch | None):
@@ -257,8 +421,12 @@ def hysteresis(
     branches: bool = True,
     progress=None,
     label: str | None = None,
+    stage=None,
 ) -> Hysteresis:
     """Run up from f_min to f_max, hold, run down; predicted and simulated jump speeds.
+
+    Ctrl-C (KeyboardInterrupt) stops the run or the continuations and returns what was
+    computed, with status "interrupted"; the stages after it are not started.
 
     Parameters
     ----------
@@ -278,6 +446,8 @@ def hysteresis(
         ``progress(t, f_hz)`` of :func:`liquidrotor.runup`.
     label : str, optional
         The run's variant label (default the rotor's).
+    stage : callable, optional
+        ``stage(what)`` as each continuation starts (``what`` says which and over which range).
 
     Returns
     -------
@@ -306,11 +476,21 @@ def hysteresis(
     ds = runup(rotor, t_end=2 * t1 + hold, profile=prof, rtol=rtol, snapshots=(), fs_out=64.0,
                progress=progress, label=label)  # fmt: skip
     out = Hysteresis(rotor, ds, t1 + 0.5 * hold, None, None, (None, None), (None, None),
-                     float(rate), math.nan, ds.attrs["status"], ds.attrs["message"])  # fmt: skip
-    f_up, f_down, out.threshold = _jumps(out.up, out.down)
+                     float(rate), ds.attrs["status"], ds.attrs["message"])  # fmt: skip
+    out.jumps = _discontinuities(ds, out.turn)
+    out.loop = _loop(out.up, out.down, f_min, f_max)
+    f_up, f_down, verdict = _verdict(out.jumps, out.loop)
     out.simulated = (f_up, f_down)
-    if branches:
-        _predict(out, rotor.omega_bar(f_min), rotor.omega_bar(f_max))
+    if branches and out.status != "interrupted":
+        try:
+            _predict(out, rotor.omega_bar(f_min), rotor.omega_bar(f_max), stage)
+        except KeyboardInterrupt:
+            out.status = "interrupted"
+        if out.status == "interrupted":
+            out.message = f"{out.message}; interrupted in the continuations, what was computed kept"
+    elif branches:
+        out.message = f"{out.message}; the branches were not continued"
+    out.message = f"{out.message}; {verdict} ({CRITERION})"
     pred_down = out.predicted[1]
     if pred_down is not None and f_down is not None and abs(f_down - pred_down) > 0.05 * pred_down:
         out.notes.append(
@@ -318,24 +498,44 @@ def hysteresis(
             f"({pred_down:.1f} Hz): the imbalance changes the loop (the forced orbit captures "
             "or quenches the whirl); the fold prediction holds for a light imbalance"
         )
+    late = [j for j in out.jumps[:1] if j.direction == "up" and j.sweep == "run-down"]
+    if late:
+        out.notes.append(f"the jump up came on the run-down ({late[0].f_hz:.1f} Hz): the growth "
+                         "of the whirl outlasted the run-up and the hold (a lower rate or a "
+                         "longer hold moves it onto the run-up)")  # fmt: skip
     if f_up is None:
-        out.notes.append("no jump up in the simulated range (the envelope stayed below the "
-                         "threshold)")  # fmt: skip
+        out.notes.append("no jump up in the simulated range (the disk envelope changed "
+                         "continuously)")  # fmt: skip
     return out
 
 
-def _predict(out: Hysteresis, w_lo: float, w_hi: float) -> None:
-    """The forced orbit's first loss of stability and the whirl cycle's fold (Hz)."""
+def _predict(out: Hysteresis, w_lo: float, w_hi: float, stage=None) -> None:
+    """The forced orbit's first loss of stability and the whirl cycle's fold (Hz).
+
+    A continuation that Ctrl-C stopped keeps its points and sets ``out.status`` to
+    "interrupted"; the stages after it are not started (KeyboardInterrupt elsewhere propagates).
+    """
     rotor = out.rotor
+    span = f"{float(rotor.hz(w_lo)):.1f}-{float(rotor.hz(w_hi)):.1f} Hz"
+    if stage is not None:
+        stage(f"continuing the forced orbit (imbalance) over {span}")
     out.forced = continue_periodic(rotor, w_lo, w_hi)
     first = _first_loss(out.forced)
     pred_up = None if first is None else float(rotor.hz(first.omega))
+    out.predicted = (pred_up, None)
+    if out.forced.status == "interrupted":
+        out.status = "interrupted"
+        return
     pred_down = None
+    if stage is not None:
+        stage(f"continuing the whirl cycle (balanced) over {span}")
     st = balanced_stability(rotor, 0.5 * w_lo, 2.0 * w_hi, n=60)
     try:
         out.whirl = continue_whirl_cycle(rotor, w_lo, w_hi, omega_hopf=st.omega)
     except (ShootingError, ValueError) as exc:
         out.notes.append(f"no whirl cycle: {exc}")
+    if out.whirl is not None and out.whirl.status == "interrupted":
+        out.status = "interrupted"
     if out.whirl is not None:
         folds = [b for b in out.whirl.bifurcations if b.kind == "LP"]
         if folds:

@@ -12,6 +12,7 @@ from ..model.parameters import Dimensional
 from ..units import parse_rate
 from .app import app
 from .common import (
+    EXIT_INTERRUPTED,
     BearingOpt,
     FormatOpt,
     OutOpt,
@@ -22,6 +23,7 @@ from .common import (
     checking,
     computing,
     console,
+    err,
     fail,
     interruptible,
     load,
@@ -80,7 +82,11 @@ def hysteresis_cmd(
             task = bar.add_task(f"{name} up and down", total=t_end, speed="")
             h = hysteresis(pv, lo, hi, r, hold=hold, rtol=rtol, label=name,
                            progress=lambda t, f: bar.update(task, completed=t,
-                                                            speed=f"{f:7.1f} Hz"))  # fmt: skip
+                                                            speed=f"{f:7.1f} Hz"),
+                           stage=lambda what: say(f"{name}: {what}", con=bar.console))  # fmt: skip
+        interrupted = h.status == "interrupted"
+        if interrupted:
+            say("interrupted: keeping what was computed", style="yellow", con=err)
         say(f"{name}: {h.status}: {h.message}",
             style="green" if h.status == "completed" else "yellow")  # fmt: skip
         for note in h.notes:
@@ -98,3 +104,5 @@ def hysteresis_cmd(
                 o.netcdf(br.to_dataset(), f"branch_{key}_{name}.nc")
         o.figure(h.plot(), "hysteresis")
     o.report()
+    if interrupted:
+        raise typer.Exit(EXIT_INTERRUPTED)

@@ -52,7 +52,7 @@ def plot_torus_section(section, axes=None):
     return fig
 
 
-def _branch_lines(ax, branch, x_of, label, color, measure="max_disk"):
+def _branch_lines(ax, branch, x_of, label, color, measure="max_disk", lw=1.4, zorder=2):
     """A continued branch against speed: stable solid, unstable dashed, special points marked."""
     x = x_of(branch.omega)
     y = getattr(branch, measure)
@@ -63,17 +63,26 @@ def _branch_lines(ax, branch, x_of, label, color, measure="max_disk"):
         kind = "stable" if st[a] else "unstable"
         lab = f"{label}, {kind}" if kind not in seen else None
         seen.add(kind)
-        ax.plot(x[sl], y[sl], ls="-" if st[a] else "--", color=color, lw=1.4, label=lab)
+        ax.plot(x[sl], y[sl], ls="-" if st[a] else "--", color=color, lw=lw, label=lab,
+                zorder=zorder)  # fmt: skip
     marks = []
     for bif in branch.bifurcations:
         ax.plot(x_of(np.array([bif.omega]))[0], getattr(bif, measure), bif.marker, mfc="none",
-                ms=9, mew=1.5, color=color)  # fmt: skip
+                ms=9, mew=1.5, color=color, zorder=zorder + 2)  # fmt: skip
         marks.append(bif)
     return marks
 
 
+#: The sweeps of the hysteresis figure: (part, colour, marker, label), drawn over the branches.
+_SWEEPS = (("up", "tab:orange", "^", "run-up"), ("down", "tab:purple", "v", "run-down"))
+
+
 def plot_hysteresis(result, ax=None, measure: str = "disk"):
     """Run-up and run-down envelopes with the continued branches (a :class:`Hysteresis`).
+
+    The sweeps (per-revolution envelopes, coloured, with direction markers) are drawn over the
+    branches (thin, pale), the loop where the sweeps differ is shaded and the simulated jumps
+    are vertical lines; the legend stands beside the axes.
 
     Parameters
     ----------
@@ -89,36 +98,45 @@ def plot_hysteresis(result, ax=None, measure: str = "disk"):
     matplotlib.figure.Figure
     """
     if ax is None:
-        fig, ax = subplots(figsize=(8.0, 5.2))
+        fig, ax = subplots(figsize=(10.5, 5.2), layout="constrained")
     else:
         fig = ax.figure
     key = {"disk": ("disk_max", "max_disk"), "journal": ("journal_max", "max_eps")}[measure]
     hz = result.hz
-    for part, color, lab in ((result.up, "0.55", "run-up"), (result.down, "0.2", "run-down")):
-        if part is not None and part.sizes.get("revolution", 0):
-            ax.plot(part["rev_f_D"].values, part[key[0]].values, lw=0.6, color=color,
-                    label=f"{lab} ({result.rate:g} Hz/s)")  # fmt: skip
     specials = []
     for br, label, color in ((result.forced, "periodic orbit (imbalance)", "C0"),
                              (result.whirl, "whirl cycle (balanced)", "C3")):  # fmt: skip
         if br is not None and br.points:
-            specials += _branch_lines(ax, br, hz, label, color, key[1])
+            specials += _branch_lines(ax, br, hz, label, color, key[1], lw=0.9, zorder=2)
+    for name, color, marker, lab in _SWEEPS:
+        part = getattr(result, name)
+        if part is not None and part.sizes.get("revolution", 0):
+            n = part.sizes["revolution"]
+            ax.plot(part["rev_f_D"].values, part[key[0]].values, lw=1.3, color=color,
+                    marker=marker, ms=5, markevery=max(1, n // 25), zorder=5,
+                    label=f"{lab} ({result.rate:g} Hz/s)")  # fmt: skip
     seen = set()
     for bif in specials:
         if bif.kind in seen:
             continue
         seen.add(bif.kind)
         ax.plot([], [], bif.marker, mfc="none", color="k", label=_long(bif.kind))
+    loop = getattr(result, "loop", None)
+    if loop is not None:
+        ax.axvspan(loop.f_low, loop.f_high, color="0.5", alpha=0.12, lw=0, zorder=0,
+                   label=f"loop: sweeps differ, {loop.f_low:.1f}-{loop.f_high:.1f} Hz")  # fmt: skip
     for f, style, lab in ((result.jump_up, "-.", "jump up (simulated)"),
                           (result.jump_down, ":", "jump down (simulated)")):  # fmt: skip
         if f is not None:
-            ax.axvline(f, color="k", lw=0.8, ls=style, label=f"{lab}: {f:.1f} Hz")
+            ax.axvline(f, color="k", lw=0.9, ls=style, zorder=4, label=f"{lab}: {f:.1f} Hz")
+    if result.jump_up is None and result.jump_down is None:
+        ax.plot([], [], " ", label="no jump (envelope continuous)")
     ax.set_xlabel("rotor speed f_D [Hz]")
     ax.set_ylabel(
         r"max disk radius / C" if measure == "disk" else r"max journal eccentricity $\varepsilon_B$"
     )
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.set_title(result.title, fontsize=10)
     return fig
 
