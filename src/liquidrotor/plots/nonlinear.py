@@ -73,16 +73,17 @@ def _branch_lines(ax, branch, x_of, label, color, measure="max_disk", lw=1.4, zo
     return marks
 
 
-#: The sweeps of the hysteresis figure: (part, colour, marker, label), drawn over the branches.
+#: The sweeps of the hysteresis figure: (part, colour, marker, label), drawn under the branches.
 _SWEEPS = (("up", "tab:orange", "^", "run-up"), ("down", "tab:purple", "v", "run-down"))
 
 
 def plot_hysteresis(result, ax=None, measure: str = "disk"):
     """Run-up and run-down envelopes with the continued branches (a :class:`Hysteresis`).
 
-    The sweeps (per-revolution envelopes, coloured, with direction markers) are drawn over the
-    branches (thin, pale), the loop where the sweeps differ is shaded and the simulated jumps
-    are vertical lines; the legend stands beside the axes.
+    The sweeps (per-revolution envelopes: broad translucent bands in their own colours, with
+    direction markers) lie under the branches (thin lines), so that both show where the run
+    follows a branch; the loop where the sweeps differ is shaded, the simulated jumps are
+    vertical lines, and the legend stands beside the axes.
 
     Parameters
     ----------
@@ -107,13 +108,13 @@ def plot_hysteresis(result, ax=None, measure: str = "disk"):
     for br, label, color in ((result.forced, "periodic orbit (imbalance)", "C0"),
                              (result.whirl, "whirl cycle (balanced)", "C3")):  # fmt: skip
         if br is not None and br.points:
-            specials += _branch_lines(ax, br, hz, label, color, key[1], lw=0.9, zorder=2)
+            specials += _branch_lines(ax, br, hz, label, color, key[1], lw=1.0, zorder=4)
     for name, color, marker, lab in _SWEEPS:
         part = getattr(result, name)
         if part is not None and part.sizes.get("revolution", 0):
             n = part.sizes["revolution"]
-            ax.plot(part["rev_f_D"].values, part[key[0]].values, lw=1.3, color=color,
-                    marker=marker, ms=5, markevery=max(1, n // 25), zorder=5,
+            ax.plot(part["rev_f_D"].values, part[key[0]].values, lw=2.6, color=color,
+                    alpha=0.7, marker=marker, ms=5, markevery=max(1, n // 25), zorder=3,
                     label=f"{lab} ({result.rate:g} Hz/s)")  # fmt: skip
     seen = set()
     for bif in specials:
@@ -128,7 +129,7 @@ def plot_hysteresis(result, ax=None, measure: str = "disk"):
     for f, style, lab in ((result.jump_up, "-.", "jump up (simulated)"),
                           (result.jump_down, ":", "jump down (simulated)")):  # fmt: skip
         if f is not None:
-            ax.axvline(f, color="k", lw=0.9, ls=style, zorder=4, label=f"{lab}: {f:.1f} Hz")
+            ax.axvline(f, color="k", lw=0.9, ls=style, zorder=2, label=f"{lab}: {f:.1f} Hz")
     if result.jump_up is None and result.jump_down is None:
         ax.plot([], [], " ", label="no jump (envelope continuous)")
     ax.set_xlabel("rotor speed f_D [Hz]")
