@@ -174,3 +174,24 @@ def test_the_jump_test_on_a_step_a_ramp_and_noise(frac):
     assert hysteresis_module._discontinuities(_envelope(1.0 + 0.2 * t, t), turn=20.0) == []
     noise = 1.0 + 0.05 * np.random.default_rng(1).standard_normal(n)
     assert hysteresis_module._discontinuities(_envelope(noise, t), turn=20.0) == []
+
+
+def test_ctrl_c_while_the_default_range_is_sought_exits_130(monkeypatch, tmp_path):
+    """The default range continues the forced orbit first: a Ctrl-C there (the branch comes back
+    "interrupted") stops the command with 130 instead of running on a range from a partial
+    branch."""
+    from types import SimpleNamespace
+
+    from typer.testing import CliRunner
+
+    from liquidrotor.cli import app
+
+    def interrupted(*args, **kw):
+        return SimpleNamespace(status="interrupted", bifurcations=[], points=[])
+
+    monkeypatch.setattr(hysteresis_module, "continue_periodic", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        hysteresis_module.default_range(lr.presets.paper().variant("empty"))
+    res = CliRunner().invoke(app, ["hysteresis", "--out", str(tmp_path / "o")])
+    assert res.exit_code == 130, res.output
+    assert not (tmp_path / "o").exists() or not list((tmp_path / "o").iterdir())

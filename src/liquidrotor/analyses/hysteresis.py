@@ -398,12 +398,16 @@ def default_range(rotor: Dimensional) -> tuple[float, float]:
     ------
     ValueError
         If the balanced rotor is stable over omega_bar 0.5..10.
+    KeyboardInterrupt
+        If Ctrl-C stopped the continuation of the forced orbit.
     """
     st = balanced_stability(rotor, 0.5, 10.0, n=60)
     if st.omega is None:
         raise ValueError("the balanced rotor is stable over omega_bar 0.5..10: give f_min, f_max")
     top = st.omega
     forced = continue_periodic(rotor, 0.9 * st.omega, 3.0 * st.omega)
+    if forced.status == "interrupted":  # Ctrl-C: no range from a partial branch
+        raise KeyboardInterrupt
     first = _first_loss(forced)
     if first is not None:
         top = max(top, first.omega)

@@ -67,7 +67,8 @@ def hysteresis_cmd(
         if not r > 0:
             raise ParameterError(f"--rate must be > 0, got {rate!r}")
         if lo is None or hi is None:
-            d_lo, d_hi = default_range(pv)
+            with interruptible(None):  # Ctrl-C here: nothing computed yet, exit 130
+                d_lo, d_hi = default_range(pv)
             lo = d_lo if lo is None else lo
             hi = d_hi if hi is None else hi
         if not hi > lo:
