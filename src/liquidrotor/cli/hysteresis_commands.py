@@ -12,6 +12,7 @@ from ..model.parameters import Dimensional
 from ..units import parse_rate
 from .app import app
 from .common import (
+    EXIT_INTERRUPTED,
     BearingOpt,
     FormatOpt,
     OutOpt,
@@ -22,6 +23,7 @@ from .common import (
     checking,
     computing,
     console,
+    err,
     fail,
     interruptible,
     load,
@@ -65,7 +67,8 @@ def hysteresis_cmd(
         if not r > 0:
             raise ParameterError(f"--rate must be > 0, got {rate!r}")
         if lo is None or hi is None:
-            d_lo, d_hi = default_range(pv)
+            with interruptible(None):  # Ctrl-C here: nothing computed yet, exit 130
+                d_lo, d_hi = default_range(pv)
             lo = d_lo if lo is None else lo
             hi = d_hi if hi is None else hi
         if not hi > lo:
@@ -80,7 +83,11 @@ def hysteresis_cmd(
             task = bar.add_task(f"{name} up and down", total=t_end, speed="")
             h = hysteresis(pv, lo, hi, r, hold=hold, rtol=rtol, label=name,
                            progress=lambda t, f: bar.update(task, completed=t,
-                                                            speed=f"{f:7.1f} Hz"))  # fmt: skip
+                                                            speed=f"{f:7.1f} Hz"),
+                           stage=lambda what: say(f"{name}: {what}", con=bar.console))  # fmt: skip
+        interrupted = h.status == "interrupted"
+        if interrupted:
+            say("interrupted: keeping what was computed", style="yellow", con=err)
         say(f"{name}: {h.status}: {h.message}",
             style="green" if h.status == "completed" else "yellow")  # fmt: skip
         for note in h.notes:
@@ -98,3 +105,5 @@ def hysteresis_cmd(
                 o.netcdf(br.to_dataset(), f"branch_{key}_{name}.nc")
         o.figure(h.plot(), "hysteresis")
     o.report()
+    if interrupted:
+        raise typer.Exit(EXIT_INTERRUPTED)
