@@ -1,0 +1,359 @@
+"""The structure of a general rotor: named nodes, elements, and its assembled matrices.
+
+A :class:`Structure` holds shaft nodes at axial positions, the shaft elements between them
+(several on one span are layers and add up), rigid disks and point masses at nodes, linear
+bearing stations, and supports (pedestal nodes with two translations). It assembles the
+equations of motion
+
+    M q'' + (C + Omega G) q' + K q = f,
+
+q the degrees of freedom named by :attr:`Structure.dofs` (``"n3.x"``, ``"n3.theta_y"``,
+``"pedestal.y"``): four per shaft node (x, y, theta_x, theta_y, in the axes of
+:mod:`liquidrotor.structure.shaft`) in the order of the nodes' positions, then two per support.
+M (consistent mass of the shaft, disks, point masses, supports) and G (gyroscopic, per rad/s
+of spin) do not depend on the speed; K and C carry the bearings' coefficients at the speed.
+
+Dense or sparse: the structure assembles dense arrays (:meth:`Structure.matrices`) or
+``scipy.sparse`` CSR matrices (``sparse=True``); both are built from the same element blocks.
+At a few hundred degrees of freedom dense assembly and a dense eigen-solution are the faster
+(docs/decisions.md has the measurement).
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Mapping
+from dataclasses import dataclass
+from functools import cached_property
+from typing import NamedTuple
+
+import numpy as np
+import scipy.sparse as sps
+
+from ..errors import ParameterError
+from ._checks import name, number
+from .masses import Disk, PointMass
+from .shaft import ShaftElement
+from .stations import BearingElement, Support
+
+__all__ = ["NODE_DOFS", "SUPPORT_DOFS", "Matrices", "Node", "Structure"]
+
+#: Degrees of freedom of a shaft node and of a support node, in their order.
+NODE_DOFS = ("x", "y", "theta_x", "theta_y")
+SUPPORT_DOFS = ("x", "y")
+
+
+@dataclass(frozen=True)
+class Node:
+    """A shaft node: a name and an axial position.
+
+    Parameters
+    ----------
+    name : str
+        Its name (no dots: degrees of freedom are named ``"<node>.<dof>"``).
+    z : float
+        Axial position, m.
+
+    Raises
+    ------
+    ParameterError
+        For a name with a dot or a non-finite position.
+
+    Examples
+    --------
+    >>> from liquidrotor.structure import Node
+    >>> Node("bearing_A", 0.0)
+    Node(name='bearing_A', z=0.0)
+    """
+
+    name: str
+    z: float
+
+    def __post_init__(self) -> None:
+        name("Node", "name", self.name)
+        object.__setattr__(self, "z", number(f"Node {self.name!r}", "z", self.z, unit="m"))
+
+
+class Matrices(NamedTuple):
+    """The structure's matrices at one speed (dense arrays or scipy.sparse CSR)."""
+
+    M: np.ndarray
+    C: np.ndarray
+    G: np.ndarray
+    K: np.ndarray
+
+
+def _tuple(owner: str, items, kind) -> tuple:
+    if isinstance(items, kind):
+        items = (items,)
+    try:
+        out = tuple(items)
+    except TypeError:
+        raise ParameterError(f"Structure: {owner} must be a sequence of {kind.__name__}, "
+                             f"got {items!r}") from None  # fmt: skip
+    for i, e in enumerate(out):
+        if not isinstance(e, kind):
+            raise ParameterError(f"Structure: {owner}[{i}] must be a {kind.__name__}, "
+                                 f"got {type(e).__name__}")  # fmt: skip
+    return out
+
+
+def _unknown(where: str, node: str, known) -> ParameterError:
+    near = difflib.get_close_matches(node, list(known), n=1)
+    hint = f" (did you mean {near[0]!r}?)" if near else ""
+    return ParameterError(f"{where}: unknown node {node!r}{hint}")
+
+
+@dataclass(frozen=True, eq=False)
+class Structure:
+    """A rotor's structure: shaft nodes and elements, disks, masses, bearings and supports.
+
+    Parameters
+    ----------
+    nodes : sequence of Node, or mapping of name to position (m)
+        The shaft nodes.
+    shaft : sequence of ShaftElement
+        The shaft elements between nodes; elements on the same span add up (layers).
+    disks : sequence of Disk, optional
+        Rigid disks at nodes.
+    bearings : sequence of BearingElement, optional
+        Linear bearing and seal stations at nodes, to the ground or to a support.
+    supports : sequence of Support, optional
+        Pedestal nodes; each must carry at least one bearing (``link``).
+    point_masses : sequence of PointMass, optional
+        Point masses at nodes.
+
+    Raises
+    ------
+    ParameterError
+        Naming the element by its list and index (``bearings[1]``) and what is wrong: an
+        unknown node (with the closest name), a duplicate node, a zero-length element, a
+        disk, mass or bearing at a node that no shaft element reaches, a support that no
+        bearing links.
+
+    Examples
+    --------
+    >>> from liquidrotor.structure import Structure, ShaftElement, Disk, BearingElement
+    >>> nodes = {f"n{i}": 0.25 * i for i in range(5)}
+    >>> s = Structure(nodes, [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.05) for i in range(4)],
+    ...               disks=[Disk("n2", m=20.0, Id=0.1, Ip=0.2)],
+    ...               bearings=[BearingElement("n0", kxx=1e6), BearingElement("n4", kxx=1e6)])
+    >>> s.n_dof, s.dofs[:3], round(s.mass, 3)
+    (20, ('n0.x', 'n0.y', 'n0.theta_x'), 35.335)
+    """
+
+    nodes: tuple[Node, ...]
+    shaft: tuple[ShaftElement, ...]
+    disks: tuple[Disk, ...] = ()
+    bearings: tuple[BearingElement, ...] = ()
+    supports: tuple[Support, ...] = ()
+    point_masses: tuple[PointMass, ...] = ()
+
+    def __post_init__(self) -> None:
+        nodes = self.nodes
+        if isinstance(nodes, Mapping):
+            nodes = tuple(Node(k, v) for k, v in nodes.items())
+        nodes = _tuple("nodes", nodes, Node)
+        put = object.__setattr__
+        put(self, "nodes", nodes)
+        put(self, "shaft", _tuple("shaft", self.shaft, ShaftElement))
+        put(self, "disks", _tuple("disks", self.disks, Disk))
+        put(self, "bearings", _tuple("bearings", self.bearings, BearingElement))
+        put(self, "supports", _tuple("supports", self.supports, Support))
+        put(self, "point_masses", _tuple("point_masses", self.point_masses, PointMass))
+        self._validate()
+
+    def _validate(self) -> None:
+        if not self.shaft:
+            raise ParameterError("Structure: shaft must have at least one ShaftElement")
+        z = {}
+        for i, nd in enumerate(self.nodes):
+            if nd.name in z:
+                raise ParameterError(f"Structure: nodes[{i}]: duplicate node {nd.name!r}")
+            z[nd.name] = nd.z
+        reached = set()
+        for i, e in enumerate(self.shaft):
+            where = f"Structure: shaft[{i}] (ShaftElement {e.left!r}-{e.right!r})"
+            for nd in (e.left, e.right):
+                if nd not in z:
+                    raise _unknown(where, nd, z)
+            L = z[e.right] - z[e.left]
+            if L == 0.0:
+                raise ParameterError(f"{where}: zero length (both nodes at z = {z[e.left]:g} m)")
+            if L < 0.0:
+                raise ParameterError(f"{where}: the right node lies before the left one "
+                                     f"(z = {z[e.right]:g} m < {z[e.left]:g} m)")  # fmt: skip
+            reached.update((e.left, e.right))
+        for i, nd in enumerate(self.nodes):
+            if nd.name not in reached:
+                raise ParameterError(f"Structure: nodes[{i}]: node {nd.name!r} is reached by "
+                                     "no shaft element")  # fmt: skip
+        sup = {}
+        for i, s in enumerate(self.supports):
+            if s.name in z or s.name in sup:
+                raise ParameterError(f"Structure: supports[{i}]: the name {s.name!r} is "
+                                     "already a node")  # fmt: skip
+            sup[s.name] = s
+        linked = set()
+        for group, items in (("disks", self.disks), ("point_masses", self.point_masses),
+                             ("bearings", self.bearings)):  # fmt: skip
+            for i, e in enumerate(items):
+                where = f"Structure: {group}[{i}] ({type(e).__name__} at node {e.node!r})"
+                if e.node not in z:
+                    raise _unknown(where, e.node, list(z) + list(sup))
+                link = getattr(e, "link", None)
+                if link is not None:
+                    if link not in sup:
+                        near = difflib.get_close_matches(link, list(sup), n=1)
+                        hint = f" (did you mean {near[0]!r}?)" if near else ""
+                        raise ParameterError(f"{where}: link {link!r} is no support{hint}")
+                    linked.add(link)
+        for i, s in enumerate(self.supports):
+            if s.name not in linked:
+                raise ParameterError(f"Structure: supports[{i}]: support {s.name!r} carries "
+                                     "no bearing (set a bearing's link)")  # fmt: skip
+
+    # ------------------------------------------------------------------ layout
+    @cached_property
+    def node_order(self) -> tuple[str, ...]:
+        """Shaft node names by axial position (stable for equal positions)."""
+        order = sorted(range(len(self.nodes)), key=lambda i: self.nodes[i].z)
+        return tuple(self.nodes[i].name for i in order)
+
+    @cached_property
+    def positions(self) -> dict[str, float]:
+        """Axial position (m) of each shaft node."""
+        return {nd.name: nd.z for nd in self.nodes}
+
+    @cached_property
+    def dofs(self) -> tuple[str, ...]:
+        """Names of the degrees of freedom, ``"<node>.<dof>"``, in the matrices' order."""
+        out = [f"{n}.{d}" for n in self.node_order for d in NODE_DOFS]
+        out += [f"{s.name}.{d}" for s in self.supports for d in SUPPORT_DOFS]
+        return tuple(out)
+
+    @cached_property
+    def _index(self) -> dict[str, int]:
+        return {d: i for i, d in enumerate(self.dofs)}
+
+    @property
+    def n_dof(self) -> int:
+        """Number of degrees of freedom."""
+        return len(self.dofs)
+
+    def dof_index(self, dof: str) -> int:
+        """Position of a named degree of freedom in the matrices.
+
+        Parameters
+        ----------
+        dof : str
+            ``"<node>.<dof>"``, e.g. ``"n3.x"`` or ``"pedestal.y"``.
+
+        Returns
+        -------
+        int
+
+        Raises
+        ------
+        ParameterError
+            For an unknown name (with the closest one).
+        """
+        try:
+            return self._index[dof]
+        except KeyError:
+            near = difflib.get_close_matches(str(dof), self.dofs, n=1)
+            hint = f" (did you mean {near[0]!r}?)" if near else ""
+            raise ParameterError(f"Structure: unknown degree of freedom {dof!r}{hint}") from None
+
+    def _node_dofs(self, node: str) -> np.ndarray:
+        i = self._index[f"{node}.x"]
+        return np.arange(i, i + (4 if node in self.positions else 2))
+
+    @cached_property
+    def mass(self) -> float:
+        """Total mass in x, kg: shaft elements, disks, point masses (supports excluded)."""
+        z = self.positions
+        m = sum(e.mass(z[e.right] - z[e.left]) for e in self.shaft)
+        return float(m + sum(d.m for d in self.disks) + sum(p.m for p in self.point_masses))
+
+    # ---------------------------------------------------------------- assembly
+    def _blocks(self, speed: float):
+        """(matrix, rows, values) triplets of every element: 'M', 'G', 'K0', then bearings."""
+        z = self.positions
+        out = []
+        for e in self.shaft:
+            M, K, G = e.matrices(z[e.right] - z[e.left])
+            idx = np.concatenate([self._node_dofs(e.left), self._node_dofs(e.right)])
+            out += [("M", idx, M), ("K", idx, K), ("G", idx, G)]
+        for d in self.disks:
+            idx = self._node_dofs(d.node)
+            G = np.zeros((4, 4))
+            G[2, 3], G[3, 2] = d.Ip, -d.Ip
+            out += [("M", idx, np.diag([d.m, d.m, d.Id, d.Id])), ("G", idx, G)]
+        for p in self.point_masses:
+            out.append(("M", self._node_dofs(p.node)[:2], np.diag([p.m, p.m_y])))
+        for s in self.supports:
+            idx = self._node_dofs(s.name)
+            out += [("M", idx, np.diag([s.m, s.m_y])), ("K", idx, np.diag([s.kxx, s.kyy])),
+                    ("C", idx, np.diag([s.cxx, s.cyy]))]  # fmt: skip
+        for b in self.bearings:
+            K, C = b.at(speed)
+            idx = self._node_dofs(b.node)[:2]
+            if b.link is not None:
+                idx = np.concatenate([idx, self._node_dofs(b.link)])
+                K = np.block([[K, -K], [-K, K]])
+                C = np.block([[C, -C], [-C, C]])
+            out += [("K", idx, K), ("C", idx, C)]
+        return out
+
+    def matrices(self, speed: float = 0.0, sparse: bool = False) -> Matrices:
+        """Mass, damping, gyroscopic and stiffness matrices at a speed.
+
+        Parameters
+        ----------
+        speed : float, optional
+            The rotor speed Omega, rad/s, at which speed-dependent bearing coefficients are
+            taken (the matrices do not contain Omega G: multiply G by the speed yourself).
+        sparse : bool, optional
+            scipy.sparse CSR matrices instead of dense arrays.
+
+        Returns
+        -------
+        Matrices
+            ``(M, C, G, K)``, square of size :attr:`n_dof` in the order of :attr:`dofs`: kg
+            (kg m^2 for rotations), N s/m, kg m^2 (per rad/s), N/m.
+
+        Raises
+        ------
+        ParameterError
+            For a speed outside a bearing's table that refuses it.
+        """
+        n = self.n_dof
+        parts: dict[str, list] = {"M": [], "C": [], "G": [], "K": []}
+        for key, idx, val in self._blocks(float(speed)):
+            parts[key].append((idx, val))
+        out = []
+        for key in ("M", "C", "G", "K"):
+            if sparse:
+                rows = [np.repeat(i, i.size) for i, _ in parts[key]]
+                cols = [np.tile(i, i.size) for i, _ in parts[key]]
+                vals = [v.ravel() for _, v in parts[key]]
+                cat = (lambda a: np.concatenate(a)) if vals else (lambda a: np.zeros(0))
+                out.append(sps.coo_matrix((cat(vals), (cat(rows), cat(cols))),
+                                          shape=(n, n)).tocsr())  # fmt: skip
+            else:
+                A = np.zeros((n, n))
+                for idx, val in parts[key]:
+                    A[np.ix_(idx, idx)] += val
+                out.append(A)
+        return Matrices(*out)
+
+    def shaft_nodes(self) -> tuple[str, ...]:
+        """Shaft node names by position (the nodes of mode shapes and drawings).
+
+        Returns
+        -------
+        tuple of str
+        """
+        return self.node_order
+
