@@ -184,10 +184,6 @@ class Structure:
                 raise ParameterError(f"{where}: the right node lies before the left one "
                                      f"(z = {z[e.right]:g} m < {z[e.left]:g} m)")  # fmt: skip
             reached.update((e.left, e.right))
-        for i, nd in enumerate(self.nodes):
-            if nd.name not in reached:
-                raise ParameterError(f"Structure: nodes[{i}]: node {nd.name!r} is reached by "
-                                     "no shaft element")  # fmt: skip
         sup = {}
         for i, s in enumerate(self.supports):
             if s.name in z or s.name in sup:
@@ -201,6 +197,9 @@ class Structure:
                 where = f"Structure: {group}[{i}] ({type(e).__name__} at node {e.node!r})"
                 if e.node not in z:
                     raise _unknown(where, e.node, list(z) + list(sup))
+                if e.node not in reached:
+                    raise ParameterError(f"{where}: node {e.node!r} is reached by no shaft "
+                                         "element")  # fmt: skip
                 link = getattr(e, "link", None)
                 if link is not None:
                     if link not in sup:
@@ -208,6 +207,10 @@ class Structure:
                         hint = f" (did you mean {near[0]!r}?)" if near else ""
                         raise ParameterError(f"{where}: link {link!r} is no support{hint}")
                     linked.add(link)
+        for i, nd in enumerate(self.nodes):
+            if nd.name not in reached:
+                raise ParameterError(f"Structure: nodes[{i}]: node {nd.name!r} is reached by "
+                                     "no shaft element")  # fmt: skip
         for i, s in enumerate(self.supports):
             if s.name not in linked:
                 raise ParameterError(f"Structure: supports[{i}]: support {s.name!r} carries "

@@ -5,9 +5,11 @@ one speed to the next by their shapes, not by sorting: the modal assurance crite
 
 .. math::
 
-    \mathrm{MAC}_{jk} = \frac{|\phi_j^H \psi_k|^2}{(\phi_j^H \phi_j)(\psi_k^H \psi_k)}
+    \mathrm{MAC}_{jk} = \frac{|\phi_j^H M \psi_k|^2}{(\phi_j^H M \phi_j)(\psi_k^H M \psi_k)}
 
-between the tracked shapes phi_j (translations of every node) and the new ones psi_k is
+between the tracked shapes phi_j and the new ones psi_k (weighted by the mass matrix, so that
+displacements and rotations count by their kinetic energy; translations alone cannot tell a
+conical rigid-body mode from a bending mode on a coarse mesh) is
 maximised by an optimal assignment (Hungarian algorithm, ``scipy.optimize.linear_sum_assignment``),
 so that a forward mode that crosses a backward one keeps its line. Tracks are numbered by
 their frequency at the first speed; a few more modes than asked are tracked so that a mode
@@ -23,7 +25,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ..errors import ParameterError
 from .assembly import Structure
-from .modes import Modes, _translations, solve, speed_rad_s
+from .modes import Modes, solve, speed_rad_s
 
 __all__ = ["CampbellDiagram", "campbell"]
 
@@ -132,9 +134,11 @@ class CampbellDiagram:
         return fig
 
 
-def _mac(P: np.ndarray, Q: np.ndarray) -> np.ndarray:
-    num = np.abs(P.conj().T @ Q) ** 2
-    den = np.outer(np.sum(np.abs(P) ** 2, axis=0), np.sum(np.abs(Q) ** 2, axis=0))
+def _mac(P: np.ndarray, Q: np.ndarray, M) -> np.ndarray:
+    MQ = M @ Q
+    num = np.abs(P.conj().T @ MQ) ** 2
+    den = np.outer(np.real(np.sum(P.conj() * (M @ P), axis=0)),
+                   np.real(np.sum(Q.conj() * MQ, axis=0)))  # fmt: skip
     return num / np.maximum(den, 1e-300)
 
 
@@ -182,8 +186,7 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
             1 <= n_modes <= structure.n_dof):  # fmt: skip
         raise ParameterError(f"campbell: n_modes must be an integer in [1, {structure.n_dof}], "
                              f"got {n_modes!r}")  # fmt: skip
-    ix, iy = _translations(structure)
-    trans = np.concatenate([ix, iy])
+    mass = structure.matrices(float(w[0]), sparse=structure.n_dof > 400).M
     n_track = min(structure.n_dof, n_modes + max(4, n_modes // 2))
     lam = np.full((w.size, n_track), np.nan + 0j)
     whirl = np.full((w.size, n_track), "", dtype=object)
@@ -191,12 +194,12 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
     shapes = None
     for s, speed in enumerate(w):
         m: Modes = solve(structure, speed, min(structure.n_dof, n_track + n_modes), method)
-        cand = m.shapes[trans]
+        cand = m.shapes
         if shapes is None:
             take = np.arange(min(n_track, len(m)))
             got = take
         else:
-            M = _mac(shapes, cand)
+            M = _mac(shapes, cand, mass)
             got, take = linear_sum_assignment(-M)
             mac[s, got] = M[got, take]
         lam[s, got] = m.eigenvalues[take]
