@@ -32,6 +32,7 @@ import liquidrotor
 SUBPACKAGES = (
     "liquidrotor.bearings",
     "liquidrotor.model",
+    "liquidrotor.structure",
     "liquidrotor.continuation",
     "liquidrotor.integrate",
     "liquidrotor.plots",

@@ -75,7 +75,19 @@ class Node:
 
 
 class Matrices(NamedTuple):
-    """The structure's matrices at one speed (dense arrays or scipy.sparse CSR)."""
+    """The structure's matrices at one speed (dense arrays or scipy.sparse CSR).
+
+    Parameters
+    ----------
+    M : numpy.ndarray or scipy.sparse.csr_matrix
+        Mass, kg (kg m^2 on rotations).
+    C : numpy.ndarray or scipy.sparse.csr_matrix
+        Damping of the bearings and supports, N s/m.
+    G : numpy.ndarray or scipy.sparse.csr_matrix
+        Gyroscopic matrix per rad/s of spin (skew-symmetric), kg m^2.
+    K : numpy.ndarray or scipy.sparse.csr_matrix
+        Stiffness of the shaft, bearings and supports, N/m.
+    """
 
     M: np.ndarray
     C: np.ndarray
@@ -280,8 +292,9 @@ class Structure:
         return float(m + sum(d.m for d in self.disks) + sum(p.m for p in self.point_masses))
 
     # ---------------------------------------------------------------- assembly
-    def _blocks(self, speed: float):
-        """(matrix, rows, values) triplets of every element: 'M', 'G', 'K0', then bearings."""
+    @cached_property
+    def _static_blocks(self) -> tuple:
+        """(matrix, rows, values) of every speed-independent part (computed once)."""
         z = self.positions
         out = []
         for e in self.shaft:
@@ -299,6 +312,11 @@ class Structure:
             idx = self._node_dofs(s.name)
             out += [("M", idx, np.diag([s.m, s.m_y])), ("K", idx, np.diag([s.kxx, s.kyy])),
                     ("C", idx, np.diag([s.cxx, s.cyy]))]  # fmt: skip
+        return tuple(out)
+
+    def _blocks(self, speed: float):
+        """(matrix, rows, values) of every part: the static ones, then the bearings at a speed."""
+        out = list(self._static_blocks)
         for b in self.bearings:
             K, C = b.at(speed)
             idx = self._node_dofs(b.node)[:2]

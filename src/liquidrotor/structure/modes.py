@@ -36,6 +36,7 @@ import numpy as np
 import scipy.linalg
 import scipy.sparse as sps
 import scipy.sparse.linalg as spla
+from threadpoolctl import threadpool_limits
 
 from ..errors import ParameterError
 from ..units import is_quantity, speed_to_hz
@@ -44,7 +45,7 @@ from .assembly import Structure
 __all__ = ["SPARSE_ABOVE", "WHIRLS", "Modes", "modes"]
 
 #: ``method="auto"`` uses the sparse solver for ``n_modes`` modes above this many dof.
-SPARSE_ABOVE = 600
+SPARSE_ABOVE = 120
 #: The whirl directions of a mode.
 WHIRLS = ("forward", "backward", "mixed")
 _CLUSTER = 1e-7  # relative distance of eigenvalues taken as one multiple eigenvalue
@@ -121,7 +122,8 @@ def _eigen(structure: Structure, speed: float, n_modes: int | None, method: str)
         except np.linalg.LinAlgError:
             raise ParameterError("modes: the mass matrix is not positive definite (a degree "
                                  "of freedom without mass)") from None  # fmt: skip
-        return scipy.linalg.eig(A, check_finite=False, overwrite_a=True)
+        with threadpool_limits(1, "blas"):  # geev gains nothing from threads here (measured)
+            return scipy.linalg.eig(A, check_finite=False, overwrite_a=True)
     if n_modes is None:
         raise ParameterError("modes: method='sparse' needs n_modes (the lowest modes wanted)")
     M, C, G, K = structure.matrices(speed, sparse=True)
@@ -162,6 +164,8 @@ class Modes:
         "ok", or "no modes" when nothing oscillates.
     message : str
         What was computed, in words.
+    nodes : tuple of str
+        The shaft nodes of :attr:`z`, by position.
     """
 
     speed: float
@@ -173,7 +177,7 @@ class Modes:
     forward: np.ndarray
     status: str = "ok"
     message: str = ""
-    _nodes: tuple[str, ...] = field(default=(), repr=False)
+    nodes: tuple[str, ...] = field(default=(), repr=False)
 
     @property
     def omega_d(self) -> np.ndarray:
@@ -217,8 +221,8 @@ class Modes:
             Amplitudes at the nodes of :attr:`z` (relative: see :attr:`shapes`).
         """
         idx = {d: i for i, d in enumerate(self.dofs)}
-        ix = [idx[f"{n}.x"] for n in self._nodes]
-        iy = [idx[f"{n}.y"] for n in self._nodes]
+        ix = [idx[f"{n}.x"] for n in self.nodes]
+        iy = [idx[f"{n}.y"] for n in self.nodes]
         return self.shapes[ix, mode], self.shapes[iy, mode]
 
     def to_dataset(self):
