@@ -25,19 +25,20 @@ from scipy.optimize import linear_sum_assignment
 
 from ..errors import ParameterError
 from .assembly import Structure
-from .modes import Modes, solve, speed_rad_s
+from .modes import EigenQuantities, Modes, solve, speed_rad_s
 
 __all__ = ["CampbellDiagram", "campbell"]
 
 
 @dataclass(frozen=True, eq=False)
-class CampbellDiagram:
+class CampbellDiagram(EigenQuantities):
     """Tracked modes against speed.
 
     Attributes
     ----------
     speeds : numpy.ndarray
         The rotor speeds, rad/s.
+    (``omega_d``, ``frequency``, ``log_dec``, ``damping_ratio`` are speeds x tracks.)
     eigenvalues : numpy.ndarray
         lambda (1/s), speeds x tracks (NaN where a track has no mode).
     whirl : numpy.ndarray
@@ -57,21 +58,6 @@ class CampbellDiagram:
     mac: np.ndarray
     status: str = "ok"
     message: str = ""
-
-    @property
-    def omega_d(self) -> np.ndarray:
-        """Damped natural frequencies, rad/s, speeds x tracks."""
-        return self.eigenvalues.imag
-
-    @property
-    def frequency(self) -> np.ndarray:
-        """Damped natural frequencies, Hz, speeds x tracks."""
-        return self.eigenvalues.imag / (2.0 * np.pi)
-
-    @property
-    def log_dec(self) -> np.ndarray:
-        """Logarithmic decrements, speeds x tracks."""
-        return -2.0 * np.pi * self.eigenvalues.real / self.eigenvalues.imag
 
     def to_dataset(self):
         """The diagram as an xarray Dataset.

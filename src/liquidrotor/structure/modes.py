@@ -139,8 +139,39 @@ def _eigen(structure: Structure, speed: float, n_modes: int | None, method: str)
     raise ParameterError("modes: the sparse eigen-solution failed; use method='dense'")
 
 
+class EigenQuantities:
+    """What the eigenvalues ``self.eigenvalues`` give: frequencies, log decrements, damping."""
+
+    eigenvalues: np.ndarray
+
+    @property
+    def omega_d(self) -> np.ndarray:
+        """Damped natural frequencies Im(lambda), rad/s."""
+        return self.eigenvalues.imag
+
+    @property
+    def frequency(self) -> np.ndarray:
+        """Damped natural frequencies, Hz."""
+        return self.eigenvalues.imag / (2.0 * np.pi)
+
+    @property
+    def omega_n(self) -> np.ndarray:
+        """Undamped natural frequencies |lambda|, rad/s."""
+        return np.abs(self.eigenvalues)
+
+    @property
+    def log_dec(self) -> np.ndarray:
+        """Logarithmic decrements -2 pi Re(lambda) / Im(lambda) (negative: unstable)."""
+        return -2.0 * np.pi * self.eigenvalues.real / self.eigenvalues.imag
+
+    @property
+    def damping_ratio(self) -> np.ndarray:
+        """Damping ratios -Re(lambda) / |lambda|."""
+        return -self.eigenvalues.real / np.abs(self.eigenvalues)
+
+
 @dataclass(frozen=True, eq=False)
-class Modes:
+class Modes(EigenQuantities):
     """The oscillating modes of a structure at one speed, by ascending damped frequency.
 
     Attributes
@@ -178,31 +209,6 @@ class Modes:
     status: str = "ok"
     message: str = ""
     nodes: tuple[str, ...] = field(default=(), repr=False)
-
-    @property
-    def omega_d(self) -> np.ndarray:
-        """Damped natural frequencies Im(lambda), rad/s."""
-        return self.eigenvalues.imag
-
-    @property
-    def frequency(self) -> np.ndarray:
-        """Damped natural frequencies, Hz."""
-        return self.eigenvalues.imag / (2.0 * np.pi)
-
-    @property
-    def omega_n(self) -> np.ndarray:
-        """Undamped natural frequencies |lambda|, rad/s."""
-        return np.abs(self.eigenvalues)
-
-    @property
-    def log_dec(self) -> np.ndarray:
-        """Logarithmic decrements -2 pi Re(lambda) / Im(lambda) (negative: unstable)."""
-        return -2.0 * np.pi * self.eigenvalues.real / self.eigenvalues.imag
-
-    @property
-    def damping_ratio(self) -> np.ndarray:
-        """Damping ratios -Re(lambda) / |lambda|."""
-        return -self.eigenvalues.real / np.abs(self.eigenvalues)
 
     def __len__(self) -> int:
         return int(self.eigenvalues.size)
