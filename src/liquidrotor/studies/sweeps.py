@@ -36,6 +36,7 @@ A sweep is described by :class:`SweepSpec` or a TOML file::
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import functools
 import hashlib
@@ -45,6 +46,7 @@ import logging
 import math
 import os
 import shutil
+import stat
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -142,9 +144,16 @@ class SweepSpec:
         object.__setattr__(self, "variants", tuple(self.variants))
         if not self.variants:
             raise ParameterError("variants: give at least one variant")
-        for v in self.variants:
+        for k, v in enumerate(self.variants):
             if not isinstance(v, str) or v not in VARIANTS:
                 raise ParameterError(f"variants: {v!r} is not one of {VARIANTS}")
+            if v in self.variants[:k]:
+                raise ParameterError(f"variants: {v!r} is listed twice")
+        if not self.store.strip() or Path(self.store).name in ("", ".", ".."):
+            raise ParameterError(
+                f"store must name the sweep's Zarr folder (e.g. 'results/sweep.zarr'), "
+                f"got {self.store!r}"
+            )
         for name in ("samples", "seed"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= 2**63 - 1:
@@ -161,6 +170,26 @@ class SweepSpec:
                 f"the sweep has {n * len(self.variants):,} points, more than {MAX_POINTS:,}: "
                 "split it or use mode = 'random'"
             )
+        _check_against_rotor(self)
+
+    @property
+    def size(self) -> int:
+        """Number of points of the sweep: variants times parameter points.
+
+        Returns
+        -------
+        int
+            ``len(variants) * len(points()[1])``, without building the points.
+
+        Examples
+        --------
+        >>> SweepSpec("onset", {"sigma": [1.0, 2.0], "k_D": [15.0, 20.0, 25.0]},
+        ...           variants=["empty", "filled"]).size
+        12
+        """
+        sizes = [len(_values(k, v)) for k, v in self.parameters.items()]
+        n = {"grid": math.prod(sizes), "list": sizes[0], "random": self.samples}[self.mode]
+        return n * len(self.variants)
 
     def points(self) -> tuple[dict[str, np.ndarray], list[dict]]:
         """Coordinates of the sweep and the list of parameter dictionaries, in store order.
@@ -284,7 +313,16 @@ def _base_rotor(spec_rotor: str):
     if spec_rotor == "paper":
         return _rotor_of("paper", 0.0)
     path = Path(spec_rotor)
-    return _rotor_of(str(path.resolve()), path.stat().st_mtime if path.is_file() else 0.0)
+    if not path.is_file():
+        raise ParameterError(
+            f"rotor: no rotor file {spec_rotor!r} (give 'paper' or the path of a rotor TOML file)"
+        )
+    try:
+        return _rotor_of(str(path.resolve()), path.stat().st_mtime)
+    except ParameterError as exc:
+        raise ParameterError(f"rotor {spec_rotor}: {exc}") from None
+    except (OSError, ValueError, TypeError) as exc:
+        raise ParameterError(f"rotor {spec_rotor}: {type(exc).__name__}: {exc}") from None
 
 
 @functools.lru_cache(maxsize=8)
@@ -299,7 +337,7 @@ def _apply(base, variant: str, params: dict):
     p = base
     if "mass_ratio" in params:
         if not isinstance(p, Dimensional):
-            raise ValueError("mass_ratio needs a dimensional rotor")
+            raise ParameterError("mass_ratio needs a dimensional rotor")
         p = p.with_ring(m_R=float(params["mass_ratio"]) * p.m_D)
     p = p.variant(variant)
     q = p.to_dimensionless()
@@ -307,6 +345,120 @@ def _apply(base, variant: str, params: dict):
     if rest:
         q = q.replace(**rest)
     return p, q
+
+
+#: Sweeps of at most this many points (variants x parameter points) are checked point by point
+#: before they start; larger ones on an even sample of their points and at every parameter's
+#: extremes (the rest is checked as each point runs, and a failure is recorded).
+CHECK_ALL_POINTS = 200
+#: Most scan points of the ``onset`` quantity's stability scan (option ``n``).
+MAX_SCAN = 100_000
+
+
+def _check_against_rotor(spec: SweepSpec) -> None:
+    """The whole spec against its rotor, before anything runs: the rotor file, each variant,
+    the parameter values through the rotor's own validation and the options through the
+    analysis' own checks; ParameterError naming the key otherwise."""
+    base = _base_rotor(spec.rotor)
+    quantity = QUANTITIES[spec.analysis]
+    for v in spec.variants:
+        try:
+            base.variant(v)
+        except ParameterError as exc:
+            raise ParameterError(f"variants: {v!r}: {exc}") from None
+    if "mass_ratio" in spec.parameters and not isinstance(base, Dimensional):
+        raise ParameterError(
+            "parameters.mass_ratio needs a [dimensional] rotor (m_R / m_D of its SI masses)"
+        )
+    if quantity.dimensional and set(spec.parameters) - {"mass_ratio"}:
+        bad = sorted(set(spec.parameters) - {"mass_ratio"})
+        raise ParameterError(
+            f"parameters: {spec.analysis} sweeps dimensional rotors: use mass_ratio only, "
+            f"not {', '.join(bad)}"
+        )
+    for variant in spec.variants:
+        for params in _points_to_check(spec):
+            try:
+                _apply(base, variant, params)
+            except ParameterError as exc:
+                at = ", ".join(f"{k} = {float(x):g}" for k, x in params.items())
+                raise ParameterError(f"parameters: at {at} ({variant}): {exc}") from None
+    _check_options(spec, base)
+
+
+def _points_to_check(spec: SweepSpec) -> list[dict]:
+    """Every point of a small sweep; of a large one a sample and each parameter's extremes."""
+    vals = {k: _values(k, v) for k, v in spec.parameters.items()}
+    if spec.size <= CHECK_ALL_POINTS:
+        return spec.points()[1]
+    if spec.mode == "list":
+        n = len(next(iter(vals.values())))
+        step = max(1, n * len(spec.variants) // CHECK_ALL_POINTS)
+        return [{k: v[i] for k, v in vals.items()} for i in range(0, n, step)]
+    # grid, random: the points lie in the box of each parameter's [min, max]
+    first = {k: v[0] for k, v in vals.items()}
+    out = [first | {k: x} for k, v in vals.items() for x in (v.min(), v.max())]
+    corners = itertools.product(*((v.min(), v.max()) for v in vals.values()))
+    return out + [dict(zip(vals, c, strict=True)) for c in itertools.islice(corners, 64)]
+
+
+def _check_options(spec: SweepSpec, base) -> None:
+    """The quantity's options as its analysis would check them, without running it."""
+    opts = QUANTITIES[spec.analysis].check_options(spec.options)
+
+    def positive(name: str) -> float:
+        v = float(opts[name])
+        if not (math.isfinite(v) and v > 0.0):
+            raise ParameterError(f"options.{name} must be a finite number > 0, got {v!r}")
+        return v
+
+    if "omega_min" in opts:
+        lo, hi = positive("omega_min"), positive("omega_max")
+        if not hi > lo:
+            raise ParameterError(f"options.omega_max = {hi!r} must be > omega_min = {lo!r}")
+    if spec.analysis == "onset":
+        n = opts["n"]
+        if not 2 <= n <= MAX_SCAN:
+            raise ParameterError(f"options.n (scan points) must be in 2..{MAX_SCAN:,}, got {n!r}")
+    elif spec.analysis == "first_bifurcation":
+        from ..continuation.kinds import KINDS
+
+        kind = opts["kind"]
+        if kind is not None and (not isinstance(kind, str) or kind not in KINDS):
+            raise ParameterError(
+                f"options.kind must be one of {sorted(KINDS)} (or left out for the first), "
+                f"got {kind!r}"
+            )
+    elif spec.analysis == "fixed_frequency":
+        from ..analyses.linear import fixed_bearing_frequencies
+
+        index = opts["index"]
+        most = max(len(fixed_bearing_frequencies(base.variant(v))) for v in spec.variants)
+        if not 0 <= index < most:
+            raise ParameterError(
+                f"options.index must be in 0..{most - 1} for these variants, got {index!r}"
+            )
+    elif spec.analysis == "runup_onset":
+        _check_runup_options(spec, base, positive("t_end"), positive("fs_out"))
+        positive("threshold")
+
+
+def _check_runup_options(spec: SweepSpec, base, t_end: float, fs_out: float) -> None:
+    """The run-up's own checks of ``runup_onset``'s t_end and fs_out (its options class, the
+    speed profile and the size of its results), without integrating."""
+    import inspect
+
+    from ..analyses import runup as run
+
+    defaults = inspect.signature(run.runup).parameters
+    f0, rate = defaults["f0"].default, defaults["rate"].default
+    try:
+        opts = run.RunupOptions(fs_out=fs_out, snapshots=())
+        prof = run._speed_profile(None, f0, rate, t_end)
+        for v in spec.variants:
+            run._check_size(run._setup(base.variant(v), prof, opts, t_end, v))
+    except ParameterError as exc:
+        raise ParameterError(f"options (t_end = {t_end:g}, fs_out = {fs_out:g}): {exc}") from None
 
 
 def evaluate_point(analysis: str, rotor: str, variant: str, params: dict, options: dict) -> dict:
@@ -584,9 +736,11 @@ def _connect(scheduler: str | None, n_workers: int | None, log_level: int | None
     from dask.distributed import Client, LocalCluster
 
     if scheduler is None:
+        # no dashboard; the scheduler's HTTP server on a free local port, not 8787
         cluster = LocalCluster(
             n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-            dashboard_address=None, silence_logs=log_level or logging.CRITICAL,
+            dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+            silence_logs=log_level or logging.CRITICAL,
         )  # fmt: skip
         return Client(cluster), cluster
     try:
@@ -598,7 +752,25 @@ def _connect(scheduler: str | None, n_workers: int | None, log_level: int | None
         ) from None
 
 
-def _close(client, cluster) -> None:
+#: Seconds a LocalCluster's worker process may take to end once its work is done (Dask's
+#: default kills it after 4 s with a warning; an interpreter holding this package takes
+#: seconds to exit on a loaded machine).
+CLOSE_SECONDS = 60.0
+
+
+async def _close_workers(workers, timeout: float) -> None:
+    import asyncio
+
+    await asyncio.gather(*(w.close(timeout=timeout) for w in workers))
+
+
+def _close(client, cluster, wait: bool = False) -> None:
+    """Close the client and a LocalCluster; ``wait``: let its workers end by themselves."""
+    if cluster is not None and wait:
+        try:
+            cluster.sync(_close_workers, list(cluster.workers.values()), CLOSE_SECONDS)
+        except (OSError, TimeoutError, RuntimeError) as exc:  # closed below all the same
+            log.debug("closing the workers: %s", exc)
     client.close()
     if cluster is not None:
         cluster.close()
@@ -656,25 +828,41 @@ def sweep(
     >>> ds = sweep(SweepSpec("fixed_frequency", {"k_D": [10.0, 20.0]}, variants=["empty"],
     ...                      store=store), n_workers=1)  # doctest: +SKIP
     """
-    from dask.distributed import as_completed
-
     if not isinstance(spec, SweepSpec):
         spec = load_spec(spec)
+    order = list(spec.parameters)
+    spec = _in_store_order(spec)  # a resumed grid keeps its store's layout of the points
     coords, points = spec.points()
-    # a stored sweep is checked before any worker starts; a new store is made only once the
-    # scheduler answered, so that an unreachable one leaves nothing behind
-    root = _open_store(spec, coords, len(points), resume) if Path(spec.store).exists() else None
-    if root is not None and bool((np.asarray(root["status"][...]) == 1).all()):
-        ds = _to_dataset(spec, root, coords, points)  # nothing left: no cluster to start
-        ds.attrs["computed_this_run"] = 0
-        return ds
-    client, cluster = _connect(scheduler, n_workers, log_level)
+    lock = None
     try:
-        if root is None:
+        # a stored sweep is checked before any worker starts; a new store is made only once
+        # the scheduler answered, so that an unreachable one leaves nothing behind
+        root = None
+        if Path(spec.store).exists():
             root = _open_store(spec, coords, len(points), resume)
-    except BaseException:
-        _close(client, cluster)
-        raise
+            lock = _lock(Path(spec.store))
+        if root is not None and bool((np.asarray(root["status"][...]) == 1).all()):
+            return _result(spec, root, coords, points, order, 0)  # nothing left to compute
+        with _dask_logs(log_level):
+            client, cluster = _connect(scheduler, n_workers, log_level)
+            try:
+                if root is None:
+                    root = _open_store(spec, coords, len(points), resume)
+                    lock = _lock(Path(spec.store))
+            except BaseException:
+                _close(client, cluster)
+                raise
+            computed = _compute(client, cluster, spec, root, points, progress)
+        return _result(spec, root, coords, points, order, computed)
+    finally:
+        if lock is not None:
+            os.close(lock)  # releases the lock
+
+
+def _compute(client, cluster, spec: SweepSpec, root, points: list, progress) -> int:
+    """The points of the store that are not done, on the cluster; the number computed."""
+    from dask.distributed import as_completed
+
     status = np.asarray(root["status"][...])
     todo = [
         (i, j) for i in range(len(spec.variants)) for j in range(len(points)) if status[i, j] != 1
@@ -683,7 +871,10 @@ def sweep(
     done = int((status == 1).sum())
     failed = 0
     computed = 0
+    finished = False
     try:
+        if progress is not None:
+            progress(done, failed, total, computed)
         outputs = tuple(QUANTITIES[spec.analysis].outputs)
         writer = _Writer(root, (*outputs, "error", "seconds"))
         futs, where = _submit(client, spec, points, todo)
@@ -698,10 +889,101 @@ def sweep(
                     failed += not ok
             if progress is not None:
                 progress(done, failed, total, computed)
+        finished = True
     finally:
         if "writer" in locals():
             writer.flush()  # what finished is kept, also on Ctrl-C or a lost worker
-        _close(client, cluster)
+        _close(client, cluster, wait=finished)
+    return computed
+
+
+def _result(spec: SweepSpec, root, coords: dict, points: list, order: list, computed: int):
+    """The store as a Dataset, its parameter dimensions in the order the caller listed them."""
     ds = _to_dataset(spec, root, coords, points)
+    if spec.mode == "grid":
+        ds = ds.transpose("variant", *order)
     ds.attrs["computed_this_run"] = computed
     return ds
+
+
+def _in_store_order(spec: SweepSpec) -> SweepSpec:
+    """A grid resumed with its parameters listed in another order: the spec in its store's
+    order, in which the store lays out its points (the fingerprint compares coordinates as a
+    mapping). Any other spec is returned as it is."""
+    path = Path(spec.store)
+    if spec.mode != "grid" or not (path / "zarr.json").is_file():
+        return spec
+    import zarr
+
+    try:
+        stored = json.loads(zarr.open_group(str(path), mode="r").attrs["spec"])["coordinates"]
+    except (KeyError, ValueError, TypeError, OSError):
+        return spec  # _open_store says what is wrong with it
+    if not isinstance(stored, dict) or set(stored) != set(spec.parameters):
+        return spec
+    if list(stored) == list(spec.parameters):
+        return spec
+    return dataclasses.replace(spec, parameters={k: spec.parameters[k] for k in stored})
+
+
+#: The lock file in a store: held (flock) by the sweep that computes into it.
+LOCK_NAME = ".lock"
+
+
+def _lock(store: Path) -> int | None:
+    """Take the store's lock: flock on ``store/.lock``, created exclusively and opened without
+    following a symlink. RuntimeError at once when another sweep holds it."""
+    try:
+        import fcntl
+    except ImportError:  # pragma: no cover - not POSIX: no lock
+        return None
+    path = store / LOCK_NAME
+    flags = os.O_RDWR | os.O_NOFOLLOW | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0)
+    try:
+        try:
+            fd = os.open(path, flags | os.O_CREAT | os.O_EXCL, 0o644)
+        except FileExistsError:
+            fd = os.open(path, flags)
+    except OSError as exc:  # a symlink (ELOOP), no permission
+        raise ParameterError(
+            f"{path} cannot be opened as the sweep's lock file ({exc.strerror}): remove it"
+        ) from None
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            raise ParameterError(f"{path} is not a regular file: remove it")
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = os.pread(fd, 32, 0).decode(errors="replace").strip() or "?"
+            raise RuntimeError(
+                f"the sweep store {store} is in use by another sweep (process {holder}): "
+                "wait until it ends, or stop it, then resume"
+            ) from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, str(os.getpid()).encode(), 0)
+    except BaseException:
+        os.close(fd)
+        raise
+    return fd
+
+
+@contextlib.contextmanager
+def _dask_logs(level: int | None):
+    """Dask's loggers at ``level`` (None: silent) while the sweep runs. Importing distributed
+    sets its loggers' levels from Dask's configuration (INFO), after the command line set its
+    own; the levels are restored afterwards."""
+    import distributed  # noqa: F401 - its import sets the levels that are replaced here
+
+    level = logging.CRITICAL + 1 if level is None else max(level, logging.DEBUG)
+    loggers = [logging.getLogger("distributed")] + [
+        lg for name, lg in logging.root.manager.loggerDict.items()
+        if name.startswith("distributed.") and isinstance(lg, logging.Logger) and lg.level
+    ]  # fmt: skip
+    old = [lg.level for lg in loggers]
+    for lg in loggers:
+        lg.setLevel(level)
+    try:
+        yield
+    finally:
+        for lg, lv in zip(loggers, old, strict=True):
+            lg.setLevel(lv)
