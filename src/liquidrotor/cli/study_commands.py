@@ -66,20 +66,22 @@ def sweep_cmd(
     with interruptible(o), warnings.catch_warnings():
         if not verbose:
             warnings.simplefilter("ignore")  # Dask's port and dashboard warnings
-        ds = _run_sweep(sp, scheduler, resume, workers, verbose, sweep)
+        ds = _run_sweep(sp, scheduler, resume, workers, verbose, sweep, sp.size)
         o.netcdf(ds, "sweep.nc")
         n_fail = int((ds["status"] == 2).sum())
         say(f"{int((ds['status'] == 1).sum())} points done, {n_fail} failed, "
             f"{ds.attrs['computed_this_run']} computed in this run; store {sp.store}")  # fmt: skip
+        errs = ds["error"].values[ds["status"].values == 2]
         if n_fail:
-            errs = ds["error"].values[ds["status"].values == 2]
             say(f"first failure: {errs[0]}", style="yellow")
         if len([d for d in ds["status"].dims if d != "variant"]) == 2:
             o.figure(plot_sweep_map(ds), "map")
     o.report()
+    if n_fail and not (ds["status"] == 1).any():
+        fail(f"every point of the sweep failed; the first: {errs[0]}", 1)
 
 
-def _run_sweep(sp, scheduler, resume, workers, verbose, sweep):
+def _run_sweep(sp, scheduler, resume, workers, verbose, sweep, total):
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
     t0 = time.perf_counter()
@@ -90,12 +92,12 @@ def _run_sweep(sp, scheduler, resume, workers, verbose, sweep):
         TimeRemainingColumn(),
     )  # fmt: skip
     with Progress(*cols, console=console) as bar:
-        task = bar.add_task("sweep", total=1, failed=0, rate="starting workers")
+        task = bar.add_task("sweep", total=total, failed=0, rate="starting workers")
 
         def report(done, failed, total, computed):
             rate = computed / max(time.perf_counter() - t0, 1e-9)
             bar.update(task, completed=done + failed, total=total, failed=failed,
-                       rate=f"{rate:.2f} points/s")  # fmt: skip
+                       rate=f"{rate:.2f} points/s" if computed else "computing")  # fmt: skip
 
         try:
             level = logging.INFO if verbose else None
