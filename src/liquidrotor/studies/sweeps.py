@@ -15,6 +15,9 @@ or an existing cluster given by its scheduler address. The client writes every f
 point into a Zarr store at once (a single writer), with ``status`` (0 missing, 1 done,
 2 failed) and the error message of failed points; ``resume=True`` computes only the points
 that are not done. Killed workers are handled by Dask, which reruns their tasks elsewhere.
+The store lays out a grid's points in the order its parameters were listed when it was made;
+a resume that lists them in another order reads and writes them at their coordinates. One
+sweep at a time computes into a store: it holds an ``flock`` on the store's ``.lock`` file.
 
 A sweep is described by :class:`SweepSpec` or a TOML file::
 
@@ -105,7 +108,11 @@ class SweepSpec:
     ------
     ParameterError
         For an unknown quantity, option, parameter or variant (with a suggestion), a value of the
-        wrong type, or a sweep of more than ``MAX_POINTS`` points.
+        wrong type, or a sweep of more than ``MAX_POINTS`` points; and, checked against the
+        rotor before anything runs: a missing or bad rotor file, a variant the rotor does not
+        have or listed twice, a parameter value the rotor refuses (every point of a sweep of
+        up to ``CHECK_ALL_POINTS`` points, a sample and the extremes of a larger one), options
+        the analysis refuses (a speed range, scan size, kind, index, or run-up size).
 
     Examples
     --------
@@ -817,6 +824,8 @@ def sweep(
         If the store's folder cannot take the results.
     ConnectionError
         If the scheduler cannot be reached within a few seconds (no store is created).
+    RuntimeError
+        At once, if another sweep is computing into the store (it holds the store's lock).
 
     Examples
     --------
