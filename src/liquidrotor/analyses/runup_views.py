@@ -38,7 +38,8 @@ def centreline(ds: xr.Dataset, station: str = "B", revs: float = 10.0) -> xr.Dat
     """Mean position of a station over windows of ``revs`` revolutions, against speed.
 
     The shaft-centreline plot of a proximity-probe pair: Hann-weighted means over windows of
-    the rotor angle ``phi_D``.
+    the rotor angle ``phi_D``. Only whole windows count: the rest of a run that ends between
+    window edges is left out.
 
     Parameters
     ----------
@@ -76,7 +77,11 @@ def centreline(ds: xr.Dataset, station: str = "B", revs: float = 10.0) -> xr.Dat
     phi, t, w, f = ds["phi_D"].values, ds["t"].values, omega_bar_series(ds), ds["f_D"].values
     edges = np.searchsorted(phi, np.arange(phi[0], phi[-1] + 1e-9, 2 * math.pi * revs))
     edges = np.unique(np.r_[edges, phi.size])
-    rows = [(a, b) for a, b in itertools.pairwise(edges) if b - a >= 2]
+    # whole windows only: a run that stops mid-window (at the wall, whirling) would otherwise
+    # end in the mean of a fraction of an orbit, a point far off the locus
+    full = 0.95 * 2 * math.pi * revs
+    rows = [(a, b) for a, b in itertools.pairwise(edges)
+            if b - a >= 2 and phi[b - 1] - phi[a] >= full]  # fmt: skip
     if not rows:
         raise ParameterError("the run-up is too short for a centreline window")
     # Hann-weighted means: the whirl averages out although windows end between samples

@@ -101,7 +101,7 @@ def bifurcation(
             ds.attrs.update(rotor_attrs(pv), variant=name)  # SI scales: f_D beside omega_bar
             o.netcdf(ds, f"branch_{name}.nc")
             fig = plot_branch(br, ax=None if fig is None else fig.axes[0], label=name,
-                              style=VARIANT_STYLE[name], units=sc)  # fmt: skip
+                              style=VARIANT_STYLE[name], units=u.figures)  # fmt: skip
         o.figure(fig, "branches")
     console.print(t)
     o.report()
@@ -179,7 +179,7 @@ def ns_curve(
             ds.attrs.update(rotor_attrs(pv), variant=name)
             o.netcdf(ds, f"curve_{name}.nc")
             fig = plot_codim2(curve, ax=None if fig is None else fig.axes[0], label=name,
-                              style=VARIANT_STYLE[name], units=sc)  # fmt: skip
+                              style=VARIANT_STYLE[name], units=u.figures)  # fmt: skip
         if fig is not None:
             o.figure(fig, "curves")
     o.report()

@@ -202,6 +202,12 @@ class Units:
                     "--length-unit C"
                 )
             self.scales = Scales(self.C, self.g, self.speed_unit, length)
+            # figures: one default for every figure of a run, Hz and µm when the rotor has a
+            # clearance (omega_bar stays on a secondary axis where a figure has one);
+            # --speed-unit / --length-unit decide when given
+            fig_speed = value(speed_unit) or ("Hz" if self.C is not None else default_speed)
+            fig_length = value(length_unit) or ("C" if fig_speed == "omega_bar" else "um")
+            self.figures = Scales(self.C, self.g, fig_speed, fig_length)
 
     def omega_bar(self, text, name: str, default=None) -> float:
         """The omega_bar of a speed option's text (``default`` when the option is absent)."""

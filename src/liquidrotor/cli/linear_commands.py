@@ -106,7 +106,7 @@ def linear(
             o.netcdf(ds, f"linear_{name}.nc")
             fig = plot_balanced_stability(
                 st, ax=None if fig is None else fig.axes[:2], label=name,
-                style=VARIANT_STYLE[name], units=sc,
+                style=VARIANT_STYLE[name], units=u.figures,
             )  # fmt: skip
         o.figure(fig, "balanced_stability")
         console.print(t)

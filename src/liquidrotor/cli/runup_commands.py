@@ -152,7 +152,7 @@ def runup(
                 "about 20 s on 2 cores; later runs start at once", style="yellow")  # fmt: skip
         interrupted = run_variants(p, names, kw, jobs_n, o, runs, cached)
         summary(runs, kw["t_end"])
-        runup_figures(runs, o, u.scales)
+        runup_figures(runs, o, u.figures)
     o.report()
     if interrupted:
         raise typer.Exit(EXIT_INTERRUPTED)

@@ -90,7 +90,7 @@ def campbell(
             ds = cd.to_dataset()
             ds.attrs["variant"] = name
             o.netcdf(ds, f"campbell_{name}.nc")
-            o.figure(cd.plot(units=sc, speed=at_w[0] if at_w else None, threshold=threshold,
+            o.figure(cd.plot(units=u.figures, speed=at_w[0] if at_w else None, threshold=threshold,
                              title=f"Campbell diagram of {name} ({pv.bearing.model} bearing)"),
                      f"campbell_{name}")  # fmt: skip
             for w in at_w:
@@ -161,8 +161,8 @@ def unbalance(
                 dofs = res[methods[0]].dofs
                 if dof not in dofs:
                     raise ParameterError(f"--dof must be one of {dofs}, got {dof!r}")
-            o.figure(plot_bode(res, dof=dof, units=u.scales), f"bode_{name}")
-            o.figure(plot_polar(res, dof=dof, units=u.scales), f"polar_{name}")
+            o.figure(plot_bode(res, dof=dof, units=u.figures), f"bode_{name}")
+            o.figure(plot_polar(res, dof=dof, units=u.figures), f"polar_{name}")
     o.report()
 
 
@@ -217,7 +217,7 @@ def coefficients(
                 ds.attrs["variant"] = name
                 o.netcdf(ds, f"{stem}.nc")
                 o.csv(f"{stem}.csv", *tab.rows())
-                units = u.scales if tab.K is not None and u.scales.is_si else "dimensionless"
+                units = u.figures if tab.K is not None and u.figures.is_si else "dimensionless"
                 o.figure(tab.plot(units=units), stem)
                 say(f"{name}, {pv.bearing.model} bearing: {tab.message}")
     o.report()

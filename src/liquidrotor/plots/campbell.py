@@ -100,13 +100,16 @@ def plot_campbell(cd, units="dimensionless", speed=None, ax=None, threshold=None
         for a in ax:
             a.axvline(float(sc.speed(speed)), color="C0", lw=1.0, ls="-.")
         handles.append(Line2D([], [], ls="-.", color="C0", label="operating speed"))
-    ax[0].legend(handles=handles, fontsize=7, loc="upper left")
+    # above the upper panel, outside the axes: it never covers a marker
+    ax[0].legend(handles=handles, fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.01),
+                 ncol=3, borderaxespad=0.0, frameon=False)  # fmt: skip
     ax[1].set_xlabel(sc.speed_label())
     for a in ax:
         a.grid(alpha=0.3)
     if mappable is not None:
         fig.colorbar(mappable, ax=list(ax), label="log decrement [-] (colour clipped to -1..2)",
                      shrink=0.8)  # fmt: skip
+    rows = -(-len(handles) // 3)  # the legend's rows above the panel, under the title
     ax[0].set_title(title or f"Campbell diagram ({cd.attrs.get('bearing', '')} bearing)",
-                    fontsize=9)  # fmt: skip
+                    fontsize=9, pad=6 + 11 * rows)  # fmt: skip
     return fig

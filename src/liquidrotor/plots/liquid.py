@@ -12,6 +12,9 @@ __all__ = ["plot_liquid_stability", "plot_stability_chart"]
 def plot_liquid_stability(result, axes=None, label=None, style=None):
     """Growth rate (top) and signed whirl ratio (bottom) of the least stable mode; bands shaded.
 
+    The unstable bands of each scan are a strip of their own at the top of the lower panel
+    (one strip per call, stacked downwards) in the scan's colour, named in that panel's legend.
+
     Parameters
     ----------
     result : ContinuumStability
@@ -40,10 +43,19 @@ def plot_liquid_stability(result, axes=None, label=None, style=None):
     axes[1].plot(x, result.whirl_ratio, **style)
     axes[1].set_ylabel("whirl ratio (forward > 0)")
     axes[1].set_xlabel(f"speed [{result.unit}]")
-    for lo, hi in result.bands:
-        for a in axes:
-            a.axvspan(lo, hi, color=style.get("color", "C3"), alpha=0.12, lw=0)
+    # each scan's unstable bands in a strip of its own along the top of the lower panel
+    # (stacked, so that the bands of several scans do not hide each other), named in the legend
+    k = getattr(axes[1], "_lr_band_strips", 0)
+    axes[1]._lr_band_strips = k + 1
+    colour = axes[0].get_lines()[-1].get_color()
+    name = f"unstable band, {label or result.model}"
+    for j, (lo, hi) in enumerate(result.bands):
+        axes[1].axvspan(lo, hi, ymin=0.94 - 0.06 * k, ymax=0.99 - 0.06 * k, color=colour,
+                        alpha=0.6, lw=0, label=name if j == 0 else "_nolegend_")  # fmt: skip
     axes[0].legend(fontsize="small")
+    if any(not p.get_label().startswith("_") for p in axes[1].patches):
+        axes[1].legend(handles=[p for p in axes[1].patches if not p.get_label().startswith("_")],
+                       fontsize="x-small", loc="lower right")  # fmt: skip
     return fig
 
 

@@ -73,6 +73,10 @@ def plot_envelopes(runs: dict, axes=None, units="dimensionless"):
         top = ax_top_hz(axes[0], runs)
         if top is not None:
             top.set_xlabel("f_D [Hz]")
+    elif sc.speed_unit == "Hz":
+        top = ax_top_omega_bar(axes[0], runs)
+        if top is not None:
+            top.set_xlabel("ω̄ [-]")
     fig.tight_layout()
     return fig
 
@@ -99,8 +103,21 @@ def ax_top_hz(ax, runs):
     return ax.secondary_xaxis("top", functions=(lambda w: w / k, lambda f: f * k))
 
 
+def ax_top_omega_bar(ax, runs):
+    """A secondary x axis in omega_bar over an axis in Hz, when the runs carry the clearance."""
+    ds = next(iter(runs.values()))
+    C, g = ds.attrs.get("rotor_C"), ds.attrs.get("rotor_g")
+    if not C or not g:
+        return None
+    k = 2 * np.pi * np.sqrt(C / g)
+    return ax.secondary_xaxis("top", functions=(lambda f: f * k, lambda w: w / k))
+
+
 def plot_orbits(runs: dict, units="dimensionless"):
     """Fig. 3: disk orbits at each recorded speed, one panel per speed (x down).
+
+    A panel names the variants without an orbit there: those that had stopped before that
+    speed (a truncated run), and any other that recorded none.
 
     Parameters
     ----------
@@ -127,19 +144,30 @@ def plot_orbits(runs: dict, units="dimensionless"):
     fig, axes = subplots(1, len(speeds), figsize=(5.0 * len(speeds), 4.8), squeeze=False)
     for j, w in enumerate(speeds):
         ax = axes[0, j]
+        stopped, missing = [], []
         for k, (name, ds) in enumerate(runs.items()):
             if "snapshot" not in ds.coords or w not in ds["snapshot"].values:
+                final = ds.attrs.get("omega_bar_final", np.inf)
+                early = ds.attrs.get("status", "completed") != "completed" and final < w
+                (stopped if early else missing).append(name.replace("_", " "))
                 continue
             o = ds.sel(snapshot=w)
             ax.plot(sc.length(o["snap_y_D_bar"]), sc.length(o["snap_x_D_bar"]), lw=1.0,
                     label=name, **style_of(name, k))  # fmt: skip
-        ax.set_title(f"disk orbit at {sc.speed_text(w)}", fontsize=9)
+        also = f" (ω̄ = {w:.3g})" if sc.speed_unit != "omega_bar" else ""
+        ax.set_title(f"disk orbit at {sc.speed_text(w)}{also}", fontsize=9)
         ax.set_xlabel(sc.length_label("y_D"))
         ax.set_ylabel(sc.length_label("x_D (down)"))
         ax.invert_yaxis()
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
+        absent = [f"{', '.join(v)}: {why}" for v, why in
+                  ((stopped, "stopped before this speed"), (missing, "no snapshot here")) if v]
+        if absent:
+            ax.text(0.02, 0.02, "\n".join(absent), transform=ax.transAxes, fontsize=7.5,
+                    color="0.2", va="bottom", ha="left",
+                    bbox={"boxstyle": "round", "fc": "white", "ec": "0.6", "alpha": 0.9})
     fig.tight_layout()
     return fig
 

@@ -16,6 +16,7 @@
 from __future__ import annotations
 
 import itertools
+import re
 import textwrap
 from pathlib import Path
 
@@ -147,7 +148,7 @@ def convention_legend(ax, kinds=(), lines=("stable", "unstable"), loc="best", ex
     extra : iterable of matplotlib artists
         Further handles (with labels) to list, e.g. the variants' colours.
     """
-    handles = list(extra)
+    handles = [_sample(h) for h in extra]
     for key in lines:
         ls, label = LINESTYLES[key]
         handles.append(Line2D([], [], color="0.3", ls=ls, label=label))
@@ -159,6 +160,17 @@ def convention_legend(ax, kinds=(), lines=("stable", "unstable"), loc="best", ex
     if handles:
         ax.legend(handles=handles, fontsize=7, loc=loc)
     return handles
+
+
+def _sample(handle):
+    """A legend sample of a drawn curve: its colour, line style, marker and alpha, at least
+    1.5 pt wide so that the colour reads (a thin or light curve gives a faint sample)."""
+    if not isinstance(handle, Line2D) or handle.axes is None:
+        return handle
+    return Line2D([], [], color=handle.get_color(), ls=handle.get_linestyle(),
+                  lw=max(handle.get_linewidth(), 1.5), marker=handle.get_marker(),
+                  mfc=handle.get_markerfacecolor(), mec=handle.get_markeredgecolor(),
+                  alpha=handle.get_alpha(), label=handle.get_label())  # fmt: skip
 
 
 def refresh_legend(ax, kinds=(), lines=(), loc="best") -> None:
@@ -180,23 +192,36 @@ def variant_handles(names) -> list:
     return [Line2D([], [], color=style_of(n, k)["color"], label=n) for k, n in enumerate(names)]
 
 
-def mark_truncation(ax, x, y, status: str, message: str, color="C3", label: str = "") -> None:
-    """Mark where a run ended early (not 'completed') and say why, at (x, y).
+def short_numbers(text: str) -> str:
+    """Numbers of a message rounded for a figure: 3 significant digits, at most 3 decimals.
 
-    The note is the message's first clause (where and what, e.g. "step size collapsed at
-    t = 48.3 s, 976 Hz, eps_B = 0.998"), prefixed by ``label``; notes of several runs in one
-    axes are stacked below each other instead of on top of each other.
+    >>> short_numbers("film 0.0161 µm thin at t = 48.3096 s, 976.192 Hz (eps_B = 0.99839)")
+    'film 0.016 µm thin at t = 48.3 s, 976 Hz (eps_B = 0.998)'
+    """
+
+    def short(m):
+        v = round(float(f"{float(m.group(0)):.3g}"), 3)
+        return f"{v:.6g}"
+
+    return re.sub(r"(?<![\w.])\d+\.\d+(?![\w.])", short, text)
+
+
+def mark_truncation(ax, x, y, status: str, message: str, color="C3", label: str = "") -> None:
+    """Mark where a run ended early (not 'completed') at (x, y) and say why under the axes.
+
+    The note is the message's first clause (where and what, e.g. "film 0.016 µm thin at
+    t = 48.3 s, 976 Hz") with its numbers rounded, prefixed by ``label``. Notes are written
+    below the axes' x label (notes of several runs stacked, each under the previous one), so
+    they never cover a curve; the red X in the axes marks the point.
     """
     if status in ("completed", "", None):
         return
     marker(ax, "end", [x], [y], color=color, ms=9, zorder=5)
     head = (message or status.replace("_", " ")).split(": ")[0].split(" (")[0]
-    text = "\n".join(textwrap.wrap(f"{label}: {head}" if label else head, 44)[:2])
-    k = getattr(ax, "_liquidrotor_truncations", 0)
-    ax._liquidrotor_truncations = k + 1
-    x0, x1 = ax.get_xlim()
-    left = (x - x0) < 0.5 * (x1 - x0)  # a point in the left half gets its note on its right
-    ax.annotate(text, (x, y), xytext=(10 if left else -10, -12 - 26 * k),
-                textcoords="offset points", ha="left" if left else "right", va="top",
-                fontsize=6.5, color=color,
-                bbox={"boxstyle": "round", "fc": "white", "ec": color, "alpha": 0.85})  # fmt: skip
+    text = "\n".join(textwrap.wrap(short_numbers(f"{label}: {head}" if label else head), 60)[:2])
+    notes = getattr(ax, "_liquidrotor_truncations", [])
+    below = notes[-1] if notes else ax.xaxis.label
+    note = ax.annotate(text, (0.5, 0.0), xycoords=below, xytext=(0, -4), textcoords="offset points",
+                       ha="center", va="top", fontsize=6.5, color=color, annotation_clip=False,
+                       bbox={"boxstyle": "round", "fc": "white", "ec": color, "alpha": 0.85})
+    ax._liquidrotor_truncations = [*notes, note]
