@@ -74,7 +74,7 @@ def plot_envelopes(runs: dict, axes=None, units="dimensionless"):
         if top is not None:
             top.set_xlabel("f_D [Hz]")
     elif sc.speed_unit == "Hz":
-        top = ax_top_omega_bar(axes[0], runs)
+        top = ax_top_hz(axes[0], runs, omega_bar=True)
         if top is not None:
             top.set_xlabel("ω̄ [-]")
     fig.tight_layout()
@@ -93,24 +93,15 @@ def _shade_contact(axes, w, ds, colour) -> bool:
     return bool(touching.any())
 
 
-def ax_top_hz(ax, runs):
-    """A secondary x axis in Hz when the runs carry the rotor's clearance."""
+def ax_top_hz(ax, runs, omega_bar=False):
+    """A secondary x axis in Hz (or in omega_bar over Hz) when the runs carry the clearance."""
     ds = next(iter(runs.values()))
     C, g = ds.attrs.get("rotor_C"), ds.attrs.get("rotor_g")
     if not C or not g:
         return None
     k = 2 * np.pi * np.sqrt(C / g)
+    k = 1.0 / k if omega_bar else k
     return ax.secondary_xaxis("top", functions=(lambda w: w / k, lambda f: f * k))
-
-
-def ax_top_omega_bar(ax, runs):
-    """A secondary x axis in omega_bar over an axis in Hz, when the runs carry the clearance."""
-    ds = next(iter(runs.values()))
-    C, g = ds.attrs.get("rotor_C"), ds.attrs.get("rotor_g")
-    if not C or not g:
-        return None
-    k = 2 * np.pi * np.sqrt(C / g)
-    return ax.secondary_xaxis("top", functions=(lambda f: f * k, lambda w: w / k))
 
 
 def plot_orbits(runs: dict, units="dimensionless"):
