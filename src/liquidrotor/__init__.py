@@ -10,74 +10,74 @@ subpackage that defines it:
 * :mod:`liquidrotor.analyses` - linear analysis, run-ups, periodic orbits and branches;
 * :mod:`liquidrotor.studies` - sweeps, calibration, the paper's reproduction;
 * :mod:`liquidrotor.io`, :mod:`liquidrotor.plots`, :mod:`liquidrotor.cli` - files, figures, CLI.
+
+The names are imported on first use (PEP 562 ``__getattr__``): ``import liquidrotor`` loads
+neither numba, scipy, xarray, dask nor matplotlib, and ``lr.runup`` imports the run-up's modules
+when it is first looked up. The ``ds.runup`` accessor of run-up Datasets is registered with
+:mod:`liquidrotor.analyses.postprocess`, which every run-up function imports (import it, or look
+up ``lr.postprocess``, before reading a file with plain xarray).
 """
 
-from . import io
+from __future__ import annotations
+
+import importlib
+
 from ._version import __version__
-from .analyses import postprocess
-from .analyses.branches import continue_ns_curve, continue_period_doubled, continue_periodic
-from .analyses.campbell import Campbell, StabilityMargin, campbell, stability_margin
-from .analyses.coefficients import CoefficientTable, coefficient_table
-from .analyses.hopf import HopfPoint, hopf_point
-from .analyses.hysteresis import Hysteresis, hysteresis
-from .analyses.linear import (
-    balanced_stability,
-    bearing_coefficients,
-    equilibrium,
-    fixed_bearing_frequencies,
-    linear_eigenvalues,
-)
-from .analyses.liquid import ContinuumStability, continuum_stability
-from .analyses.periodic import find_periodic_orbit
-from .analyses.ring_fit import RingFit, fit_ring
-from .analyses.runup import RunupOptions, runup
-from .analyses.runup_views import centreline, full_spectrum
-from .analyses.torus import TorusSection, torus_section
-from .analyses.unbalance import UnbalanceResponse, order_tracking, unbalance_response
-from .analyses.whirl import continue_whirl_cycle
-from .bearings import (
-    BearingModel,
-    ContactBearing,
-    FiniteBearing,
-    LinearBearing,
-    RigidBearing,
-    ShortBearing,
-    bearing_force,
-    bearing_force_dimensional,
-    short_bearing_force,
-    short_bearing_jacobian,
-)
-from .continuation import (
-    Bifurcation,
-    Branch,
-    Codim2Curve,
-    ContinuationOptions,
-    PeriodicOrbit,
-    ShootingError,
-    continue_bifurcation_curve,
-)
-from .errors import BearingContactError, ParameterError, ShortBearingWarning
-from .io import load_rotor, save_rotor
-from .model import presets
-from .model.fill import DimensionlessFill, LiquidFill
-from .model.matrices import matrices
-from .model.parameters import VARIANTS, Dimensional, Dimensionless
-from .model.profiles import SpeedProfile
-from .model.ring import RingParameters
-from .model.systems import ConstantSpeedSystem, DimensionalSystem
-from .studies.calibrate import CalibrationResult, Target, calibrate
-from .studies.parallel import runup_variants
-from .studies.reproduce import ReproduceOptions, Reproduction, reproduce
-from .studies.sweeps import SweepSpec, sweep
-from .units import (
-    Q_,
-    Scales,
-    hz_to_omega_bar,
-    omega_bar_to_hz,
-    omega_bar_to_rad_s,
-    rad_s_to_omega_bar,
-    ureg,
-)
+
+#: Defining module -> the public names it gives this package.
+_EXPORTS: dict[str, tuple[str, ...]] = {
+    ".analyses.branches": ("continue_ns_curve", "continue_period_doubled", "continue_periodic"),
+    ".analyses.campbell": ("Campbell", "StabilityMargin", "campbell", "stability_margin"),
+    ".analyses.coefficients": ("CoefficientTable", "coefficient_table"),
+    ".analyses.hopf": ("HopfPoint", "hopf_point"),
+    ".analyses.hysteresis": ("Hysteresis", "hysteresis"),
+    ".analyses.linear": (
+        "balanced_stability", "bearing_coefficients", "equilibrium", "fixed_bearing_frequencies",
+        "linear_eigenvalues",
+    ),
+    ".analyses.liquid": ("ContinuumStability", "continuum_stability"),
+    ".analyses.periodic": ("find_periodic_orbit",),
+    ".analyses.ring_fit": ("RingFit", "fit_ring"),
+    ".analyses.runup": ("RunupOptions", "runup"),
+    ".analyses.runup_views": ("centreline", "full_spectrum"),
+    ".analyses.torus": ("TorusSection", "torus_section"),
+    ".analyses.unbalance": ("UnbalanceResponse", "order_tracking", "unbalance_response"),
+    ".analyses.whirl": ("continue_whirl_cycle",),
+    ".bearings": (
+        "BearingModel", "ContactBearing", "FiniteBearing", "LinearBearing", "RigidBearing",
+        "ShortBearing", "bearing_force", "bearing_force_dimensional", "short_bearing_force",
+        "short_bearing_jacobian",
+    ),
+    ".continuation": (
+        "Bifurcation", "Branch", "Codim2Curve", "ContinuationOptions", "PeriodicOrbit",
+        "ShootingError", "continue_bifurcation_curve",
+    ),
+    ".errors": ("BearingContactError", "ParameterError", "ShortBearingWarning"),
+    ".io": ("load_rotor", "save_rotor"),
+    ".model.fill": ("DimensionlessFill", "LiquidFill"),
+    ".model.matrices": ("matrices",),
+    ".model.parameters": ("VARIANTS", "Dimensional", "Dimensionless"),
+    ".model.profiles": ("SpeedProfile",),
+    ".model.ring": ("RingParameters",),
+    ".model.systems": ("ConstantSpeedSystem", "DimensionalSystem"),
+    ".studies.calibrate": ("CalibrationResult", "Target", "calibrate"),
+    ".studies.parallel": ("runup_variants",),
+    ".studies.reproduce": ("ReproduceOptions", "Reproduction", "reproduce"),
+    ".studies.sweeps": ("SweepSpec", "sweep"),
+    ".units": (
+        "Q_", "Scales", "hz_to_omega_bar", "omega_bar_to_hz", "omega_bar_to_rad_s",
+        "rad_s_to_omega_bar", "ureg",
+    ),
+}
+#: Public names that are modules.
+_MODULES = {"io": ".io", "postprocess": ".analyses.postprocess", "presets": ".model.presets"}
+#: Public name -> defining module (the table above inverted).
+_WHERE = {name: mod for mod, names in _EXPORTS.items() for name in names}
+#: Subpackages and modules reachable as attributes (``lr.bearings.ShortBearing``).
+_SUBMODULES = frozenset(
+    ("analyses", "bearings", "cli", "continuation", "errors", "integrate", "io", "model",
+     "plots", "studies", "units")
+)  # fmt: skip
 
 __all__ = [
     # engineering views and units (issue 14)
@@ -168,3 +168,22 @@ __all__ = [
     "unbalance_response",
     "ureg",
 ]
+
+
+def __getattr__(name: str):
+    """Import a public name (or a subpackage) on first use and keep it (PEP 562)."""
+    if name in _WHERE:
+        value = getattr(importlib.import_module(_WHERE[name], __name__), name)
+    elif name in _MODULES:
+        value = importlib.import_module(_MODULES[name], __name__)
+    elif name in _SUBMODULES:
+        value = importlib.import_module(f".{name}", __name__)
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    """The module's names with the lazily imported public names and subpackages."""
+    return sorted(set(globals()) | set(__all__) | _SUBMODULES)
