@@ -18,7 +18,7 @@ import pytest
 
 import liquidrotor as lr
 from liquidrotor.bearings import ShortBearing, codes
-from liquidrotor.bearings.base import BearingModel
+from liquidrotor.bearings.base import BearingModel, registered_models
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -79,6 +79,7 @@ class ScaledShortBearing(BearingModel):
     factor: float = 2.0
     model = "scaled_short_for_tests"
     code = codes.SHORT
+    dimensional_parameters = False  # the factor is dimensionless
 
     def kernel_data(self, *, force_scale, lscale, velocity_scale):
         return np.array([self.factor])
@@ -140,6 +141,7 @@ def test_a_model_the_dispatcher_does_not_know_fails_loudly():
     class Unknown(BearingModel):
         model = "unknown_for_tests"
         code = 97
+        dimensional_parameters = False
 
         def kernel_data(self, *, force_scale, lscale, velocity_scale):
             return np.zeros(1)
@@ -157,9 +159,48 @@ def test_a_model_without_its_methods_cannot_be_made():
     class Incomplete(BearingModel):
         model = "incomplete_for_tests"
         code = codes.SHORT
+        dimensional_parameters = False
 
         def kernel_data(self, *, force_scale, lscale, velocity_scale):
             return np.ones(1)
 
     with pytest.raises(TypeError, match="static_journal"):
         Incomplete()
+
+
+def test_a_model_that_does_not_declare_its_conversion_is_refused_at_definition():
+    """A model that forgets ``to_dimensionless`` must not hand SI numbers to Table 1's equations.
+
+    Before, it inherited ``return self`` and the dimensionless path read its SI coefficients as
+    Table 1's groups (x_B = 2.8e-7 C, an eigenvalue of 6293i). Now the class itself is refused,
+    by name, when it is defined.
+    """
+    with pytest.raises(TypeError, match=r"Forgetful.*dimensional_parameters"):
+
+        @dataclass(frozen=True)
+        class Forgetful(BearingModel):
+            K: float = 1e7  # N/m, never converted
+            model = "forgetful_for_tests"
+            code = codes.LINEAR
+
+            def kernel_data(self, *, force_scale, lscale, velocity_scale):
+                return np.array([self.K])
+
+            def static_journal(self, S_m):
+                return 0.0, 0.0
+
+    with pytest.raises(TypeError, match=r"HalfDone.*does not define rescaled"):
+
+        class HalfDone(BearingModel):
+            model = "half_done_for_tests"
+            dimensional_parameters = True
+
+            def to_dimensionless(self, m, C, g):
+                return self
+
+    assert "forgetful_for_tests" not in registered_models()
+    assert "half_done_for_tests" not in registered_models()
+    # every model of the package declares it, and those with SI coefficients convert them
+    for cls in registered_models().values():
+        if cls.dimensional_parameters:
+            assert cls.to_dimensionless is not BearingModel.to_dimensionless, cls

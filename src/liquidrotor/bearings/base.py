@@ -8,15 +8,20 @@ never asks which model it has; it calls these methods:
 * ``complete(B_over_R=, units=)`` -> the model completed and checked for a rotor (a finite
   bearing takes the rotor's width over radius, a linear bearing checks its unit system);
 * ``to_dimensionless(m, C, g)`` and ``rescaled(s)`` -> the model in Table 1's units, and for a
-  rotor whose normalising mass is m / s (the empty variant of a filled rotor);
+  rotor whose normalising mass is m / s (the empty variant of a filled rotor); every model
+  declares ``dimensional_parameters``: True and it defines both, False and it has no
+  coefficients of its own in SI units (both return the model as it is);
 * ``static_journal(S_m)`` -> journal centre (x, y) in clearance units where the film carries the
   weight m g of the balanced rotor at the modified Sommerfeld number S_m;
 * ``eps_limit`` and ``eps_inclusive`` -> the domain eps < eps_limit (or <=);
 * ``to_dict()`` / :func:`bearing_from_dict` -> the ``[bearing]`` table of a rotor file.
 
 Subclasses register themselves by their ``model`` name; :func:`bearing_from_dict` builds any
-registered model. A subclass that leaves out an abstract method cannot be instantiated, so a
-missing capability fails loudly instead of borrowing another model's answer.
+registered model. A subclass that leaves out an abstract method cannot be instantiated, and
+one that does not declare ``dimensional_parameters`` (or declares True without defining both
+conversions) is refused when its class is defined, so a missing capability fails loudly instead
+of borrowing another model's answer (a forgotten conversion would hand SI coefficients to the
+dimensionless equations).
 """
 
 from __future__ import annotations
@@ -54,9 +59,15 @@ class BearingModel(abc.ABC):
     eps_inclusive: ClassVar[bool] = False
     #: Whether the model has a film: linearised K, D exist (False for a pinned journal).
     has_film: ClassVar[bool] = True
+    #: Whether the model has coefficients of its own in SI units (K in N/m, a wall stiffness):
+    #: True requires ``to_dimensionless`` and ``rescaled``; False says there are none (the
+    #: short bearing's film force is scaled by the rotor's sigma). No default: every model
+    #: declares it, directly or through the model it derives from.
+    dimensional_parameters: ClassVar[bool]
 
     def __init_subclass__(cls, **kw) -> None:
         super().__init_subclass__(**kw)
+        _check_conversions(cls)
         name = cls.__dict__.get("model")
         if isinstance(name, str):
             _REGISTRY[name] = cls
@@ -147,7 +158,8 @@ class BearingModel(abc.ABC):
         Returns
         -------
         BearingModel
-            The model with its coefficients in Table 1's units (this one if it has none).
+            The model with its coefficients in Table 1's units (this one for a model with
+            ``dimensional_parameters = False``).
 
         Examples
         --------
@@ -169,7 +181,8 @@ class BearingModel(abc.ABC):
         Returns
         -------
         BearingModel
-            The model with its mass-normalised groups times s (this one if it has none).
+            The model with its mass-normalised groups times s (this one for a model with
+            ``dimensional_parameters = False``).
 
         Examples
         --------
@@ -331,6 +344,27 @@ class BearingModel(abc.ABC):
         """
         e = np.asarray(eps, dtype=float)
         return e > self.eps_limit if self.eps_inclusive else e >= self.eps_limit
+
+
+def _check_conversions(cls: type) -> None:
+    """Refuse (TypeError) a model class that does not declare how it becomes dimensionless."""
+    declared = getattr(cls, "dimensional_parameters", None)
+    if not isinstance(declared, bool):
+        raise TypeError(
+            f"bearing model {cls.__qualname__} must declare dimensional_parameters: True, with "
+            f"to_dimensionless(m, C, g) and rescaled(s) defined, for coefficients in SI units; "
+            f"False if it has none (it is used in Table 1's units as it is)"
+        )
+    missing = [
+        name for name in ("to_dimensionless", "rescaled")
+        if getattr(cls, name) is getattr(BearingModel, name)
+    ]  # fmt: skip
+    if declared and missing:
+        raise TypeError(
+            f"bearing model {cls.__qualname__} declares dimensional_parameters = True but does "
+            f"not define {' and '.join(missing)}: its SI coefficients would reach the "
+            f"dimensionless equations unconverted"
+        )
 
 
 def registered_models() -> dict[str, type[BearingModel]]:

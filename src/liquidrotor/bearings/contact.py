@@ -99,6 +99,7 @@ class ContactBearing(BearingModel):
     R_over_C: float | None = None
     units: str = "SI"
     model = "contact"
+    dimensional_parameters = True
     code = codes.CONTACT
 
     def __post_init__(self) -> None:

@@ -57,6 +57,7 @@ class FiniteBearing(BearingModel):
     cavitation: str = "gumbel"
     n_psi: int = 64
     model = "finite"
+    dimensional_parameters = False
     eps_inclusive = True  # the table includes its end
 
     @property

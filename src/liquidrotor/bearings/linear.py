@@ -59,6 +59,7 @@ class LinearBearing(BearingModel):
     D: tuple = ((0.0, 0.0), (0.0, 0.0))
     units: str = "SI"
     model = "linear"
+    dimensional_parameters = True
     code = codes.LINEAR
 
     def __post_init__(self) -> None:

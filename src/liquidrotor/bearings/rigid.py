@@ -26,6 +26,7 @@ class RigidBearing(BearingModel):
     """
 
     model = "rigid"
+    dimensional_parameters = False
     code = codes.RIGID
     has_film = False
 

@@ -432,6 +432,7 @@ class ShortBearing(BearingModel):
     """
 
     model = "short"
+    dimensional_parameters = False
     code = codes.SHORT
 
     def kernel_data(self, *, force_scale, lscale, velocity_scale) -> np.ndarray:
