@@ -27,7 +27,6 @@ import re
 from dataclasses import dataclass
 
 import numpy as np
-import pint
 
 from .errors import ParameterError
 
@@ -51,10 +50,45 @@ __all__ = [
     "ureg",
 ]
 
-#: The unit registry (pint's application registry, so ``pint.Quantity`` works as well).
-ureg = pint.get_application_registry()
+
+def _registry():
+    """pint's application registry; pint is imported here, on first use (it takes ~1 s)."""
+    import pint
+
+    return pint.get_application_registry()
+
+
+class _Registry:
+    """``ureg``: stands for pint's application registry, which it loads when first used."""
+
+    def __getattr__(self, name: str):
+        return getattr(_registry(), name)
+
+    def __call__(self, *args, **kwargs):
+        return _registry()(*args, **kwargs)
+
+    def __repr__(self) -> str:
+        return repr(_registry())
+
+
+class _Quantity:
+    """``Q_``: stands for ``ureg.Quantity`` (a call makes one; ``isinstance(q, Q_)`` works)."""
+
+    def __call__(self, *args, **kwargs):
+        return _registry().Quantity(*args, **kwargs)
+
+    def __instancecheck__(self, obj) -> bool:
+        return isinstance(obj, _registry().Quantity)
+
+    def __getattr__(self, name: str):
+        return getattr(_registry().Quantity, name)
+
+
+#: The unit registry (pint's application registry, so ``pint.Quantity`` works as well),
+#: loaded when first used so that importing the package does not import pint.
+ureg = _Registry()
 #: Shorthand for ``ureg.Quantity``.
-Q_ = ureg.Quantity
+Q_ = _Quantity()
 
 #: Speed units of tables and figures: name -> what a number in it means.
 SPEED_UNITS = {
@@ -426,6 +460,8 @@ def to_si(value, unit: str, name: str) -> float:
     """
     if not is_quantity(value):
         return value
+    import pint
+
     try:
         return _finite(name, value.to(unit).magnitude, tidy=True)
     except pint.DimensionalityError:
@@ -446,6 +482,8 @@ def _split(text: str, name: str) -> tuple[float, str]:
 
 
 def _unit(unit: str, name: str, text: str):
+    import pint
+
     try:
         return ureg.Unit(unit)
     except (pint.UndefinedUnitError, AttributeError, ValueError, TypeError, SyntaxError):
