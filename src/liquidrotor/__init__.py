@@ -22,8 +22,6 @@ from __future__ import annotations
 
 import importlib
 
-from ._version import __version__
-
 #: Defining module -> the public names it gives this package.
 _EXPORTS: dict[str, tuple[str, ...]] = {
     ".analyses.branches": ("continue_ns_curve", "continue_period_doubled", "continue_periodic"),
@@ -43,6 +41,7 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
     ".analyses.torus": ("TorusSection", "torus_section"),
     ".analyses.unbalance": ("UnbalanceResponse", "order_tracking", "unbalance_response"),
     ".analyses.whirl": ("continue_whirl_cycle",),
+    "._version": ("__version__",),
     ".bearings": (
         "BearingModel", "ContactBearing", "FiniteBearing", "LinearBearing", "RigidBearing",
         "ShortBearing", "bearing_force", "bearing_force_dimensional", "short_bearing_force",

@@ -9,20 +9,27 @@ kernels dispatch on its code (:mod:`.dispatch`). Modules:
 * :mod:`.linear`, :mod:`.rigid` - constant K, D; journal pinned at the centre.
 """
 
+from __future__ import annotations
+
+import importlib
+
 from .base import BearingModel, bearing_from_dict, bearing_to_dict, registered_models
-from .contact import ContactBearing
-from .dispatch import bearing_force, kernel_data
-from .finite import FiniteBearing
-from .linear import LinearBearing
-from .rigid import RigidBearing
-from .short import (
-    ShortBearing,
-    bearing_force_dimensional,
-    bearing_scale,
-    short_bearing_force,
-    short_bearing_jacobian,
-    static_bearing_force,
-)
+
+#: Public name -> module that defines it, imported on first use (PEP 562): the models' modules
+#: import numba and scipy, which the command line's --help does not need.
+_WHERE = {
+    "ContactBearing": ".contact",
+    "bearing_force": ".dispatch",
+    "kernel_data": ".dispatch",
+    "FiniteBearing": ".finite",
+    "LinearBearing": ".linear",
+    "RigidBearing": ".rigid",
+    **dict.fromkeys(
+        ("ShortBearing", "bearing_force_dimensional", "bearing_scale", "short_bearing_force",
+         "short_bearing_jacobian", "static_bearing_force"),
+        ".short",
+    ),
+}  # fmt: skip
 
 __all__ = [
     "CHOICES",
@@ -85,8 +92,26 @@ def choose_bearing(name: str, like: BearingModel | None = None) -> BearingModel:
         from ..errors import ParameterError
 
         raise ParameterError(f"bearing must be one of {tuple(CHOICES)}, got {name!r}")
+    from .finite import FiniteBearing
+    from .rigid import RigidBearing
+    from .short import ShortBearing
+
     if name in ("short", "rigid"):
         return ShortBearing() if name == "short" else RigidBearing()
     b_over_r = like.to_dict().get("B_over_R") if like is not None else None
     cav = "reynolds" if name == "finite-reynolds" else "gumbel"
     return FiniteBearing(B_over_R=b_over_r, cavitation=cav)
+
+
+def __getattr__(name: str):
+    """Import a model or kernel entry point on first use and keep it (PEP 562)."""
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(_WHERE[name], __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    """The module's names with the lazily imported public names."""
+    return sorted(set(globals()) | set(__all__))

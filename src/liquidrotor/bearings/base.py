@@ -27,6 +27,7 @@ dimensionless equations).
 from __future__ import annotations
 
 import abc
+import importlib
 import math
 from dataclasses import asdict, fields
 from typing import ClassVar
@@ -38,6 +39,16 @@ from ..errors import ParameterError, check_keys
 __all__ = ["BearingModel", "bearing_from_dict", "bearing_to_dict", "registered_models", "shaped"]
 
 _REGISTRY: dict[str, type[BearingModel]] = {}
+#: Modules of the package's own models: imported before the registry is read, since the
+#: package imports them on first use only.
+_BUILTIN = (".short", ".finite", ".linear", ".rigid", ".contact")
+
+
+def _registry() -> dict[str, type[BearingModel]]:
+    """The registry with the package's own models in it (and any other imported model)."""
+    for module in _BUILTIN:
+        importlib.import_module(module, __package__)
+    return _REGISTRY
 
 
 class BearingModel(abc.ABC):
@@ -380,7 +391,7 @@ def registered_models() -> dict[str, type[BearingModel]]:
     >>> {"contact", "finite", "linear", "rigid", "short"} <= set(registered_models())
     True
     """
-    return dict(_REGISTRY)
+    return dict(_registry())
 
 
 def bearing_to_dict(b: BearingModel) -> dict:
@@ -431,15 +442,16 @@ def bearing_from_dict(d: dict, source: str = "bearing") -> BearingModel:
     """
     d = dict(d)
     name = d.pop("model", "short")
-    if not isinstance(name, str) or name not in _REGISTRY:
+    registry = _registry()
+    if not isinstance(name, str) or name not in registry:
         import difflib
 
-        near = difflib.get_close_matches(str(name), list(_REGISTRY), n=1)
+        near = difflib.get_close_matches(str(name), list(registry), n=1)
         hint = f" (did you mean {near[0]!r}?)" if near else ""
         raise ParameterError(
-            f"{source}: model must be one of {sorted(_REGISTRY)}, got {name!r}{hint}"
+            f"{source}: model must be one of {sorted(registry)}, got {name!r}{hint}"
         )
-    return _REGISTRY[name].from_dict(d, source)
+    return registry[name].from_dict(d, source)
 
 
 def shaped(a: np.ndarray, shape: tuple):

@@ -7,12 +7,6 @@ from typing import Annotated
 
 import typer
 
-from ..analyses.linear import (
-    balanced_stability,
-    bearing_coefficients,
-    equilibrium,
-    fixed_bearing_frequencies,
-)
 from ..model.parameters import Dimensional
 from ..units import number
 from .app import app
@@ -77,6 +71,7 @@ def linear(
     out: OutOpt = Path("results/linear"),
 ) -> None:
     """Linear analysis: fixed-bearing eigenfrequencies, onset of instability, K and D."""
+    from ..analyses.linear import balanced_stability, fixed_bearing_frequencies
     from ..plots import VARIANT_STYLE, plot_balanced_stability
 
     p, names, u = start(rotor, bearing, variant, speed_unit, length_unit)
@@ -125,6 +120,8 @@ def criticality_cell(criticality, coefficient, name="l1") -> str:
 
 def print_coefficients(p, name, speeds, sc) -> None:
     """K and D of one bearing at the named speeds (N/m and N s/m for an SI rotor)."""
+    from ..analyses.linear import bearing_coefficients, equilibrium
+
     if not p.bearing.has_film:
         say(f"{p.bearing.model} bearing: the journal is held at the centre; it has no film "
             "stiffness or damping")  # fmt: skip

@@ -12,10 +12,21 @@
 * :mod:`.presets` - the built-in default rotor.
 """
 
-from .matrices import DOFS, Matrices, matrices
-from .parameters import IMBALANCES, VARIANTS, Dimensional, Dimensionless, as_dimensionless
-from .profiles import SpeedProfile
-from .systems import ConstantSpeedSystem, DimensionalSystem
+from __future__ import annotations
+
+import importlib
+
+#: Public name -> module that defines it, imported on first use (PEP 562): the systems import
+#: the compiled kernels (numba) and the profiles scipy, which the parameters do not need.
+_WHERE = {
+    **dict.fromkeys(("DOFS", "Matrices", "matrices"), ".matrices"),
+    **dict.fromkeys(
+        ("IMBALANCES", "VARIANTS", "Dimensional", "Dimensionless", "as_dimensionless"),
+        ".parameters",
+    ),
+    "SpeedProfile": ".profiles",
+    **dict.fromkeys(("ConstantSpeedSystem", "DimensionalSystem"), ".systems"),
+}
 
 __all__ = [
     "DOFS",
@@ -30,3 +41,17 @@ __all__ = [
     "as_dimensionless",
     "matrices",
 ]
+
+
+def __getattr__(name: str):
+    """Import a public name on first use and keep it (PEP 562)."""
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(_WHERE[name], __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    """The module's names with the lazily imported public names."""
+    return sorted(set(globals()) | set(__all__))

@@ -23,7 +23,7 @@ from typing import ClassVar, Literal
 
 import numpy as np
 
-from ..bearings import BearingModel, ShortBearing
+from ..bearings.base import BearingModel
 from ..errors import ParameterError, ShortBearingWarning
 from ..units import (
     hz_to_omega_bar,
@@ -50,6 +50,14 @@ __all__ = [
     "omega_bar_to_rad_s",
     "rad_s_to_omega_bar",
 ]
+
+
+def _short_bearing() -> BearingModel:
+    """The default bearing, the paper's short bearing (imported when a rotor is made: numba)."""
+    from ..bearings.short import ShortBearing
+
+    return ShortBearing()
+
 
 Variant = Literal["empty", "filled", "equivalent_mass"]
 Imbalance = Literal["whole_disk", "liquid_on_axis"]
@@ -264,7 +272,7 @@ class Dimensional:
     R_F: float | None = None
     g: float = 9.81
     m_e: float | None = None
-    bearing: BearingModel = field(default_factory=ShortBearing)
+    bearing: BearingModel = field(default_factory=_short_bearing)
     k_R2: float | None = None
 
     _RING = ("R_R", "J_R", "k_R", "xi", "zeta", "R_F", "k_R2")
@@ -655,7 +663,7 @@ class Dimensionless:
     J_R: float | None = None
     d_R: float | None = None
     m_e: float | None = None
-    bearing: BearingModel = field(default_factory=ShortBearing)
+    bearing: BearingModel = field(default_factory=_short_bearing)
     k_R2: float | None = None
 
     _RING = ("k_R", "d_xi", "d_zeta", "J_R", "d_R", "k_R2")
