@@ -20,7 +20,7 @@ up ``lr.postprocess``, before reading a file with plain xarray).
 
 from __future__ import annotations
 
-import importlib
+from ._lazy import lazy_exports
 
 #: Defining module -> the public names it gives this package.
 _EXPORTS: dict[str, tuple[str, ...]] = {
@@ -169,20 +169,6 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str):
-    """Import a public name (or a subpackage) on first use and keep it (PEP 562)."""
-    if name in _WHERE:
-        value = getattr(importlib.import_module(_WHERE[name], __name__), name)
-    elif name in _MODULES:
-        value = importlib.import_module(_MODULES[name], __name__)
-    elif name in _SUBMODULES:
-        value = importlib.import_module(f".{name}", __name__)
-    else:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    """The module's names with the lazily imported public names and subpackages."""
-    return sorted(set(globals()) | set(__all__) | _SUBMODULES)
+__getattr__, __dir__ = lazy_exports(
+    __name__, _WHERE, {**_MODULES, **{name: f".{name}" for name in _SUBMODULES}}
+)

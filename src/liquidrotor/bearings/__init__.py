@@ -11,8 +11,7 @@ kernels dispatch on its code (:mod:`.dispatch`). Modules:
 
 from __future__ import annotations
 
-import importlib
-
+from .._lazy import lazy_exports
 from .base import BearingModel, bearing_from_dict, bearing_to_dict, registered_models
 
 #: Public name -> module that defines it, imported on first use (PEP 562): the models' modules
@@ -103,15 +102,4 @@ def choose_bearing(name: str, like: BearingModel | None = None) -> BearingModel:
     return FiniteBearing(B_over_R=b_over_r, cavitation=cav)
 
 
-def __getattr__(name: str):
-    """Import a model or kernel entry point on first use and keep it (PEP 562)."""
-    if name not in _WHERE:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(_WHERE[name], __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    """The module's names with the lazily imported public names."""
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)

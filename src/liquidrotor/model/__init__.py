@@ -14,7 +14,7 @@
 
 from __future__ import annotations
 
-import importlib
+from .._lazy import lazy_exports
 
 #: Public name -> module that defines it, imported on first use (PEP 562): the systems import
 #: the compiled kernels (numba) and the profiles scipy, which the parameters do not need.
@@ -43,15 +43,4 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str):
-    """Import a public name on first use and keep it (PEP 562)."""
-    if name not in _WHERE:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(_WHERE[name], __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    """The module's names with the lazily imported public names."""
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
