@@ -87,3 +87,16 @@ print(json.dumps([sorted(registered_models()), type(b).__name__]))
     names, built = json.loads(fresh(code))
     assert {"short", "finite", "linear", "rigid", "contact"} <= set(names)
     assert built == "LinearBearing"
+
+
+def test_run_up_datasets_have_their_accessor_without_an_eager_package_import():
+    """``ds.runup`` is registered by the modules that make run-up Datasets, not by the package."""
+    code = """
+import json, sys
+import xarray as xr
+import liquidrotor as lr
+before = hasattr(xr.Dataset(), "runup")
+lr.runup  # looking the function up imports the run-up's modules
+print(json.dumps([before, hasattr(xr.Dataset(), "runup")]))
+"""
+    assert json.loads(fresh(code)) == [False, True]

@@ -19,6 +19,7 @@ from ..io import rotor_attrs
 from ..model.parameters import Dimensional
 from ..model.profiles import SpeedProfile
 from ..model.systems import DimensionalSystem
+from . import postprocess  # noqa: F401  (registers the ds.runup accessor of these Datasets)
 
 __all__ = ["Outcome", "Setup", "runup_dataset"]
 

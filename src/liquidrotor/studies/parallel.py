@@ -138,6 +138,8 @@ def runup_variants(
     >>> runs["empty"].attrs["status"]
     'completed'
     """
+    from ..analyses import postprocess  # noqa: F401  (the ds.runup accessor of the results)
+
     jobs = max(1, min(jobs or (os.cpu_count() or 1), len(names)))
     runs: dict[str, xr.Dataset] = {}
 
