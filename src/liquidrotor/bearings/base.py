@@ -8,20 +8,26 @@ never asks which model it has; it calls these methods:
 * ``complete(B_over_R=, units=)`` -> the model completed and checked for a rotor (a finite
   bearing takes the rotor's width over radius, a linear bearing checks its unit system);
 * ``to_dimensionless(m, C, g)`` and ``rescaled(s)`` -> the model in Table 1's units, and for a
-  rotor whose normalising mass is m / s (the empty variant of a filled rotor);
+  rotor whose normalising mass is m / s (the empty variant of a filled rotor); every model
+  declares ``dimensional_parameters``: True and it defines both, False and it has no
+  coefficients of its own in SI units (both return the model as it is);
 * ``static_journal(S_m)`` -> journal centre (x, y) in clearance units where the film carries the
   weight m g of the balanced rotor at the modified Sommerfeld number S_m;
 * ``eps_limit`` and ``eps_inclusive`` -> the domain eps < eps_limit (or <=);
 * ``to_dict()`` / :func:`bearing_from_dict` -> the ``[bearing]`` table of a rotor file.
 
 Subclasses register themselves by their ``model`` name; :func:`bearing_from_dict` builds any
-registered model. A subclass that leaves out an abstract method cannot be instantiated, so a
-missing capability fails loudly instead of borrowing another model's answer.
+registered model. A subclass that leaves out an abstract method cannot be instantiated, and
+one that does not declare ``dimensional_parameters`` (or declares True without defining both
+conversions) is refused when its class is defined, so a missing capability fails loudly instead
+of borrowing another model's answer (a forgotten conversion would hand SI coefficients to the
+dimensionless equations).
 """
 
 from __future__ import annotations
 
 import abc
+import importlib
 import math
 from dataclasses import asdict, fields
 from typing import ClassVar
@@ -33,6 +39,16 @@ from ..errors import ParameterError, check_keys
 __all__ = ["BearingModel", "bearing_from_dict", "bearing_to_dict", "registered_models", "shaped"]
 
 _REGISTRY: dict[str, type[BearingModel]] = {}
+#: Modules of the package's own models: imported before the registry is read, since the
+#: package imports them on first use only.
+_BUILTIN = (".short", ".finite", ".linear", ".rigid", ".contact")
+
+
+def _registry() -> dict[str, type[BearingModel]]:
+    """The registry with the package's own models in it (and any other imported model)."""
+    for module in _BUILTIN:
+        importlib.import_module(module, __package__)
+    return _REGISTRY
 
 
 class BearingModel(abc.ABC):
@@ -54,9 +70,15 @@ class BearingModel(abc.ABC):
     eps_inclusive: ClassVar[bool] = False
     #: Whether the model has a film: linearised K, D exist (False for a pinned journal).
     has_film: ClassVar[bool] = True
+    #: Whether the model has coefficients of its own in SI units (K in N/m, a wall stiffness):
+    #: True requires ``to_dimensionless`` and ``rescaled``; False says there are none (the
+    #: short bearing's film force is scaled by the rotor's sigma). No default: every model
+    #: declares it, directly or through the model it derives from.
+    dimensional_parameters: ClassVar[bool]
 
     def __init_subclass__(cls, **kw) -> None:
         super().__init_subclass__(**kw)
+        _check_conversions(cls)
         name = cls.__dict__.get("model")
         if isinstance(name, str):
             _REGISTRY[name] = cls
@@ -147,7 +169,8 @@ class BearingModel(abc.ABC):
         Returns
         -------
         BearingModel
-            The model with its coefficients in Table 1's units (this one if it has none).
+            The model with its coefficients in Table 1's units (this one for a model with
+            ``dimensional_parameters = False``).
 
         Examples
         --------
@@ -169,7 +192,8 @@ class BearingModel(abc.ABC):
         Returns
         -------
         BearingModel
-            The model with its mass-normalised groups times s (this one if it has none).
+            The model with its mass-normalised groups times s (this one for a model with
+            ``dimensional_parameters = False``).
 
         Examples
         --------
@@ -333,6 +357,27 @@ class BearingModel(abc.ABC):
         return e > self.eps_limit if self.eps_inclusive else e >= self.eps_limit
 
 
+def _check_conversions(cls: type) -> None:
+    """Refuse (TypeError) a model class that does not declare how it becomes dimensionless."""
+    declared = getattr(cls, "dimensional_parameters", None)
+    if not isinstance(declared, bool):
+        raise TypeError(
+            f"bearing model {cls.__qualname__} must declare dimensional_parameters: True, with "
+            f"to_dimensionless(m, C, g) and rescaled(s) defined, for coefficients in SI units; "
+            f"False if it has none (it is used in Table 1's units as it is)"
+        )
+    missing = [
+        name for name in ("to_dimensionless", "rescaled")
+        if getattr(cls, name) is getattr(BearingModel, name)
+    ]  # fmt: skip
+    if declared and missing:
+        raise TypeError(
+            f"bearing model {cls.__qualname__} declares dimensional_parameters = True but does "
+            f"not define {' and '.join(missing)}: its SI coefficients would reach the "
+            f"dimensionless equations unconverted"
+        )
+
+
 def registered_models() -> dict[str, type[BearingModel]]:
     """The model classes by TOML name (every imported :class:`BearingModel` subclass).
 
@@ -346,7 +391,7 @@ def registered_models() -> dict[str, type[BearingModel]]:
     >>> {"contact", "finite", "linear", "rigid", "short"} <= set(registered_models())
     True
     """
-    return dict(_REGISTRY)
+    return dict(_registry())
 
 
 def bearing_to_dict(b: BearingModel) -> dict:
@@ -397,15 +442,16 @@ def bearing_from_dict(d: dict, source: str = "bearing") -> BearingModel:
     """
     d = dict(d)
     name = d.pop("model", "short")
-    if not isinstance(name, str) or name not in _REGISTRY:
+    registry = _registry()
+    if not isinstance(name, str) or name not in registry:
         import difflib
 
-        near = difflib.get_close_matches(str(name), list(_REGISTRY), n=1)
+        near = difflib.get_close_matches(str(name), list(registry), n=1)
         hint = f" (did you mean {near[0]!r}?)" if near else ""
         raise ParameterError(
-            f"{source}: model must be one of {sorted(_REGISTRY)}, got {name!r}{hint}"
+            f"{source}: model must be one of {sorted(registry)}, got {name!r}{hint}"
         )
-    return _REGISTRY[name].from_dict(d, source)
+    return registry[name].from_dict(d, source)
 
 
 def shaped(a: np.ndarray, shape: tuple):

@@ -12,10 +12,21 @@
 * :mod:`.presets` - the built-in default rotor.
 """
 
-from .matrices import DOFS, Matrices, matrices
-from .parameters import IMBALANCES, VARIANTS, Dimensional, Dimensionless, as_dimensionless
-from .profiles import SpeedProfile
-from .systems import ConstantSpeedSystem, DimensionalSystem
+from __future__ import annotations
+
+from .._lazy import lazy_exports
+
+#: Public name -> module that defines it, imported on first use (PEP 562): the systems import
+#: the compiled kernels (numba) and the profiles scipy, which the parameters do not need.
+_WHERE = {
+    **dict.fromkeys(("DOFS", "Matrices", "matrices"), ".matrices"),
+    **dict.fromkeys(
+        ("IMBALANCES", "VARIANTS", "Dimensional", "Dimensionless", "as_dimensionless"),
+        ".parameters",
+    ),
+    "SpeedProfile": ".profiles",
+    **dict.fromkeys(("ConstantSpeedSystem", "DimensionalSystem"), ".systems"),
+}
 
 __all__ = [
     "DOFS",
@@ -30,3 +41,6 @@ __all__ = [
     "as_dimensionless",
     "matrices",
 ]
+
+
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
