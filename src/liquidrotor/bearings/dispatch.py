@@ -159,7 +159,7 @@ def _eval_many(code, data, X, Y, U, V, W, out):
 
 def bearing_force(
     b: BearingModel, x, y, u=0.0, v=0.0, w=1.0, *, with_jacobian=False, force_scale=1.0,
-    velocity_scale=1.0,
+    velocity_scale=1.0, lscale=1.0,
 ):  # fmt: skip
     """A model's force in the kernels' units (numpy entry point, broadcasting).
 
@@ -177,6 +177,9 @@ def bearing_force(
         For a linear model, its force is divided by ``force_scale`` and its velocities
         multiplied by ``velocity_scale`` as in :func:`kernel_data` (Table 1's units: S_m and
         omega_bar); film models are in the short bearing's units f and ignore them.
+    lscale : float
+        One clearance in the length unit of a linear model's coefficients (C in m for SI
+        coefficients with x, y in clearances; 1 for Table 1's), as in :func:`kernel_data`.
 
     Returns
     -------
@@ -198,7 +201,9 @@ def bearing_force(
     >>> round(float(fx), 6), round(float(fy), 6)
     (-0.888889, 1.2092)
     """
-    code, data = kernel_data(b, force_scale=force_scale, lscale=1.0, velocity_scale=velocity_scale)
+    code, data = kernel_data(
+        b, force_scale=force_scale, lscale=lscale, velocity_scale=velocity_scale
+    )
     arrs = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (x, y, u, v, w)))
     shape = arrs[0].shape
     flat = [np.ascontiguousarray(a.ravel()) for a in arrs]

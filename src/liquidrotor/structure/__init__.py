@@ -5,36 +5,61 @@ A :class:`Structure` is built from elements: Timoshenko :class:`ShaftElement` s 
 and :class:`PointMass` es, linear :class:`BearingElement` stations (constant or tables against
 speed) and :class:`Support` s (pedestals). It assembles mass, damping, gyroscopic and stiffness
 matrices with named degrees of freedom; :func:`modes` gives the damped modes at a speed and
-:func:`campbell` the Campbell diagram with mode tracking. Units are SI, speeds rad/s (or pint
+:func:`campbell` the Campbell diagram with mode tracking. Nonlinear film bearings
+(:class:`FilmBearingStation`, any bearing model with its own geometry) enter the statics
+(:func:`equilibrium`, one Newton problem on all dofs) and are linearised at that equilibrium
+for the linear views (:func:`linearised`, :func:`stability_margin`, :func:`unbalance_response`,
+:func:`critical_speed_map`); :func:`draw` draws the rotor. Units are SI, speeds rad/s (or pint
 quantities). The axes are the package's: x down, y horizontal, spin from x towards y.
 """
 
 from .assembly import NODE_DOFS, SUPPORT_DOFS, Matrices, Node, Structure
 from .campbell import CampbellDiagram, campbell
+from .critical_map import CriticalSpeedMap, critical_speed_map
+from .drawing import draw
+from .film import FilmBearingStation
+from .linearise import linearised
 from .masses import Disk, PointMass
 from .material import STEEL, Material
 from .modes import Modes, modes
 from .shaft import SHEAR_COEFFICIENTS, ShaftElement, shear_coefficient
+from .stability import StabilityMargin, stability_margin
+from .statics import GRAVITY, StaticEquilibrium, equilibrium, gravity_load
 from .stations import COEFFICIENTS, BearingElement, Support
+from .unbalance import Imbalance, UnbalanceResponse, unbalance_response
 
 __all__ = [
     "COEFFICIENTS",
+    "GRAVITY",
     "NODE_DOFS",
     "SHEAR_COEFFICIENTS",
     "STEEL",
     "SUPPORT_DOFS",
     "BearingElement",
     "CampbellDiagram",
+    "CriticalSpeedMap",
     "Disk",
+    "FilmBearingStation",
+    "Imbalance",
     "Material",
     "Matrices",
     "Modes",
     "Node",
     "PointMass",
     "ShaftElement",
+    "StabilityMargin",
+    "StaticEquilibrium",
     "Structure",
     "Support",
+    "UnbalanceResponse",
     "campbell",
+    "critical_speed_map",
+    "draw",
+    "equilibrium",
+    "gravity_load",
+    "linearised",
     "modes",
     "shear_coefficient",
+    "stability_margin",
+    "unbalance_response",
 ]

@@ -32,6 +32,7 @@ import scipy.sparse as sps
 
 from ..errors import ParameterError
 from ._checks import name, number
+from .film import FilmBearingStation
 from .masses import Disk, PointMass
 from .shaft import ShaftElement
 from .stations import BearingElement, Support
@@ -134,6 +135,11 @@ class Structure:
         Pedestal nodes; each must carry at least one bearing (``link``).
     point_masses : sequence of PointMass, optional
         Point masses at nodes.
+    films : sequence of FilmBearingStation, optional
+        Nonlinear film bearings at nodes (to the ground or to a support). They are not in
+        :meth:`matrices`: :func:`~liquidrotor.structure.equilibrium` solves the statics with
+        them, and the linear views linearise them at that equilibrium
+        (:func:`~liquidrotor.structure.linearised`).
 
     Raises
     ------
@@ -160,6 +166,7 @@ class Structure:
     bearings: tuple[BearingElement, ...] = ()
     supports: tuple[Support, ...] = ()
     point_masses: tuple[PointMass, ...] = ()
+    films: tuple[FilmBearingStation, ...] = ()
 
     def __post_init__(self) -> None:
         nodes = self.nodes
@@ -173,6 +180,7 @@ class Structure:
         put(self, "bearings", _tuple("bearings", self.bearings, BearingElement))
         put(self, "supports", _tuple("supports", self.supports, Support))
         put(self, "point_masses", _tuple("point_masses", self.point_masses, PointMass))
+        put(self, "films", _tuple("films", self.films, FilmBearingStation))
         self._validate()
 
     def _validate(self) -> None:
@@ -204,7 +212,7 @@ class Structure:
             sup[s.name] = s
         linked = set()
         for group, items in (("disks", self.disks), ("point_masses", self.point_masses),
-                             ("bearings", self.bearings)):  # fmt: skip
+                             ("bearings", self.bearings), ("films", self.films)):  # fmt: skip
             for i, e in enumerate(items):
                 where = f"Structure: {group}[{i}] ({type(e).__name__} at node {e.node!r})"
                 if e.node not in z:

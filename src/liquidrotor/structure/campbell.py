@@ -129,7 +129,7 @@ def _mac(P: np.ndarray, Q: np.ndarray, M) -> np.ndarray:
 
 
 def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto",
-             ) -> CampbellDiagram:  # fmt: skip
+             gravity: str = "across") -> CampbellDiagram:  # fmt: skip
     """The Campbell diagram: the lowest modes tracked by shape over a range of speeds.
 
     Parameters
@@ -142,6 +142,9 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
         The number of tracks reported (the lowest modes at the first speed).
     method : {"auto", "dense", "sparse"}, optional
         The eigen-solver of :func:`liquidrotor.structure.modes`.
+    gravity : {"across", "along", "off"}, optional
+        For film stations: the gravity of the equilibrium, re-solved at every speed (each
+        from the last), at which they are linearised.
 
     Returns
     -------
@@ -151,6 +154,8 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
     ------
     ParameterError
         For speeds that are not increasing, or a bad ``n_modes``.
+    BearingContactError
+        For film stations that cannot carry the load at a speed.
 
     Examples
     --------
@@ -178,8 +183,14 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
     whirl = np.full((w.size, n_track), "", dtype=object)
     mac = np.ones((w.size, n_track))
     shapes = None
+    static = None
     for s, speed in enumerate(w):
-        m: Modes = solve(structure, speed, min(structure.n_dof, n_track + n_modes), method)
+        lin = structure
+        if structure.films:
+            from .linearise import linearised
+
+            lin, static = linearised(structure, speed, gravity, static=static)
+        m: Modes = solve(lin, speed, min(structure.n_dof, n_track + n_modes), method)
         cand = m.shapes
         if shapes is None:
             take = np.arange(min(n_track, len(m)))
@@ -195,6 +206,7 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
         else:
             shapes[:, got] = cand[:, take]
     lam, whirl, mac = lam[:, :n_modes], whirl[:, :n_modes], mac[:, :n_modes]
+    films = "; film stations linearised at each speed's equilibrium" if structure.films else ""
     msg = (f"{n_modes} modes tracked over {w.size} speeds from {w[0]:.6g} to {w[-1]:.6g} rad/s; "
-           f"lowest MAC between neighbouring speeds {mac.min():.3f}")
+           f"lowest MAC between neighbouring speeds {mac.min():.3f}{films}")
     return CampbellDiagram(w, lam, whirl.astype(str), mac, "ok", msg)

@@ -30,6 +30,7 @@ pencil (A, B), B = diag(I, M), sparse LU of A): docs/decisions.md has the measur
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -349,7 +350,7 @@ def solve(structure: Structure, speed: float, n_modes: int | None = None,
 
 
 def modes(structure: Structure, speed=0.0, n_modes: int | None = None,
-          method: str = "auto") -> Modes:  # fmt: skip
+          method: str = "auto", gravity: str = "across") -> Modes:  # fmt: skip
     """Damped modes of a structure at a speed, by ascending damped natural frequency.
 
     Parameters
@@ -364,6 +365,9 @@ def modes(structure: Structure, speed=0.0, n_modes: int | None = None,
     method : {"auto", "dense", "sparse"}, optional
         The eigen-solver (module docstring); "auto" is dense unless ``n_modes`` is given and
         the structure has more than :data:`SPARSE_ABOVE` degrees of freedom.
+    gravity : {"across", "along", "off"}, optional
+        For a structure with film stations: the gravity of the static equilibrium at which
+        they are linearised (:func:`~liquidrotor.structure.linearised`).
 
     Returns
     -------
@@ -376,6 +380,8 @@ def modes(structure: Structure, speed=0.0, n_modes: int | None = None,
     ParameterError
         For a speed that is not a number or speed quantity, a bad ``n_modes`` or ``method``,
         or a mass matrix that is not positive definite.
+    BearingContactError
+        For film stations that cannot carry the load at this speed.
 
     Examples
     --------
@@ -401,4 +407,11 @@ def modes(structure: Structure, speed=0.0, n_modes: int | None = None,
     w = speed_rad_s(speed)
     if w.ndim:
         raise ParameterError("modes: speed must be one speed (use campbell for several)")
+    if structure.films:  # linearise the films at the equilibrium of this speed
+        from .linearise import linearised
+
+        structure, static = linearised(structure, float(w), gravity)
+        m = solve(structure, float(w), n_modes, method)
+        return dataclasses.replace(m, message=m.message + "; films linearised at the "
+                                   "equilibrium: " + static.message)  # fmt: skip
     return solve(structure, float(w), n_modes, method)
