@@ -65,6 +65,7 @@ from .model.parameters import VARIANTS, Dimensional, Dimensionless
 from .model.profiles import SpeedProfile
 from .model.ring import RingParameters
 from .model.systems import ConstantSpeedSystem, DimensionalSystem
+from .structure import modes
 from .studies.calibrate import CalibrationResult, Target, calibrate
 from .studies.parallel import runup_variants
 from .studies.reproduce import ReproduceOptions, Reproduction, reproduce
@@ -150,6 +151,7 @@ __all__ = [
     "linear_eigenvalues",
     "load_rotor",
     "matrices",
+    "modes",
     "omega_bar_to_hz",
     "omega_bar_to_rad_s",
     "order_tracking",

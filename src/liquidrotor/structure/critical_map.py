@@ -110,6 +110,15 @@ def _on_springs(structure: Structure, k: float) -> Structure:
     return dataclasses.replace(structure, bearings=beds, films=())
 
 
+def _distinct(v: np.ndarray) -> np.ndarray:
+    """Sorted values with (numerically) equal neighbours counted once."""
+    out: list[float] = []
+    for x in np.sort(v):
+        if not out or x > out[-1] * (1 + 1e-6):
+            out.append(float(x))
+    return np.array(out)
+
+
 def critical_speed_map(structure: Structure, stiffness=None, n_modes: int = 4,
                        ) -> CriticalSpeedMap:  # fmt: skip
     """Undamped natural frequencies and 1x critical speeds on isotropic springs of stiffness k.
@@ -159,16 +168,14 @@ def critical_speed_map(structure: Structure, stiffness=None, n_modes: int = 4,
         lam = scipy.linalg.eigh(K, M, eigvals_only=True)
         f = np.sqrt(np.clip(lam, 0.0, None)) / (2 * np.pi)
         f = f[f > 1e-9 * max(f.max(), 1e-300)]
-        uniq = []
-        for v in np.sort(f):  # x and y pairs count once
-            if not uniq or v > uniq[-1] * (1 + 1e-6):
-                uniq.append(v)
+        uniq = _distinct(f)  # x and y pairs count once
         m = min(n_modes, len(uniq))
         freq[i, :m] = uniq[:m]
         mu, V = scipy.linalg.eig(K, M - 1j * G)
         ok = np.isfinite(mu) & (np.abs(mu.imag) <= 1e-8 * np.abs(mu)) & (mu.real > 0)
-        fwd = _forward_fraction(V[ix], V[iy]) > 0.5
-        c = np.sort(np.sqrt(mu.real[ok & fwd])) * 30 / np.pi
+        # a double eigenvalue (no gyroscopic splitting) may come as any x/y mixture (0.5)
+        fwd = _forward_fraction(V[ix], V[iy]) > 0.5 - 1e-6
+        c = _distinct(np.sqrt(mu.real[ok & fwd]) * 30 / np.pi)
         m = min(n_modes, c.size)
         crit[i, :m] = c[:m]
     msg = (f"{n_modes} natural frequencies and forward 1x critical speeds on isotropic springs "

@@ -461,7 +461,7 @@ def _result(p: _Problem, z: np.ndarray, gravity: str, its: int, how: str) -> Sta
         if id(st) in pins:
             k = pins[id(st)]
             pos.append(np.zeros(2))
-            load.append(np.array(z[n + 2 * k:n + 2 * k + 2]))
+            load.append(-np.array(z[n + 2 * k:n + 2 * k + 2]))  # the reaction on the journal
             K.append(np.zeros((2, 2)))
             C.append(np.zeros((2, 2)))
             continue
