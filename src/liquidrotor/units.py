@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 import re
+import tokenize
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,7 +36,9 @@ __all__ = [
     "LENGTH_UNITS",
     "Q_",
     "SPEED_UNITS",
+    "OMEGA_BAR_RANGE",
     "Scales",
+    "check_scalar",
     "hz_to_omega_bar",
     "is_quantity",
     "length_to_m",
@@ -217,6 +220,17 @@ def _rad_s(q, name: str, power: int = 1):
     return _finite(name, mag)
 
 
+def _number(name: str, x):
+    """A number or an array of numbers as floats (text, None and bools refused), finite."""
+    if isinstance(x, str | bytes | bool | np.bool_) or x is None:
+        raise ParameterError(f"{name} must be a number, got {x!r}")
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise ParameterError(f"{name} must be a number or numbers, got {x!r}") from None
+    return _finite(name, a if a.ndim else float(a))
+
+
 def _finite(name: str, x, tidy: bool = False):
     a = np.asarray(x, dtype=float)
     if not np.all(np.isfinite(a)):
@@ -224,6 +238,97 @@ def _finite(name: str, x, tidy: bool = False):
     if tidy:  # a unit factor's last-digit noise: 10 um -> 1e-05, not 9.999999999999999e-06
         a = np.array([float(f"{v:.15g}") for v in a.ravel()]).reshape(a.shape)
     return float(a) if a.ndim == 0 else a
+
+
+#: The speeds omega_bar = omega sqrt(C/g) the analyses are valid for. The paper's rotors run
+#: at omega_bar 0.5..10; far outside, the film's equilibrium leaves the floats (below 1e-6 the
+#: journal sits within 1e-6 clearances of the wall, above 1e6 the speed-squared terms of the
+#: ring overflow the matrices).
+OMEGA_BAR_RANGE = (1e-6, 1e6)
+
+
+def _in_speed_range(name: str, w, value):
+    a = np.abs(np.asarray(w, dtype=float))
+    lo, hi = OMEGA_BAR_RANGE
+    if np.any((a > 0.0) & ((a < lo) | (a > hi))):
+        raise ParameterError(
+            f"{name} = {value!r} lies outside the valid speeds omega_bar {lo:g}..{hi:g} "
+            "(omega sqrt(C/g))"
+        )
+    return w
+
+
+def check_scalar(value, name: str, *, lo: float | None = None, hi: float | None = None,
+                 lo_open: bool = False, hi_open: bool = False, integer: bool = False,
+                 unit: str | None = None):  # fmt: skip
+    """One scalar option checked: a real, finite number (not a bool), in bounds, converted.
+
+    Parameters
+    ----------
+    value : int, float, numpy scalar or pint.Quantity
+        The option's value. A quantity is converted to ``unit`` (a plain number is taken to
+        be in ``unit`` already); without ``unit`` only dimensionless quantities pass.
+    name : str
+        The option's name, for the messages.
+    lo, hi : float, optional
+        Bounds (inclusive unless ``lo_open`` / ``hi_open``).
+    lo_open, hi_open : bool, optional
+        Exclude the bound itself.
+    integer : bool, optional
+        Require a whole number (an int, or a float without a fractional part) and return an
+        int.
+    unit : str, optional
+        The unit of a plain number (e.g. "Hz", "s"); quantities are converted to it.
+
+    Returns
+    -------
+    float or int
+        The value in ``unit`` (an int when ``integer``).
+
+    Raises
+    ------
+    ParameterError
+        Naming the option: not a real number (text, None, a bool, a complex or an array),
+        not finite, too large for a float, not whole, outside the bounds, or a quantity of
+        another kind.
+
+    Examples
+    --------
+    >>> check_scalar(Q_(400, "Hz"), "f0", lo=0.0, unit="Hz")
+    400.0
+    >>> check_scalar(3, "max_points", lo=1, integer=True)
+    3
+    >>> try:
+    ...     check_scalar(2.5, "max_points", lo=1, integer=True)
+    ... except ParameterError as exc:
+    ...     print(exc)
+    max_points must be a whole number, got 2.5
+    """
+    if is_quantity(value):
+        try:
+            value = value.to(unit or "").magnitude
+        except pint.DimensionalityError:
+            want = f"in units of {unit}" if unit else "a plain number"
+            raise ParameterError(
+                f"{name} must be {want}, got {value:~} ({_describe(value)})"
+            ) from None
+    if isinstance(value, bool | np.bool_) or not isinstance(
+        value, int | float | np.integer | np.floating
+    ):
+        raise ParameterError(f"{name} must be a real number, got {value!r}")
+    try:
+        v = float(value)
+    except OverflowError:
+        raise ParameterError(f"{name} = {value!r} is too large for a float") from None
+    if not math.isfinite(v):
+        raise ParameterError(f"{name} must be finite, got {value!r}")
+    if integer and not v.is_integer():
+        raise ParameterError(f"{name} must be a whole number, got {value!r}")
+    if lo is not None and (v < lo or (lo_open and v == lo)):
+        raise ParameterError(f"{name} must be {'>' if lo_open else '>='} {lo:g}, got {value!r}")
+    if hi is not None and (v > hi or (hi_open and v == hi)):
+        raise ParameterError(f"{name} must be {'<' if hi_open else '<='} {hi:g}, got {value!r}")
+    return int(v) if integer else v
 
 
 def speed_to_omega_bar(value, C: float | None, g: float | None = 9.81, name: str = "speed"):
@@ -247,8 +352,9 @@ def speed_to_omega_bar(value, C: float | None, g: float | None = 9.81, name: str
     Raises
     ------
     ParameterError
-        For a quantity that is not a speed, a non-finite value, or an SI speed for a rotor
-        without a clearance.
+        For a quantity that is not a speed, a non-finite value, a speed outside the valid
+        range :data:`OMEGA_BAR_RANGE` (omega_bar 1e-6..1e6; zero and negative values pass
+        here, the analyses refuse them), or an SI speed for a rotor without a clearance.
 
     Examples
     --------
@@ -260,16 +366,16 @@ def speed_to_omega_bar(value, C: float | None, g: float | None = 9.81, name: str
     2.6
     """
     if not is_quantity(value):
-        return _finite(name, value)
+        return _in_speed_range(name, _number(name, value), value)
     if value.check("[]"):
-        return _finite(name, value.to("").magnitude)
+        return _in_speed_range(name, _finite(name, value.to("").magnitude), value)
     omega = _rad_s(value, name)
     if C is None:
         raise ParameterError(
             f"{name} = {value:~}: a Dimensionless rotor has no clearance to convert it; give "
             "omega_bar (a plain number) or use a Dimensional rotor"
         )
-    return omega * math.sqrt(C / (g or 9.81))
+    return _in_speed_range(name, omega * math.sqrt(C / (g or 9.81)), value)
 
 
 def speed_to_hz(value, name: str = "speed") -> float:
@@ -438,18 +544,52 @@ def to_si(value, unit: str, name: str) -> float:
 _NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
 
 
+#: Characters a unit may be written with (names, powers, products, quotients, brackets).
+_UNIT_CHARS = re.compile(r"^[\w\sµμ°*/^().+-]*$")
+#: A power operator and what must follow it: a small number, not a further power.
+_POWER = re.compile(r"\*\*|\^")
+_EXPONENT = re.compile(r"\s*\(?\s*[-+]?\d{1,2}(?:\.\d{1,2})?\s*\)?(?!\s*(?:\*\*|\^|[\d.eE]))")
+#: Largest power of a base dimension in a unit (rpm/s is 1/[time]^2; nothing needs more).
+MAX_UNIT_POWER = 4
+#: Longest unit text (``N*s/m**2`` is 8 characters).
+MAX_UNIT_TEXT = 40
+#: What pint's unit parser raises for text that is not a unit (it has no single error type:
+#: an empty factor asserts, a bracket fails the tokenizer, a huge power loses a unit's name).
+_UNIT_FAILURES = (pint.PintError, AttributeError, ValueError, TypeError, SyntaxError,
+                  AssertionError, KeyError, ArithmeticError, RecursionError,
+                  tokenize.TokenError)  # fmt: skip
+
+
 def _split(text: str, name: str) -> tuple[float, str]:
     m = _NUMBER.match(str(text))
     if not m:
         raise ParameterError(f"{name}: {text!r} is not a number with an optional unit")
-    return float(m.group(1)), m.group(2)
+    value = float(m.group(1))
+    if not math.isfinite(value):
+        raise ParameterError(f"{name}: the number in {text!r} is too large for a float")
+    return value, m.group(2)
 
 
 def _unit(unit: str, name: str, text: str):
+    """The pint unit of a unit's text, or a ParameterError naming the option (never another)."""
+    bad = ParameterError(f"{name}: unknown unit {unit!r} in {text!r}")
+    if len(unit) > MAX_UNIT_TEXT or not _UNIT_CHARS.match(unit):
+        raise bad
+    for m in _POWER.finditer(unit):
+        if not _EXPONENT.match(unit, m.end()):
+            raise ParameterError(
+                f"{name}: {text!r}: a power in a unit must be a small number (e.g. s**2)"
+            )
     try:
-        return ureg.Unit(unit)
-    except (pint.UndefinedUnitError, AttributeError, ValueError, TypeError, SyntaxError):
-        raise ParameterError(f"{name}: unknown unit {unit!r} in {text!r}") from None
+        u = ureg.Unit(unit)
+        powers = [float(e) for e in u.dimensionality.values()]
+    except _UNIT_FAILURES:
+        raise bad from None
+    if not all(math.isfinite(e) and abs(e) <= MAX_UNIT_POWER for e in powers):
+        raise ParameterError(
+            f"{name}: {text!r} has powers of {u.dimensionality} (at most {MAX_UNIT_POWER})"
+        )
+    return u
 
 
 def parse_speed(text: str, default: str = "omega_bar", name: str = "speed"):

@@ -129,9 +129,11 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
     Raises
     ------
     ParameterError
-        For a speed that is not finite and > 0.
+        For a speed that is not finite and > 0, or outside the valid range
+        (:data:`liquidrotor.units.OMEGA_BAR_RANGE`).
     ParameterError
-        If the bearing cannot carry the weight inside its domain.
+        If the bearing cannot carry the weight inside its domain, or the equilibrium is not
+        finite.
 
     Examples
     --------
@@ -151,7 +153,15 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
     x[0], x[1] = xb, yb
     K = mats.K0 + w * mats.K1 + w * w * mats.K2
     rhs = mats.gravity[2:] - K[2:, :2] @ x[:2]
-    x[2:] = np.linalg.solve(K[2:, 2:], rhs)
+    try:
+        x[2:] = np.linalg.solve(K[2:, 2:], rhs)
+    except np.linalg.LinAlgError:
+        x[2:] = math.nan
+    if not np.all(np.isfinite(x)):
+        raise ParameterError(
+            f"omega_bar = {w!r}: the static equilibrium is not a finite state (the shaft and "
+            "ring equations are singular or overflow at this speed)"
+        )
     return Equilibrium(w, x, eps, gamma, S_m)
 
 
