@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import reprlib
 from collections.abc import Iterable
 
 __all__ = [
@@ -23,6 +24,7 @@ __all__ = [
     "ShortBearingWarning",
     "check_keys",
     "replace_options",
+    "shown",
 ]
 
 
@@ -166,3 +168,36 @@ def replace_options(options, where: str, **changes):
     check_keys(where, changes, (f.name for f in dataclasses.fields(options) if f.init),
                noun="option")  # fmt: skip
     return dataclasses.replace(options, **changes)
+
+
+_SHOWN = reprlib.Repr()
+_SHOWN.maxlevel, _SHOWN.maxlong, _SHOWN.maxstring, _SHOWN.maxother = 3, 30, 60, 60
+
+
+def shown(value) -> str:
+    """A value for a message: its repr, shortened (a 400-digit number, a long text) and safe
+    for any nesting depth (a list nested 2000 deep).
+
+    Parameters
+    ----------
+    value : object
+        Anything a user gave.
+
+    Returns
+    -------
+    str
+        At most a few dozen characters.
+
+    Examples
+    --------
+    >>> shown(0.5), shown("abc")
+    ('0.5', "'abc'")
+    >>> len(shown(10**400)) < 40
+    True
+    >>> nested = []
+    >>> for _ in range(2000):
+    ...     nested = [nested]
+    >>> shown(nested)
+    '[[[[...]]]]'
+    """
+    return _SHOWN.repr(value)

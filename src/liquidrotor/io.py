@@ -30,7 +30,7 @@ import tomli_w
 
 from .bearings import bearing_to_dict
 from .bearings.base import bearing_from_tables
-from .errors import OutputLocationError, ParameterError, check_keys
+from .errors import OutputLocationError, ParameterError, check_keys, shown
 from .model.fill import DimensionlessFill, LiquidFill
 from .model.parameters import Dimensional, Dimensionless, numeric_fields
 
@@ -176,18 +176,19 @@ def rotor_from_dict(data: dict, source: str = "rotor") -> Dimensional | Dimensio
     kw = {}
     for k, v in table.items():
         if isinstance(v, bool) or not isinstance(v, int | float):
-            raise ParameterError(f"{source}: [{key}] {k} must be a number, got {v!r}")
+            raise ParameterError(f"{source}: [{key}] {k} must be a number, got {shown(v)}")
         try:
             kw[k] = float(v)
         except OverflowError:
-            raise ParameterError(f"{source}: [{key}] {k} = {v} is too large") from None
+            raise ParameterError(f"{source}: [{key}] {k} = {shown(v)} is too large") from None
     bearing = bearing_from_tables(data, source)
     if bearing is not None:
         kw["bearing"] = bearing
     try:
         return cls(**kw)
-    except ParameterError as exc:
-        raise ParameterError(f"{source}: [{key}] {exc}") from None
+    except ParameterError as exc:  # the wall's groups are checked with the rotor's m, C, g
+        where = "[contact]" if "ContactBearing." in str(exc) else f"[{key}]"
+        raise ParameterError(f"{source}: {where} {exc}") from None
 
 
 def read_toml(path: str | os.PathLike, what: str = "file") -> dict:
@@ -596,6 +597,8 @@ def fill_from_dict(data: dict, source: str = "fill") -> LiquidFill | Dimensionle
             f"{source}: needs exactly one of the tables [liquid] (SI) or "
             f"[liquid_dimensionless], found {tables or 'none'}"
         )
+    if not isinstance(data.get("description", ""), str):
+        raise ParameterError(f"{source}: description must be text")
     key = tables[0]
     cls, table = _FILL_TABLES[key], data[key]
     if not isinstance(table, dict):

@@ -34,9 +34,9 @@ from .errors import ParameterError
 
 __all__ = [
     "LENGTH_UNITS",
+    "OMEGA_BAR_RANGE",
     "Q_",
     "SPEED_UNITS",
-    "OMEGA_BAR_RANGE",
     "Scales",
     "check_scalar",
     "hz_to_omega_bar",

@@ -28,7 +28,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..errors import ParameterError, check_keys
+from ..errors import ParameterError, check_keys, shown
 
 __all__ = ["BearingModel", "bearing_from_dict", "bearing_to_dict", "registered_models", "shaped"]
 
@@ -434,7 +434,7 @@ def bearing_from_tables(tables: dict, source: str = "rotor") -> BearingModel | N
     wall_t = dict(wall_t)
     dry = wall_t.pop("dry", False)
     if not isinstance(dry, bool):
-        raise ParameterError(f"{source}: [contact] dry must be true or false, got {dry!r}")
+        raise ParameterError(f"{source}: [contact] dry must be true or false, got {shown(dry)}")
     if dry and film is not None:
         raise ParameterError(f"{source}: [contact] dry = true leaves no room for a [bearing] film")
     if "model" in wall_t or "film" in wall_t:
@@ -451,8 +451,11 @@ def bearing_from_tables(tables: dict, source: str = "rotor") -> BearingModel | N
 def positive_finite(owner: str, name: str, value) -> float:
     """``value`` as a float, refusing non-numbers, non-finite values and values <= 0."""
     if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer):
-        raise ParameterError(f"{owner}.{name} must be a number, got {value!r}")
-    v = float(value)
+        raise ParameterError(f"{owner}.{name} must be a number, got {shown(value)}")
+    try:
+        v = float(value)
+    except OverflowError:
+        raise ParameterError(f"{owner}.{name} = {shown(value)} is too large for a float") from None
     if not (math.isfinite(v) and v > 0.0):
-        raise ParameterError(f"{owner}.{name} must be finite and > 0, got {value!r}")
+        raise ParameterError(f"{owner}.{name} must be finite and > 0, got {shown(value)}")
     return v

@@ -37,13 +37,21 @@ import numba as nb
 import numpy as np
 from scipy.optimize import fsolve
 
-from ..errors import ParameterError
+from ..errors import BearingContactError, ParameterError, shown
 from . import codes
 from .base import BearingModel, bearing_from_dict, positive_finite
 from .film_dispatch import film_eval
 from .short import ShortBearing, journal_frame
 
-__all__ = ["ContactBearing", "contact_kernel"]
+__all__ = ["MAX_FRICTION", "MAX_STIFFNESS", "ContactBearing", "contact_kernel"]
+
+#: Largest Coulomb friction coefficient accepted (clean metals reach about 1.5).
+MAX_FRICTION = 2.0
+#: Largest contact stiffness group k_c C / (m g) accepted (a steel journal's line contact on
+#: the paper's rotor is about 1e3; the integrators resolve wall frequencies up to 1e5 sqrt(g/C)).
+MAX_STIFFNESS = 1e10
+#: Magnitudes of the wall's parameters (SI or groups) that the scalings carry.
+MAGNITUDE = (1e-30, 1e30)
 
 
 @dataclass(frozen=True)
@@ -80,7 +88,9 @@ class ContactBearing(BearingModel):
     ------
     ParameterError
         For a film that is not a film model (or is another ContactBearing), negative or
-        non-finite parameters, h_min outside (0, 0.5) or unknown units.
+        non-finite parameters, magnitudes outside 1e-30..1e30, a friction above
+        :data:`MAX_FRICTION`, a stiffness group k_c C/(m g) above :data:`MAX_STIFFNESS`,
+        h_min outside (0, 0.5) or unknown units.
 
     Examples
     --------
@@ -114,9 +124,18 @@ class ContactBearing(BearingModel):
             object.__setattr__(self, name, v)
         for name in ("damping", "friction"):
             v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int | float) or not 0 <= v < math.inf:
-                raise ParameterError(f"ContactBearing.{name} must be finite and >= 0, got {v!r}")
+            if isinstance(v, bool) or not isinstance(v, int | float | np.integer | np.floating):
+                raise ParameterError(f"ContactBearing.{name} must be a number, got {shown(v)}")
+            try:
+                ok = 0 <= float(v) < math.inf
+            except OverflowError:
+                ok = False
+            if not ok:
+                raise ParameterError(
+                    f"ContactBearing.{name} must be finite and >= 0, got {shown(v)}"
+                )
             object.__setattr__(self, name, float(v))
+        self._physical()
         if not (isinstance(self.h_min, int | float) and 0.0 < self.h_min < 0.5):
             raise ParameterError(f"ContactBearing.h_min must be in (0, 0.5), got {self.h_min!r}")
         if self.R_over_C is not None:
@@ -124,6 +143,29 @@ class ContactBearing(BearingModel):
         if self.units not in ("SI", "dimensionless"):
             raise ParameterError(
                 f"ContactBearing.units must be 'SI' or 'dimensionless', got {self.units!r}"
+            )
+
+    def _physical(self) -> None:
+        """Bounds of a wall that the model and the floats can carry (module constants)."""
+        if self.friction > MAX_FRICTION:
+            raise ParameterError(
+                f"ContactBearing.friction = {self.friction!r} exceeds {MAX_FRICTION:g}: Coulomb "
+                "coefficients of solid pairs lie below about 1.5 (steel on steel 0.5-0.8)"
+            )
+        lo, hi = MAGNITUDE
+        for name in ("stiffness", "damping", "v_slip", "max_penetration"):
+            v = getattr(self, name)
+            if v != 0.0 and not lo <= v <= hi:
+                raise ParameterError(
+                    f"ContactBearing.{name} = {v!r} is outside the magnitudes {lo:g}..{hi:g} "
+                    "the scalings can carry"
+                )
+        if self.units == "dimensionless" and self.stiffness > MAX_STIFFNESS:
+            raise ParameterError(
+                f"ContactBearing.stiffness = {self.stiffness:.4g} m g / C (k_c C / (m g)) exceeds "
+                f"{MAX_STIFFNESS:g}: the wall's natural frequency would be over "
+                f"{math.sqrt(MAX_STIFFNESS):g} times sqrt(g/C), beyond what the integrators "
+                "resolve; a rigid wall is a few 1e3"
             )
 
     @property
@@ -352,7 +394,10 @@ class ContactBearing(BearingModel):
                                    force_scale=S_m)  # fmt: skip
             return [S_m * float(fx) + 1.0, S_m * float(fy)]
 
-        sol, _info, ok, msg = fsolve(resid, [delta0, g0], full_output=True, xtol=1e-13)
+        try:
+            sol, _info, ok, msg = fsolve(resid, [delta0, g0], full_output=True, xtol=1e-13)
+        except BearingContactError:  # the iterates left the domain: the wall is too soft
+            ok, msg, sol = 0, f"the iterates leave the domain eps < {self.eps_limit:g}", None
         if ok != 1 or not 0.0 <= sol[0] < self.max_penetration:
             raise ParameterError(f"no static equilibrium of the journal on the wall: {msg}")
         eps = 1.0 + sol[0]

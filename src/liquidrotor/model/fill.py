@@ -30,19 +30,20 @@ import math
 from dataclasses import dataclass, fields
 
 from ..errors import ParameterError
+from ..units import is_quantity, to_si
+from .parameters import MAGNITUDE, Dimensional, _finite
 
 __all__ = ["DimensionlessFill", "LiquidFill"]
 
 
-def _number(name: str, value, *, positive: bool = False, allow_zero: bool = True) -> float:
-    if isinstance(value, bool):
-        raise ParameterError(f"{name} must be a real number, got {value!r}")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be a real number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ParameterError(f"{name} must be a finite real number, got {value!r}")
+def _number(name: str, value, *, positive: bool = False, allow_zero: bool = True,
+            unit: str = "") -> float:  # fmt: skip
+    """The rotor's rule for a number (:func:`.parameters._finite`): a real number (not text,
+    not a bool) within the magnitudes the scalings carry; a pint quantity is converted to the
+    SI ``unit``."""
+    if is_quantity(value):
+        value = to_si(value, unit, name)
+    v = _finite(name, value)
     if positive and v <= 0.0:
         raise ParameterError(f"{name} must be > 0, got {value!r}")
     if not allow_zero and v < 0.0:
@@ -50,8 +51,19 @@ def _number(name: str, value, *, positive: bool = False, allow_zero: bool = True
     return v
 
 
+def _derived(name: str, v: float, unit: str) -> float:
+    """A quantity computed from the fields: finite and within the magnitudes carried."""
+    lo, hi = MAGNITUDE
+    if not (math.isfinite(v) and (v == 0.0 or lo <= abs(v) <= hi)):
+        raise ParameterError(
+            f"the filling's {name} comes out at {v!r} {unit}, outside the magnitudes "
+            f"{lo:g}..{hi:g}: check radius, length, mass and density"
+        )
+    return v
+
+
 def _ratio(value) -> float:
-    d = _number("filling_ratio", value)
+    d = _number("filling_ratio", value)  # a dimensionless quantity passes
     if not 0.0 < d < 1.0:
         raise ParameterError(
             f"filling_ratio (delta_F = inner radius of the liquid / cavity radius) must lie in "
@@ -85,8 +97,12 @@ class LiquidFill:
     Raises
     ------
     ParameterError
-        Naming the field: delta_F outside (0, 1), a negative viscosity or mass, neither or
-        inconsistent mass and density, a cavity larger than ``rotor_radius``.
+        Naming the field: not a real number (text, a bool), outside the magnitudes
+        1e-30..1e30 the rotor's scalings carry (:data:`~liquidrotor.model.parameters.MAGNITUDE`;
+        the volume, mass, density and kinematic viscosity that follow too), delta_F outside
+        (0, 1), a negative viscosity or mass, neither or inconsistent mass and density, a
+        cavity larger than ``rotor_radius``. Pint quantities of the field's kind (mm, g, ...)
+        are converted to SI.
 
     Examples
     --------
@@ -111,28 +127,33 @@ class LiquidFill:
 
     def __post_init__(self) -> None:
         set_ = lambda n, v: object.__setattr__(self, n, v)  # noqa: E731
-        set_("radius", _number("radius", self.radius, positive=True))
-        set_("length", _number("length", self.length, positive=True))
+        set_("radius", _number("radius", self.radius, positive=True, unit="m"))
+        set_("length", _number("length", self.length, positive=True, unit="m"))
         set_("filling_ratio", _ratio(self.filling_ratio))
-        set_("viscosity", _number("viscosity", self.viscosity, allow_zero=False))
+        set_("viscosity", _number("viscosity", self.viscosity, allow_zero=False, unit="Pa*s"))
         if self.mass is None and self.density is None:
             raise ParameterError("give the liquid's mass (kg) or its density (kg/m^3)")
-        volume = math.pi * self.radius**2 * (1.0 - self.filling_ratio**2) * self.length
+        volume = _derived(
+            "liquid volume", math.pi * self.radius**2 * (1.0 - self.filling_ratio**2)
+            * self.length, "m^3",
+        )  # fmt: skip
         if self.mass is not None:
-            set_("mass", _number("mass", self.mass, positive=True))
+            set_("mass", _number("mass", self.mass, positive=True, unit="kg"))
         if self.density is not None:
-            set_("density", _number("density", self.density, positive=True))
+            set_("density", _number("density", self.density, positive=True, unit="kg/m**3"))
         if self.mass is None:
-            set_("mass", self.density * volume)
+            set_("mass", _derived("mass", self.density * volume, "kg"))
         elif self.density is None:
-            set_("density", self.mass / volume)
+            set_("density", _derived("density", self.mass / volume, "kg/m^3"))
         elif abs(self.density * volume - self.mass) > 1e-9 * self.mass:
             raise ParameterError(
                 f"mass = {self.mass!r} kg and density = {self.density!r} kg/m^3 disagree: the "
                 f"cavity's liquid volume {volume:.6g} m^3 holds {self.density * volume:.6g} kg"
             )
+        _derived("kinematic viscosity", self.viscosity / self.density, "m^2/s")
         if self.rotor_radius is not None:
-            set_("rotor_radius", _number("rotor_radius", self.rotor_radius, positive=True))
+            set_("rotor_radius",
+                 _number("rotor_radius", self.rotor_radius, positive=True, unit="m"))  # fmt: skip
             if self.radius >= self.rotor_radius:
                 raise ParameterError(
                     f"radius = {self.radius!r} m: the cavity must lie inside the rotor "
@@ -222,6 +243,11 @@ class LiquidFill:
         DimensionlessFill
             delta_F, m_F / (m_B + m_D) and nu_F sqrt(C/g) / a^2.
 
+        Raises
+        ------
+        ParameterError
+            For a rotor that is not Dimensional, or groups outside the magnitudes carried.
+
         Examples
         --------
         >>> import liquidrotor as lr
@@ -230,12 +256,20 @@ class LiquidFill:
         >>> round(f.to_dimensionless(lr.presets.paper()).mass, 4)  # m_F / (m_B + m_D)
         0.6832
         """
+        if not isinstance(rotor, Dimensional):
+            raise ParameterError(
+                f"a LiquidFill (SI) needs a Dimensional rotor to form its groups, got "
+                f"{type(rotor).__name__}; give a DimensionlessFill for a Dimensionless rotor"
+            )
         empty = rotor.variant("empty")
         m = empty.m_B + empty.m_D
         nu_bar = self.kinematic_viscosity * math.sqrt(rotor.C / rotor.g) / self.radius**2
-        return DimensionlessFill(
-            filling_ratio=self.filling_ratio, mass=self.mass / m, viscosity=nu_bar
-        )
+        try:
+            return DimensionlessFill(
+                filling_ratio=self.filling_ratio, mass=self.mass / m, viscosity=nu_bar
+            )
+        except ParameterError as exc:
+            raise ParameterError(f"the filling's groups for this rotor: {exc}") from None
 
 
 @dataclass(frozen=True)

@@ -24,7 +24,7 @@ from typing import ClassVar, Literal
 import numpy as np
 
 from ..bearings import BearingModel, ShortBearing
-from ..errors import ParameterError, ShortBearingWarning
+from ..errors import ParameterError, ShortBearingWarning, shown
 from ..units import (
     hz_to_omega_bar,
     is_quantity,
@@ -66,17 +66,18 @@ MAGNITUDE = (1e-30, 1e30)
 
 def _finite(name: str, value) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
-        raise ParameterError(f"{name} must be a real number, got {value!r}")
+        raise ParameterError(f"{name} must be a real number, got {shown(value)}")
     try:
         v = float(value)
     except OverflowError:
-        raise ParameterError(f"{name} = {value!r} is too large for a float") from None
+        raise ParameterError(f"{name} = {shown(value)} is too large for a float") from None
     if not math.isfinite(v):
         raise ParameterError(f"{name} must be a finite real number, got {value!r}")
     lo, hi = MAGNITUDE
     if v != 0.0 and not lo <= abs(v) <= hi:
         raise ParameterError(
-            f"{name} = {value!r} is outside the magnitudes {lo:g}..{hi:g} the scaling can carry"
+            f"{name} = {shown(value)} is outside the magnitudes {lo:g}..{hi:g} the scaling can "
+            "carry"
         )
     return v
 
