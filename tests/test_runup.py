@@ -111,7 +111,7 @@ def test_bad_input_is_refused():
         lr.runup(p, t_end=1.0, profile=lambda t: math.nan)
     with pytest.raises(ValueError, match=r"sqrt\(g/R_F\)"):
         lr.runup(p, t_end=1.0, f0=1.0)
-    with pytest.raises(TypeError, match="Dimensional rotor"):
+    with pytest.raises(lr.ParameterError, match="Dimensional rotor"):
         lr.runup(p.to_dimensionless(), t_end=1.0)
 
 

@@ -49,6 +49,7 @@ __all__ = [
     "parse_rate",
     "parse_speed",
     "rad_s_to_omega_bar",
+    "rate_to_hz_s",
     "speed_to_hz",
     "speed_to_omega_bar",
     "ureg",
@@ -406,6 +407,36 @@ def speed_to_hz(value, name: str = "speed") -> float:
     if not is_quantity(value):
         return _finite(name, value)
     return _finite(name, _rad_s(value, name) / (2.0 * math.pi), tidy=True)
+
+
+def rate_to_hz_s(value, name: str = "rate"):
+    """A speed change per time (Hz/s, rpm/s, rad/s**2 quantity) in Hz/s; a number is Hz/s.
+
+    Parameters
+    ----------
+    value : float or pint.Quantity
+        The rate; rpm/s counts revolutions (60 rpm/s = 1 Hz/s).
+    name : str, optional
+        The argument's name, used in error messages.
+
+    Returns
+    -------
+    float
+        The rate in Hz/s.
+
+    Raises
+    ------
+    ParameterError
+        For a quantity that is not a speed per time, or a non-finite value.
+
+    Examples
+    --------
+    >>> rate_to_hz_s(Q_(1200, "rpm/s"))
+    20.0
+    """
+    if not is_quantity(value):
+        return _number(name, value)
+    return _finite(name, _rad_s(value, name, power=2) / (2.0 * math.pi), tidy=True)
 
 
 def parse_rate(text: str, default: str = "Hz/s", name: str = "rate") -> float:

@@ -20,6 +20,7 @@ from ..continuation.arclength import Branch, BranchPoint, ContinuationOptions, c
 from ..continuation.codim2 import Codim2Curve, TwoParameterProblem, continue_bifurcation_curve
 from ..continuation.shooting import ShootingError
 from ..continuation.switching import continue_period_doubled as _switch_pd
+from ..errors import ParameterError
 from ..io import rotor_attrs
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless, check_field
 from ..units import omega_bar_range
@@ -92,7 +93,7 @@ def continue_periodic(
     """
     omega_min, omega_max = omega_bar_range(p, omega_min, omega_max)  # Hz, rpm quantities too
     if parameter == "omega_bar" and not omega_min > 0:
-        raise ValueError(f"omega_min must be > 0, got {omega_min!r}")
+        raise ParameterError(f"omega_min must be > 0, got {omega_min!r}")
     problem = rotor_problem(p, parameter, omega_bar)
     return continue_problem(
         problem, omega_min, omega_max, start=start, options=options, progress=progress,

@@ -29,8 +29,10 @@ import numpy as np
 
 from ..continuation.results import Branch
 from ..continuation.shooting import ShootingError
+from ..errors import ParameterError
 from ..model.parameters import Dimensional
 from ..model.profiles import SpeedProfile
+from ..units import check_scalar, is_quantity, rate_to_hz_s, speed_to_hz
 from .branches import continue_periodic
 from .linear import balanced_stability
 from .runup import runup
@@ -285,8 +287,9 @@ def hysteresis(
 
     Raises
     ------
-    ValueError
-        For a speed range or rate that is not positive.
+    ParameterError
+        For a speed range, rate, hold or tolerance that is not a finite number in range
+        (quantities in Hz, rpm, Hz/s, s are converted).
 
     Examples
     --------
@@ -296,10 +299,17 @@ def hysteresis(
     >>> h.status, h.jump_up is None
     ('completed', True)
     """
-    if not (0 < f_min < f_max and math.isfinite(f_max)):
-        raise ValueError(f"need 0 < f_min < f_max, got f_min={f_min!r}, f_max={f_max!r}")
-    if not (rate > 0 and math.isfinite(rate)) or hold < 0:
-        raise ValueError(f"need rate > 0 Hz/s and hold >= 0 s, got {rate!r}, {hold!r}")
+    f_min, f_max = (check_scalar(speed_to_hz(f, n) if is_quantity(f) else f, n, lo=0.0,
+                                 lo_open=True, unit="Hz")
+                    for n, f in (("f_min", f_min), ("f_max", f_max)))  # fmt: skip
+    if not f_min < f_max:
+        raise ParameterError(f"need f_min < f_max, got f_min={f_min!r}, f_max={f_max!r}")
+    rate = check_scalar(rate_to_hz_s(rate) if is_quantity(rate) else rate, "rate", lo=0.0,
+                        lo_open=True, unit="Hz/s")  # fmt: skip
+    hold = check_scalar(hold, "hold", lo=0.0, unit="s")
+    rtol = check_scalar(rtol, "rtol", lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+    if not isinstance(branches, bool):
+        raise ParameterError(f"branches must be True or False, got {branches!r}")
     t1 = (f_max - f_min) / rate
     prof = SpeedProfile.piecewise_linear([0, t1, t1 + hold, 2 * t1 + hold],
                                          [f_min, f_max, f_max, f_min])  # fmt: skip

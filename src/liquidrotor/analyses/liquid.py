@@ -519,4 +519,4 @@ def _dimensionless_fill(rotor, fill) -> DimensionlessFill:
             raise ParameterError("a LiquidFill (SI) needs a Dimensional rotor; "
                                  "use DimensionlessFill with a Dimensionless rotor")  # fmt: skip
         return fill.to_dimensionless(rotor)
-    raise TypeError(f"expected LiquidFill or DimensionlessFill, got {type(fill).__name__}")
+    raise ParameterError(f"expected LiquidFill or DimensionlessFill, got {type(fill).__name__}")

@@ -17,6 +17,7 @@ import numpy as np
 from ..continuation.flow import flow
 from ..continuation.radau import flow_radau
 from ..continuation.shooting import ForcedProblem, PeriodicOrbit, solve_periodic
+from ..errors import ParameterError
 from ..model.kernels import rhs_dimensionless
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless, check_field
 from ..model.systems import ConstantSpeedSystem
@@ -149,7 +150,7 @@ def find_periodic_orbit(
     """
     w = float(speed_to_omega_bar(omega_bar, *rotor_scales(p), "omega_bar"))  # or Hz, rpm
     if not (math.isfinite(w) and w > 0):
-        raise ValueError(f"omega_bar must be a finite number > 0, got {omega_bar!r}")
+        raise ParameterError(f"omega_bar must be a finite number > 0, got {omega_bar!r}")
     return solve_periodic(rotor_problem(p), w, z_guess, **kw)
 
 

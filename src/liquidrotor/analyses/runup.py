@@ -40,6 +40,7 @@ from ..errors import ParameterError, replace_options
 from ..model.parameters import Dimensional
 from ..model.profiles import SpeedProfile
 from ..model.systems import DimensionalSystem
+from ..units import OMEGA_BAR_RANGE, check_scalar, is_quantity, rate_to_hz_s, speed_to_hz
 from .linear import equilibrium
 from .runup_dataset import Outcome, Setup, runup_dataset
 from .runup_integrator import STATUS_NAMES, RunupParams
@@ -108,23 +109,26 @@ class RunupOptions:
     controller: str = "predictive"
 
     def __post_init__(self) -> None:
-        if not (0.0 < self.rtol < 1.0):
-            raise ParameterError(f"rtol must be in (0, 1), got {self.rtol!r}")
+        set_ = lambda n, v: object.__setattr__(self, n, v)  # noqa: E731
+        set_("rtol", check_scalar(self.rtol, "rtol", lo=0.0, hi=1.0, lo_open=True, hi_open=True))
+        set_("fs_out", check_scalar(self.fs_out, "fs_out", lo=0.0, lo_open=True, unit="Hz"))
+        set_("chunk", check_scalar(self.chunk, "chunk", lo=0.0, lo_open=True, unit="s"))
+        for name, least in (("snapshot_revs", 1), ("samples_per_rev", 8)):
+            set_(name, check_scalar(getattr(self, name), name, lo=least, integer=True))
+        if isinstance(self.snapshots, str | bytes) or not hasattr(self.snapshots, "__iter__"):
+            raise ParameterError(f"snapshots must be omega_bar values, got {self.snapshots!r}")
+        set_("snapshots", tuple(
+            check_scalar(w, "snapshots", lo=OMEGA_BAR_RANGE[0], hi=OMEGA_BAR_RANGE[1])
+            for w in self.snapshots
+        ))  # fmt: skip
         if self.atol is not None:
             a = np.atleast_1d(np.asarray(self.atol, dtype=float))
             if not np.all(np.isfinite(a)) or np.any(a <= 0.0):
                 raise ParameterError(f"atol must be finite and > 0, got {self.atol!r}")
-        if not (math.isfinite(self.fs_out) and self.fs_out > 0.0):
-            raise ParameterError(f"fs_out must be > 0 Hz, got {self.fs_out!r}")
         if self.eps_contact is not None and not (
             isinstance(self.eps_contact, int | float) and 0.0 < self.eps_contact < math.inf
         ):
             raise ParameterError(f"eps_contact must be > 0, got {self.eps_contact!r}")
-        if self.snapshot_revs < 1 or self.samples_per_rev < 8:
-            raise ParameterError("snapshot_revs must be >= 1 and samples_per_rev >= 8")
-        if not (self.chunk > 0.0):
-            raise ParameterError(f"chunk must be > 0 s, got {self.chunk!r}")
-        object.__setattr__(self, "snapshots", tuple(float(w) for w in self.snapshots))
         object.__setattr__(self, "method", ig.method_named(self.method).name)
         if self.controller not in ig.control.KINDS:
             raise ParameterError(
@@ -224,12 +228,14 @@ def runup(
 
     Raises
     ------
-    TypeError
-        If the rotor is not :class:`Dimensional`.
+    ParameterError
+        If the rotor is not :class:`Dimensional`, or an option is not a finite number in its
+        range (quantities in s, Hz, Hz/s are converted; bools, text are refused).
     ParameterError
         For an end time <= 0, a negative or non-finite speed profile, a start
         speed at or below sqrt(g / R_F) for a filled rotor, or a ``state0`` of the wrong
-        length, not finite, or with the journal outside the bearing model's domain.
+        length, not finite, beyond :data:`STATE0_LIMIT` times the state's scale, or with the
+        journal outside the bearing model's domain.
 
     Examples
     --------
@@ -239,11 +245,11 @@ def runup(
     ('completed', True)
     """
     _check_rotor(rotor)
-    t_end = float(t_end)
-    if not (math.isfinite(t_end) and t_end > 0.0):
-        raise ParameterError(
-            f"t_end must be a finite time > 0 s (the run starts at 0), got {t_end!r}"
-        )
+    t_end = check_scalar(t_end, "t_end", lo=0.0, lo_open=True, unit="s")  # the run starts at 0
+    if profile is None:  # the ramp's start speed and rate, as numbers (Hz, Hz/s) or quantities
+        f0 = check_scalar(speed_to_hz(f0, "f0") if is_quantity(f0) else f0, "f0", unit="Hz")
+        rate = check_scalar(rate_to_hz_s(rate, "rate") if is_quantity(rate) else rate, "rate",
+                            unit="Hz/s")  # fmt: skip
     given = {k: v for k, v in (("rtol", rtol), ("atol", atol)) if v is not None}
     opts = replace_options(options or RunupOptions(), "runup", **given, **option_kw)
     prof = _speed_profile(profile, f0, rate, t_end)
@@ -276,6 +282,7 @@ def _given_state(setup, state0) -> np.ndarray:
         )
     if not np.all(np.isfinite(y)):
         raise ParameterError(f"state0 must be finite, got {y.tolist()}")
+    _physical_state(setup, y, labels)
     b = setup.rotor.bearing
     eps = math.hypot(y[0], y[1]) / setup.rotor.C
     if b.outside_domain(eps):
@@ -284,6 +291,25 @@ def _given_state(setup, state0) -> np.ndarray:
             f"bearing's domain (eps_B {'<=' if b.eps_inclusive else '<'} {b.eps_limit:g})"
         )
     return y
+
+
+#: Largest displacement (clearances) and velocity (clearances times the top speed) of a
+#: ``state0``: a rotor far beyond them is no state of the bearing model.
+STATE0_LIMIT = 1e3
+
+
+def _physical_state(setup, y: np.ndarray, labels) -> None:
+    """Refuse a ``state0`` no bearing could hold: coordinates and speeds beyond STATE0_LIMIT."""
+    n, C = setup.sys.n_dof, setup.rotor.C
+    w = max(setup.omega_max, 1.0)
+    scale = [C] * n + [C * w] * n + ([math.inf, w] if setup.rotor.is_filled else [])
+    for label, v, s in zip(labels, y, scale, strict=True):
+        if abs(v) > STATE0_LIMIT * s:
+            raise ParameterError(
+                f"state0: {label} = {v:.4g} is not a state of the rotor (beyond "
+                f"{STATE0_LIMIT:g} times its scale {s:.4g}: clearances, clearances times the "
+                "top speed, the top speed)"
+            )
 
 
 #: Largest memory a run-up's results may take (series, snapshots, envelope), bytes.
@@ -323,7 +349,7 @@ def _liquid_limit(rotor: Dimensional, prof: SpeedProfile, t_end: float) -> float
 
 def _check_rotor(rotor) -> None:
     if not isinstance(rotor, Dimensional):
-        raise TypeError(
+        raise ParameterError(
             f"runup needs a Dimensional rotor (SI units), got {type(rotor).__name__}; "
             "a Dimensionless rotor has no clearance or gravity to set the time scale"
         )
@@ -338,7 +364,7 @@ def _speed_profile(profile, f0: float, rate: float, t_end: float) -> SpeedProfil
     elif callable(profile):
         prof = SpeedProfile.function(profile, t_end)
     else:
-        raise TypeError(f"profile must be a SpeedProfile or a callable, got {type(profile)!r}")
+        raise ParameterError(f"profile must be a SpeedProfile or a callable, got {type(profile)!r}")
     prof.check(t_end)
     return prof
 
