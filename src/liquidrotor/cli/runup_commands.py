@@ -123,7 +123,7 @@ def runup(
     out: OutOpt = Path("results/runup"),
 ) -> None:  # fmt: skip
     """Run-up simulation: a NetCDF file per variant, envelopes, orbits and run-up views."""
-    from ..units import parse_rate, parse_speed, speed_to_hz
+    from ..units import check_scalar, parse_rate, parse_speed, speed_to_hz
 
     p = load(rotor, bearing)
     names = variants(p, variant)
@@ -131,6 +131,13 @@ def runup(
         fail("a run-up needs a [dimensional] rotor (SI units)")
     u = Units(p, speed_unit, length_unit)
     with checking():
+        wall = {"--contact-stiffness": (contact_stiffness, 1e9),
+                "--contact-damping": (contact_damping, 2e3), "--friction": (friction, 0.1),
+                "--min-film": (min_film, 0.01)}  # fmt: skip
+        for name, (v, default) in wall.items():
+            check_scalar(v, name)  # nan, inf refused even where they would not be used
+            if not contact and v != default:
+                raise ParameterError(f"{name} applies to the bearing wall: add --contact")
         if contact:
             p = with_contact(p, contact_stiffness, contact_damping, friction, min_film)
         q0 = parse_speed(f0, default="Hz", name="--f0")

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterError
+from ..units import check_scalar
 from .kinds import Classified, Event, resolve
 from .shooting import MAX_STEPS, ShootingError
 
@@ -123,6 +124,12 @@ class ContinuationOptions:
     stall_points: int = 0
 
     def __post_init__(self) -> None:
+        for name in ("ds", "ds_min", "ds_max", "newton_tol", "locate_tol"):  # real numbers only
+            object.__setattr__(self, name, check_scalar(getattr(self, name), name))
+        for name in ("max_points", "newton_max_iter", "segments"):  # whole numbers only
+            object.__setattr__(self, name, check_scalar(getattr(self, name), name, integer=True))
+        if self.nsteps is not None:
+            object.__setattr__(self, "nsteps", check_scalar(self.nsteps, "nsteps", integer=True))
         if not (0 < self.ds_min <= self.ds <= self.ds_max and math.isfinite(self.ds_max)):
             raise ParameterError(
                 f"need 0 < ds_min <= ds <= ds_max, got {self.ds_min}, {self.ds}, {self.ds_max}"
