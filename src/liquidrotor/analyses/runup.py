@@ -293,22 +293,22 @@ def _given_state(setup, state0) -> np.ndarray:
     return y
 
 
-#: Largest displacement (clearances) and velocity (clearances times the top speed) of a
-#: ``state0``: a rotor far beyond them is no state of the bearing model.
+#: Largest displacement (clearances) and velocity (clearances times the top speed or sqrt(g/C),
+#: the larger) of a ``state0``: a rotor far beyond them is no state of the bearing model.
 STATE0_LIMIT = 1e3
 
 
 def _physical_state(setup, y: np.ndarray, labels) -> None:
     """Refuse a ``state0`` no bearing could hold: coordinates and speeds beyond STATE0_LIMIT."""
     n, C = setup.sys.n_dof, setup.rotor.C
-    w = max(setup.omega_max, 1.0)
+    w = max(setup.omega_max, math.sqrt(setup.rotor.g / C))  # the top speed or sqrt(g/C)
     scale = [C] * n + [C * w] * n + ([math.inf, w] if setup.rotor.is_filled else [])
     for label, v, s in zip(labels, y, scale, strict=True):
         if abs(v) > STATE0_LIMIT * s:
             raise ParameterError(
                 f"state0: {label} = {v:.4g} is not a state of the rotor (beyond "
-                f"{STATE0_LIMIT:g} times its scale {s:.4g}: clearances, clearances times the "
-                "top speed, the top speed)"
+                f"{STATE0_LIMIT:g} times its scale {s:.4g}: the clearance, the clearance times "
+                "the top speed or sqrt(g/C), that speed)"
             )
 
 
