@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 import pint
 
-from .errors import ParameterError
+from .errors import ParameterError, shown
 
 __all__ = [
     "LENGTH_UNITS",
@@ -316,19 +316,20 @@ def check_scalar(value, name: str, *, lo: float | None = None, hi: float | None 
     if isinstance(value, bool | np.bool_) or not isinstance(
         value, int | float | np.integer | np.floating
     ):
-        raise ParameterError(f"{name} must be a real number, got {value!r}")
+        raise ParameterError(f"{name} must be a real number, got {shown(value)}")
     try:
         v = float(value)
     except OverflowError:
-        raise ParameterError(f"{name} = {value!r} is too large for a float") from None
+        raise ParameterError(f"{name} = {shown(value)} is too large for a float") from None
     if not math.isfinite(v):
-        raise ParameterError(f"{name} must be finite, got {value!r}")
+        raise ParameterError(f"{name} must be a finite real number, got {shown(value)}")
     if integer and not v.is_integer():
-        raise ParameterError(f"{name} must be a whole number, got {value!r}")
+        raise ParameterError(f"{name} must be a whole number, got {shown(value)}")
+    got = shown(value)
     if lo is not None and (v < lo or (lo_open and v == lo)):
-        raise ParameterError(f"{name} must be {'>' if lo_open else '>='} {lo:g}, got {value!r}")
+        raise ParameterError(f"{name} must be {'>' if lo_open else '>='} {lo:g}, got {got}")
     if hi is not None and (v > hi or (hi_open and v == hi)):
-        raise ParameterError(f"{name} must be {'<' if hi_open else '<='} {hi:g}, got {value!r}")
+        raise ParameterError(f"{name} must be {'<' if hi_open else '<='} {hi:g}, got {got}")
     return int(v) if integer else v
 
 
@@ -467,8 +468,7 @@ def parse_rate(text: str, default: str = "Hz/s", name: str = "rate") -> float:
     20.0
     """
     num, unit = _split(text, name)
-    q = Q_(num, _unit(unit or default, name, text))
-    return _finite(name, _rad_s(q, name, power=2) / (2.0 * math.pi), tidy=True)
+    return rate_to_hz_s(Q_(num, _unit(unit or default, name, text)), name)
 
 
 def rotor_scales(rotor) -> tuple[float | None, float | None]:

@@ -21,11 +21,10 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import ClassVar, Literal
 
-import numpy as np
-
 from ..bearings import BearingModel, ShortBearing
 from ..errors import ParameterError, ShortBearingWarning, shown
 from ..units import (
+    check_scalar,
     hz_to_omega_bar,
     is_quantity,
     omega_bar_to_hz,
@@ -65,14 +64,7 @@ MAGNITUDE = (1e-30, 1e30)
 
 
 def _finite(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
-        raise ParameterError(f"{name} must be a real number, got {shown(value)}")
-    try:
-        v = float(value)
-    except OverflowError:
-        raise ParameterError(f"{name} = {shown(value)} is too large for a float") from None
-    if not math.isfinite(v):
-        raise ParameterError(f"{name} must be a finite real number, got {value!r}")
+    v = check_scalar(value, name)  # a real, finite number: not text, not a bool
     lo, hi = MAGNITUDE
     if v != 0.0 and not lo <= abs(v) <= hi:
         raise ParameterError(
