@@ -185,7 +185,7 @@ def test_equilibrium_at_any_speed_is_finite_or_a_parameter_error(w):
     (lambda: lr.runup(_EMPTY, t_end=True), "t_end must be a real number"),
     (lambda: lr.runup(_EMPTY, f0=Q_(400, "kg")), "f0"),
     (lambda: lr.runup(_EMPTY, rate="20"), "rate"),
-    (lambda: lr.runup(_EMPTY, t_end=0.01, snapshots=(math.nan,)), "snapshots must be finite"),
+    (lambda: lr.runup(_EMPTY, t_end=0.01, snapshots=(math.nan,)), "snapshots must be a finite"),
     (lambda: lr.runup(_EMPTY, t_end=0.01, samples_per_rev=64.5), "whole number"),
     (lambda: lr.runup(_EMPTY.to_dimensionless(), t_end=0.01), "Dimensional rotor"),
     (lambda: lr.hysteresis(_EMPTY, 405, 400), "f_min < f_max"),
