@@ -21,11 +21,10 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import ClassVar, Literal
 
-import numpy as np
-
 from ..bearings.base import BearingModel
-from ..errors import ParameterError, ShortBearingWarning
+from ..errors import ParameterError, ShortBearingWarning, shown
 from ..units import (
+    check_scalar,
     hz_to_omega_bar,
     is_quantity,
     omega_bar_to_hz,
@@ -73,18 +72,12 @@ MAGNITUDE = (1e-30, 1e30)
 
 
 def _finite(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
-        raise ParameterError(f"{name} must be a real number, got {value!r}")
-    try:
-        v = float(value)
-    except OverflowError:
-        raise ParameterError(f"{name} = {value!r} is too large for a float") from None
-    if not math.isfinite(v):
-        raise ParameterError(f"{name} must be a finite real number, got {value!r}")
+    v = check_scalar(value, name)  # a real, finite number: not text, not a bool
     lo, hi = MAGNITUDE
     if v != 0.0 and not lo <= abs(v) <= hi:
         raise ParameterError(
-            f"{name} = {value!r} is outside the magnitudes {lo:g}..{hi:g} the scaling can carry"
+            f"{name} = {shown(value)} is outside the magnitudes {lo:g}..{hi:g} the scaling can "
+            "carry"
         )
     return v
 
