@@ -14,6 +14,7 @@ from .campbell import CampbellDiagram, campbell
 from .masses import Disk, PointMass
 from .material import STEEL, Material
 from .modes import Modes, modes
+from .reduction import ReducedModel, ReductionReport, reduce_structure
 from .shaft import SHEAR_COEFFICIENTS, ShaftElement, shear_coefficient
 from .stations import COEFFICIENTS, BearingElement, Support
 
@@ -31,10 +32,13 @@ __all__ = [
     "Modes",
     "Node",
     "PointMass",
+    "ReducedModel",
+    "ReductionReport",
     "ShaftElement",
     "Structure",
     "Support",
     "campbell",
     "modes",
+    "reduce_structure",
     "shear_coefficient",
 ]
