@@ -538,6 +538,10 @@ def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_spe
     with threadpool_limits(1, "blas"):
         try:
             cho = scipy.linalg.cho_factor(Kii, check_finite=False)
+            # a free rigid-body motion leaves a pivot at round-off instead of failing
+            pivots = np.diag(cho[0]) ** 2 / np.maximum(np.diag(Kii), 1e-300)
+            if pivots.size and pivots.min() < 1e-10:
+                raise np.linalg.LinAlgError
         except np.linalg.LinAlgError:
             raise ParameterError(
                 f"reduce_structure: the boundary nodes {list(bnodes)} do not hold the shaft "
