@@ -47,6 +47,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import scipy.linalg
@@ -230,7 +231,14 @@ class ReducedModel:
     C: np.ndarray = field(repr=False)
     G: np.ndarray = field(repr=False)
     K: np.ndarray = field(repr=False)
-    _rows: np.ndarray = field(repr=False, default=None)  # full index -> reduced index or -1
+
+    @cached_property
+    def _rows(self) -> np.ndarray:
+        """Reduced index of each full dof (-1 for an interior one)."""
+        rows = np.full(self.structure.n_dof, -1)
+        for k, d in enumerate(self.boundary):
+            rows[self.structure.dof_index(d)] = k
+        return rows
 
     @property
     def n(self) -> int:
@@ -508,8 +516,7 @@ def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_spe
     n = structure.n_dof
     if method == "none":
         return ReducedModel(structure, np.eye(n), structure.dofs, structure.dofs,
-                            bnodes, np.zeros(0), np.inf, np.inf, "none", Ms, Cs, Gs, Ks,
-                            np.arange(n))  # fmt: skip
+                            bnodes, np.zeros(0), np.inf, np.inf, "none", Ms, Cs, Gs, Ks)
     given = [k for k, v in (("top_speed", top_speed), ("cutoff", cutoff), ("n_modes", n_modes))
              if v is not None]  # fmt: skip
     if len(given) != 1:
@@ -573,10 +580,8 @@ def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_spe
     T[np.ix_(i, nb + np.arange(nm))] = Phi
     with threadpool_limits(1, "blas"):
         Mr, Cr, Gr, Kr = (T.T @ X @ T for X in (Ms, Cs, Gs, Ks))
-    rows = np.full(n, -1)
-    rows[b] = np.arange(nb)
     bdofs = tuple(structure.dofs[k] for k in b)
     names = bdofs + tuple(f"mode{k + 1}" for k in range(nm))
     return ReducedModel(structure, T, names, bdofs, bnodes, omega, float(wc),
                         float(wc) / float(factor), method,
-                        (Mr + Mr.T) / 2, Cr, Gr, (Kr + Kr.T) / 2, rows)  # fmt: skip
+                        (Mr + Mr.T) / 2, Cr, Gr, (Kr + Kr.T) / 2)  # fmt: skip
