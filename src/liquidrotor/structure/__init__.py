@@ -22,6 +22,7 @@ from .linearise import linearised
 from .masses import Disk, PointMass
 from .material import STEEL, Material
 from .modes import Modes, modes
+from .reduction import ReducedModel, ReductionReport, reduce_structure
 from .shaft import SHEAR_COEFFICIENTS, ShaftElement, shear_coefficient
 from .stability import StabilityMargin, stability_margin
 from .statics import GRAVITY, StaticEquilibrium, equilibrium, gravity_load
@@ -46,6 +47,8 @@ __all__ = [
     "Modes",
     "Node",
     "PointMass",
+    "ReducedModel",
+    "ReductionReport",
     "ShaftElement",
     "StabilityMargin",
     "StaticEquilibrium",
@@ -59,6 +62,7 @@ __all__ = [
     "gravity_load",
     "linearised",
     "modes",
+    "reduce_structure",
     "shear_coefficient",
     "stability_margin",
     "unbalance_response",
