@@ -12,6 +12,11 @@ or ``[dimensionless]`` with the fields of :class:`~liquidrotor.Dimensionless`, a
 optionally a ``[bearing]`` table (``model = "short" | "finite" | "linear" | "rigid"`` and
 the fields of that model, :mod:`liquidrotor.bearings`; short when absent) and a ``[contact]``
 table that adds the bearing wall (:class:`~liquidrotor.bearings.ContactBearing`).
+A file with arrays of element tables (``[nodes]``, ``[material.<name>]``, ``[[shaft]]``,
+``[[disk]]``, ``[[bearing]]``, ``[[support]]``, ``[[point_mass]]``) is a general rotor and
+loads as a :class:`~liquidrotor.structure.Structure` (:mod:`liquidrotor.structure.toml_form`);
+:func:`read_ross` and :func:`write_ross` read and write ROSS's rotor files
+(:mod:`liquidrotor.structure.ross`: the axis mapping and what is refused).
 Unknown or missing keys are errors; floats are written with ``repr`` so that a
 round trip is exact. Result files are written to a temporary name and renamed
 when complete, so no half-written file is left behind.
@@ -34,6 +39,9 @@ from .errors import OutputLocationError, OutputWriteError, ParameterError, check
 from .files import PART, atomic_write, process_alive, remove_stale_temporaries
 from .model.fill import DimensionlessFill, LiquidFill
 from .model.parameters import Dimensional, Dimensionless, numeric_fields
+from .structure import Structure
+from .structure.ross import ross_rotor_to_dict, structure_from_ross, structure_to_ross
+from .structure.toml_form import is_structure_dict, structure_from_dict, structure_to_dict
 
 __all__ = [
     "fill_from_dict",
@@ -42,6 +50,7 @@ __all__ = [
     "load_rotor",
     "prepare_output_dir",
     "process_alive",
+    "read_ross",
     "read_toml",
     "remove_stale_parts",
     "rotor_attrs",
@@ -51,6 +60,7 @@ __all__ = [
     "save_rotor",
     "write_csv",
     "write_netcdf",
+    "write_ross",
 ]
 
 _TABLES = {"dimensional": Dimensional, "dimensionless": Dimensionless}
@@ -241,7 +251,7 @@ def read_toml(path: str | os.PathLike, what: str = "file") -> dict:
         raise ParameterError(f"{path}: not valid TOML: nested too deeply") from None
 
 
-def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless:
+def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless | Structure:
     """Read a rotor from a TOML file.
 
     Parameters
@@ -251,7 +261,9 @@ def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless:
 
     Returns
     -------
-    Dimensional or Dimensionless
+    Dimensional, Dimensionless or Structure
+        The paper's rotor (``[dimensional]`` / ``[dimensionless]``), or a general rotor
+        (arrays of element tables, :mod:`liquidrotor.structure.toml_form`).
 
     Raises
     ------
@@ -266,7 +278,10 @@ def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless:
     >>> load_rotor(presets.paper_toml()).is_filled
     True
     """
-    return rotor_from_dict(read_toml(path, "rotor file"), source=str(path))
+    data = read_toml(path, "rotor file")
+    if is_structure_dict(data):
+        return structure_from_dict(data, source=str(path))
+    return rotor_from_dict(data, source=str(path))
 
 
 def remove_stale_parts(folder: str | os.PathLike) -> list[Path]:
@@ -371,14 +386,14 @@ def _write_failure(path: Path, exc: BaseException) -> str:
 
 
 def save_rotor(
-    rotor: Dimensional | Dimensionless, path: str | os.PathLike, description: str = ""
+    rotor: Dimensional | Dimensionless | Structure, path: str | os.PathLike, description: str = ""
 ) -> Path:
     """Write a rotor to a TOML file (exact round trip with :func:`load_rotor`).
 
     Parameters
     ----------
-    rotor : Dimensional or Dimensionless
-        The rotor.
+    rotor : Dimensional, Dimensionless or Structure
+        The rotor (a Structure is written in its TOML form of element tables).
     path : str or path
         The TOML file to write (its folder is created; written atomically).
     description : str, optional
@@ -397,7 +412,95 @@ def save_rotor(
     >>> load_rotor(f) == presets.paper()
     True
     """
+    if isinstance(rotor, Structure):
+        return _write_toml(structure_to_dict(rotor), path, description)
     return _write_toml(rotor_to_dict(rotor), path, description)
+
+
+def read_ross(path_or_rotor, interpolation: str = "pchip") -> Structure:
+    """A general rotor from a ROSS rotor file (``ross.Rotor.save``) or a ``ross.Rotor``.
+
+    ROSS's axes (x horizontal, y up) become the package's (x down, y horizontal):
+    x_ours = -y_ROSS, y_ours = x_ROSS, so kxx_ours = kyy_ROSS, kyy_ours = kxx_ROSS,
+    kxy_ours = -kyx_ROSS, kyx_ours = -kxy_ROSS (and the same for damping). Bearing and seal
+    tables are interpolated exactly through their points (ROSS 2.x smooths them with a
+    spline, so its coefficients drift slightly). What cannot be mapped (couplings, gears,
+    magnetic, ball, roller or thrust bearings, added mass, axial data, ...) is refused;
+    :mod:`liquidrotor.structure.ross` has the details.
+
+    Parameters
+    ----------
+    path_or_rotor : str, path or ross.Rotor
+        The TOML file, or a ROSS rotor object (read by its attributes; ROSS need not be
+        imported by this package).
+    interpolation : {"pchip", "linear"}, optional
+        How bearing and seal tables are interpolated between their points.
+
+    Returns
+    -------
+    Structure
+        Nodes ``n0``, ``n1``, ... numbered as ROSS numbers them.
+
+    Raises
+    ------
+    FileNotFoundError
+        If the file does not exist.
+    ParameterError
+        Naming the element's table for anything that cannot be mapped or is out of range.
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> import liquidrotor as lr
+    >>> f = Path(lr.__file__).parents[2] / "tests" / "data" / "ross_compressor_example.toml"
+    >>> s = read_ross(f) if f.exists() else None
+    >>> s is None or (len(s.node_order), len(s.bearings)) == (56, 14)
+    True
+    """
+    if isinstance(path_or_rotor, str | os.PathLike):
+        return structure_from_ross(read_toml(path_or_rotor, "ROSS rotor file"),
+                                   str(path_or_rotor), interpolation)  # fmt: skip
+    return structure_from_ross(ross_rotor_to_dict(path_or_rotor), "ross.Rotor", interpolation)
+
+
+def write_ross(structure: Structure, path: str | os.PathLike) -> Path:
+    """Write a general rotor as a ROSS rotor file that ``ross.Rotor.load`` reads.
+
+    The axes are mapped back (:func:`read_ross`); a support becomes a PointMass on a link
+    node with a BearingElement to the ground. ROSS will smooth bearing tables with its spline
+    and extrapolate them beyond their ends, where this package holds the end values.
+
+    Parameters
+    ----------
+    structure : Structure
+        The rotor.
+    path : str or path
+        The TOML file (written atomically).
+
+    Returns
+    -------
+    Path
+        The file written.
+
+    Raises
+    ------
+    ParameterError
+        For what ROSS cannot hold (a shaft element that skips a node, Hutchinson's shear
+        coefficient, a disk's imbalance).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from liquidrotor.structure import Structure, ShaftElement, BearingElement
+    >>> s = Structure({"a": 0.0, "b": 1.0}, [ShaftElement("a", "b", d_out=0.05)],
+    ...               bearings=[BearingElement("a", kxx=1e6), BearingElement("b", kxx=1e6)])
+    >>> f = write_ross(s, pathlib.Path(tempfile.mkdtemp()) / "ross.toml")
+    >>> read_ross(f).bearings[1].kxx
+    1000000.0
+    """
+    if not isinstance(structure, Structure):
+        raise ParameterError(f"write_ross: expected a Structure, got {type(structure).__name__}")
+    return _write_toml(structure_to_ross(structure), path, "")
 
 
 def _write_toml(data: dict, path: str | os.PathLike, description: str) -> Path:
