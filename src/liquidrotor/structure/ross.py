@@ -500,8 +500,10 @@ def structure_to_ross(structure: Structure) -> dict:
     ------
     ParameterError
         For what ROSS cannot hold: a shaft element that skips a node, Hutchinson's shear
-        coefficient (ROSS's differs), or a disk's imbalance (ROSS takes imbalances as
-        arguments of its unbalance response, not in the rotor).
+        coefficient (ROSS's differs), a disk's imbalance (ROSS takes imbalances as
+        arguments of its unbalance response, not in the rotor), or a point mass of unequal
+        x and y masses away from a bearing (ROSS places point masses at bearings only; one
+        of equal masses is written as a DiskElement without inertia, the same lateral model).
 
     Examples
     --------
@@ -524,7 +526,7 @@ def structure_to_ross(structure: Structure) -> dict:
                                  f"spans {e.left!r} to {e.right!r}")  # fmt: skip
         if e.shear_method != "cowper":
             raise ParameterError(f"{where}: shear_method {e.shear_method!r} cannot be written: "
-                                 "ROSS's 'hutchinson' differs from Hutchinson's formula")  # fmt: skip
+                                 "ROSS's 'hutchinson' differs from Hutchinson's")  # fmt: skip
         m = e.material
         tag = _unique(f"ShaftElement {i}", used)
         out[f"ShaftElement_{tag}"] = {
@@ -538,7 +540,7 @@ def structure_to_ross(structure: Structure) -> dict:
     for i, d in enumerate(structure.disks):
         if d.imbalance != 0.0:
             raise ParameterError(f"disks[{i}] ({d.tag}): an imbalance cannot be written to a "
-                                 "ROSS rotor (give it to ROSS's run_unbalance_response)")  # fmt: skip
+                                 "ROSS rotor (give it to run_unbalance_response)")  # fmt: skip
         tag = _unique(d.tag, used)
         out[f"DiskElement_{tag}"] = {"n": order[d.node], "m": d.m, "Id": d.Id, "Ip": d.Ip,
                                      "tag": tag}  # fmt: skip
@@ -557,12 +559,21 @@ def structure_to_ross(structure: Structure) -> dict:
     for s in structure.supports:
         p = link[s.name]
         tag = _unique(s.name, used)
-        out[f"PointMass_{tag}"] = {"n": p, "m": s.m, "mx": s.m_y, "my": s.m, "tag": tag}
+        out[f"PointMass_{tag}"] = {"n": p, "m": s.m, "mx": s.m_y, "my": s.m, "mz": s.m,
+                                   "tag": tag}  # mz: ROSS needs an axial mass too
         tag = _unique(f"{s.name} support", used)
         out[f"BearingElement_{tag}"] = {"n": p, "kxx": s.kyy, "kyy": s.kxx, "cxx": s.cyy,
                                         "cyy": s.cxx, "tag": tag}  # fmt: skip
-    for p in structure.point_masses:
+    beared = {b.node for b in structure.bearings}
+    for i, p in enumerate(structure.point_masses):
         tag = _unique(f"PointMass {p.node}", used)
-        out[f"PointMass_{tag}"] = {"n": order[p.node], "m": p.m, "mx": p.m_y, "my": p.m,
-                                   "tag": tag}  # fmt: skip
+        if p.m == p.m_y:  # ROSS places point masses only at bearings: a disk without inertia
+            out[f"DiskElement_{tag}"] = {"n": order[p.node], "m": p.m, "Id": 0.0, "Ip": 0.0,
+                                         "tag": tag}  # fmt: skip
+        elif p.node in beared:
+            out[f"PointMass_{tag}"] = {"n": order[p.node], "m": p.m, "mx": p.m_y, "my": p.m,
+                                       "mz": p.m, "tag": tag}  # fmt: skip
+        else:
+            raise ParameterError(f"point_masses[{i}] (at {p.node!r}): ROSS takes a point mass "
+                                 "of unequal x and y masses only at a bearing's node")  # fmt: skip
     return out

@@ -181,7 +181,7 @@ def _materials(source: str, data) -> dict[str, Material]:
 def _material(where: str, mats: dict, v) -> Material:
     name = _name(where, v)
     if name not in mats:
-        check_keys(where.rsplit(".", 1)[0], [name], mats, noun="material")
+        check_keys(where, [name], mats, noun="material")
     return mats[name]
 
 
