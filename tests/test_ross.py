@@ -294,3 +294,23 @@ def test_ross_shaft_data_without_counterpart_is_refused():
     t.update(alpha=0.0, shear_method_calc="hutchinson")
     with pytest.raises(ParameterError, match="hutchinson"):
         structure_from_ross(data)
+
+
+# --------------------------------------------------------------------------------- CLI
+def test_convert_ross_command(tmp_path):
+    from typer.testing import CliRunner
+
+    from liquidrotor.cli import app
+
+    runner = CliRunner()
+    out = tmp_path / "compressor.toml"
+    res = runner.invoke(app, ["convert-ross", str(COMPRESSOR), str(out)])
+    assert res.exit_code == 0, res.output
+    assert same(load_rotor(out), read_ross(COMPRESSOR))
+    bad = tmp_path / "bad.toml"
+    bad.write_text('ross_version = "2.3.0"\n["GearElement_g"]\nn = 0\n')
+    res = runner.invoke(app, ["convert-ross", str(bad), str(tmp_path / "x.toml")])
+    assert res.exit_code == 2
+    lines = [x for x in res.output.splitlines() if x.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error: ") and "GearElement" in lines[0]
+    assert not (tmp_path / "x.toml").exists()

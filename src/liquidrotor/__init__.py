@@ -57,7 +57,7 @@ from .continuation import (
     continue_bifurcation_curve,
 )
 from .errors import BearingContactError, ParameterError, ShortBearingWarning
-from .io import load_rotor, save_rotor
+from .io import load_rotor, read_ross, save_rotor, write_ross
 from .model import presets
 from .model.fill import DimensionlessFill, LiquidFill
 from .model.matrices import matrices
@@ -156,6 +156,7 @@ __all__ = [
     "postprocess",
     "presets",
     "rad_s_to_omega_bar",
+    "read_ross",
     "reproduce",
     "runup",
     "runup_variants",
@@ -167,4 +168,5 @@ __all__ = [
     "torus_section",
     "unbalance_response",
     "ureg",
+    "write_ross",
 ]

@@ -11,7 +11,8 @@ take units (``300Hz``, ``18000rpm``; plain numbers are in ``--speed-unit``). See
 * :mod:`.branch_commands` - ``bifurcation``, ``ns-curve``; :mod:`.hysteresis_commands` -
   ``hysteresis`` (issue 13);
 * :mod:`.study_commands` - ``sweep``, ``reproduce``, ``bearing``, ``preset``;
-* :mod:`.liquid_commands` - ``liquid`` (the liquid from its physical data, issue 12).
+* :mod:`.liquid_commands` - ``liquid`` (the liquid from its physical data, issue 12);
+* :mod:`.ross_commands` - ``convert-ross`` (a ROSS rotor file as our TOML form).
 
 A new command is a function decorated with ``@app.command()`` (``from .app import app``) in
 one of these modules or a new one imported below.
@@ -26,6 +27,7 @@ from . import (  # noqa: F401  (they register their commands)
     hysteresis_commands,
     linear_commands,
     liquid_commands,
+    ross_commands,
     runup_commands,
     study_commands,
     views,
