@@ -82,6 +82,7 @@ def _apply(code: str, subs, line: int) -> str:
 @pytest.fixture
 def workdir(tmp_path, monkeypatch):
     (tmp_path / "docs").symlink_to(ROOT / "docs")
+    (tmp_path / "tests").symlink_to(ROOT / "tests")  # data files the README reads
     monkeypatch.chdir(tmp_path)
     monkeypatch.setenv("LIQUIDROTOR_CACHE", str(tmp_path.parent / "readme_tables"))
     return tmp_path
