@@ -23,7 +23,7 @@ import argparse
 import json
 import statistics
 import subprocess
-import time
+import timeit
 from pathlib import Path
 
 import numpy as np
@@ -54,12 +54,7 @@ print(json.dumps({"campbell": statistics.median(times), "modal": time.perf_count
 
 
 def median_time(fn, repeats: int) -> float:
-    samples = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        samples.append(time.perf_counter() - t0)
-    return statistics.median(samples)
+    return statistics.median(timeit.repeat(fn, number=1, repeat=repeats))
 
 
 def ross_times(ross_python: str | None, k: int) -> dict | None:
