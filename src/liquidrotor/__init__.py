@@ -52,7 +52,7 @@ _EXPORTS: dict[str, tuple[str, ...]] = {
         "ShootingError", "continue_bifurcation_curve",
     ),
     ".errors": ("BearingContactError", "ParameterError", "ShortBearingWarning"),
-    ".io": ("load_rotor", "save_rotor"),
+    ".io": ("load_rotor", "read_ross", "save_rotor", "write_ross"),
     ".model.fill": ("DimensionlessFill", "LiquidFill"),
     ".model.matrices": ("matrices",),
     ".model.parameters": ("VARIANTS", "Dimensional", "Dimensionless"),
@@ -75,8 +75,8 @@ _MODULES = {"io": ".io", "postprocess": ".analyses.postprocess", "presets": ".mo
 _WHERE = {name: mod for mod, names in _EXPORTS.items() for name in names}
 #: Subpackages and modules reachable as attributes (``lr.bearings.ShortBearing``).
 _SUBMODULES = frozenset(
-    ("analyses", "bearings", "cli", "continuation", "errors", "integrate", "io", "model",
-     "plots", "studies", "units")
+    ("analyses", "bearings", "cli", "continuation", "errors", "files", "integrate", "io",
+     "model", "plots", "structure", "studies", "units")
 )  # fmt: skip
 
 __all__ = [
@@ -157,6 +157,7 @@ __all__ = [
     "postprocess",
     "presets",
     "rad_s_to_omega_bar",
+    "read_ross",
     "reproduce",
     "runup",
     "runup_variants",
@@ -168,6 +169,7 @@ __all__ = [
     "torus_section",
     "unbalance_response",
     "ureg",
+    "write_ross",
 ]
 
 
