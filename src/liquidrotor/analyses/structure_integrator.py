@@ -1,0 +1,308 @@
+r"""A finite-element rotor joined to the integrator engine: its run-up equations, compiled.
+
+The equations of motion of a structure (or of any model with matrices M, C, G, K on its own
+coordinates q, e.g. a reduced one) with nonlinear film stations, at the prescribed rotor angle
+phi(t) of a :class:`~liquidrotor.model.profiles.SpeedProfile`:
+
+.. math::
+
+    M q'' + (C + \phi' G) q' + K q = f_g + \sum_k B_k F_k(B_k^T q, B_k^T q';\ \phi')
+        + \sum_d f_d(t),
+
+with the consistent mass matrix M (not diagonal), the film force F_k of station k at its
+journal position d_k = B_k^T q (journal node's x, y minus those of its support, if any; B_k
+puts +F_k on the journal and -F_k on the support), F_k = s_k f(d_k / C_k, d_k' / C_k; phi'),
+s_k = eta R B^3 / (2 C^2) as in :mod:`liquidrotor.structure.film`, and the imbalance of disk d
+(mass times eccentricity m e, phase beta) on its x, y dofs
+
+.. math::
+
+    f_d = m e\,(\phi'^2 \cos(\phi + \beta) + \phi'' \sin(\phi + \beta),\
+               \phi'^2 \sin(\phi + \beta) - \phi'' \cos(\phi + \beta)).
+
+The first-order state is z = [q, q'] (the layout of :mod:`liquidrotor.integrate.linalg` with
+nd = number of coordinates). M is factorised once in Python: the record holds M^-1 and the
+premultiplied constant blocks -M^-1 K, -M^-1 C, -M^-1 G, so that the Jacobian
+d(q'')/d(q, q') is the constant structural part plus, per station, the 2 x 4 film Jacobian
+spread through the two columns of M^-1 B_k at the journal's (and support's) dofs. The exact
+time derivative (for the Rosenbrock methods) carries phi'' G q', the imbalance's phi''' terms
+and the films' speed derivative dF/dOmega phi''.
+
+This module is the record :data:`StructureRunupParams` and its implementation of the generic
+functions of :mod:`liquidrotor.integrate.problem` (numba overloads): ``outside`` is any
+journal outside its model's domain, ``phase`` the rotor angle (envelope per revolution),
+``measures`` the eccentricity of every station then the radius of every disk (m),
+``event_value`` the largest eps_k / eps_stop_k (the run stops at 1), no ``channels``. All
+stations share one kernel family (:func:`liquidrotor.bearings.codes.kernel_code`): the
+record's ``family`` is a wrapper instance whose type chooses the compiled dispatcher.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import namedtuple
+
+import numba as nb
+from numba.extending import overload
+
+from ..bearings.codes import ClosedFormCode, KernelCode
+from ..bearings.dispatch import bearing_eval, outside
+from ..integrate import problem as pb
+from .runup_integrator import _profile
+
+__all__ = ["StructureRunupParams"]
+
+#: The compiled problem of a structure's run-up (all arrays float64 unless said):
+#:
+#: * ``breaks, coefs``: the speed profile (piecewise quartic of phi);
+#: * ``minv`` (n x n): M^-1; ``aK, aC, aG`` (n x n): -M^-1 K, -M^-1 C, -M^-1 G;
+#:   ``ag`` (n): M^-1 f_g;
+#: * per station k: ``jdof`` (ns x 2, int64) the journal's x, y coordinates, ``sdof``
+#:   (ns x 2, int64) the support's (-1: the ground), ``codes`` (ns, int64) the model codes,
+#:   ``bdata`` (ns x L, read-only) their kernel data (padded rows), ``fscale`` (ns) the force
+#:   scale s_k (N s), ``clear`` (ns) the clearance C_k (m), ``eps_stop`` (ns) where the run
+#:   stops (the model's domain limit or ``eps_contact``);
+#: * ``family``: a :data:`~liquidrotor.bearings.codes.ClosedFormCode` or
+#:   :data:`~liquidrotor.bearings.codes.KernelCode` instance (its type picks the dispatcher);
+#: * per imbalance: ``idof`` (ni x 2, int64) its x, y coordinates, ``ime`` (ni) m e (kg m),
+#:   ``iphase`` (ni) its phase (rad);
+#: * ``ddof`` (nk x 2, int64): the x, y coordinates of the observed disks (measures);
+#: * ``nojac``: an unused (0, 0) matrix for the right-hand side without Jacobian.
+StructureRunupParams = namedtuple(
+    "StructureRunupParams",
+    "breaks coefs minv aK aC aG ag jdof sdof codes bdata fscale clear eps_stop family "
+    "idof ime iphase ddof nojac",
+)
+
+
+def _wrap(family, c):
+    raise TypeError("_wrap is compiled only")
+
+
+@overload(_wrap, inline="always")
+def _wrap_family(family, c):
+    """The code c in the wrapper type of ``family`` (the kernels' family dispatch)."""
+    if isinstance(family, nb.types.BaseNamedTuple) and family.instance_class is ClosedFormCode:
+        return lambda family, c: ClosedFormCode(c)
+    if isinstance(family, nb.types.BaseNamedTuple) and family.instance_class is KernelCode:
+        return lambda family, c: KernelCode(c)
+    return None
+
+
+@nb.njit(cache=True, inline="always")
+def _journal(p, k, y, off):
+    """Journal coordinate pair (x, y) of station k from y[off + dof] (positions or velocities)."""
+    jx = p.jdof[k, 0]
+    jy = p.jdof[k, 1]
+    a = y[off + jx]
+    b = y[off + jy]
+    sx = p.sdof[k, 0]
+    if sx >= 0:
+        a -= y[off + sx]
+        b -= y[off + p.sdof[k, 1]]
+    return a, b
+
+
+@nb.njit(cache=True, inline="always")
+def _column(p, k, axis, i):
+    """Row i of M^-1 B_k for the journal's axis (0: x, 1: y): M^-1 at journal minus support."""
+    v = p.minv[i, p.jdof[k, axis]]
+    s = p.sdof[k, axis]
+    if s >= 0:
+        v -= p.minv[i, s]
+    return v
+
+
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
+    """f = z', optionally J = df/dz and dT = df/dt; returns 0, or 1 outside a film's domain."""
+    n = p.minv.shape[0]
+    phi, om, al, je = _profile(t, p.breaks, p.coefs)
+    ns = p.codes.size
+    for k in range(ns):
+        X, Y = _journal(p, k, z, 0)
+        c = p.clear[k]
+        if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
+            return 1
+    for i in range(n):
+        s = p.ag[i]
+        for j in range(n):
+            s += p.aK[i, j] * z[j] + (p.aC[i, j] + om * p.aG[i, j]) * z[n + j]
+        f[n + i] = s
+        f[i] = z[n + i]
+    if want_dt:
+        for i in range(n):
+            s = 0.0
+            for j in range(n):
+                s += p.aG[i, j] * z[n + j]
+            dT[i] = 0.0
+            dT[n + i] = al * s
+    if want_jac:
+        for i in range(n):
+            for j in range(n):
+                J[i, j] = 0.0
+                J[i, n + j] = 0.0
+                J[n + i, j] = p.aK[i, j]
+                J[n + i, n + j] = p.aC[i, j] + om * p.aG[i, j]
+            J[i, n + i] = 1.0
+    for d in range(p.ime.size):
+        me = p.ime[d]
+        cs = math.cos(phi + p.iphase[d])
+        sn = math.sin(phi + p.iphase[d])
+        fx = me * (om * om * cs + al * sn)
+        fy = me * (om * om * sn - al * cs)
+        ix = p.idof[d, 0]
+        iy = p.idof[d, 1]
+        for i in range(n):
+            f[n + i] += p.minv[i, ix] * fx + p.minv[i, iy] * fy
+        if want_dt:
+            gx = me * (3.0 * om * al * cs + (je - om * om * om) * sn)
+            gy = me * (3.0 * om * al * sn + (om * om * om - je) * cs)
+            for i in range(n):
+                dT[n + i] += p.minv[i, ix] * gx + p.minv[i, iy] * gy
+    for k in range(ns):
+        c = p.clear[k]
+        X, Y = _journal(p, k, z, 0)
+        U, V = _journal(p, k, z, n)
+        r = bearing_eval(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c, U / c, V / c,
+                         om, want_jac)  # fmt: skip
+        s = p.fscale[k]
+        fx = s * r[0]
+        fy = s * r[1]
+        for i in range(n):
+            f[n + i] += _column(p, k, 0, i) * fx + _column(p, k, 1, i) * fy
+        if want_dt:
+            gx = s * r[10] * al
+            gy = s * r[11] * al
+            for i in range(n):
+                dT[n + i] += _column(p, k, 0, i) * gx + _column(p, k, 1, i) * gy
+        if want_jac:
+            g = s / c
+            # dF/d(journal x, y, x', y'); the support's columns take the opposite sign
+            for a in range(4):
+                dfx = g * r[2 + a]
+                dfy = g * r[6 + a]
+                off = n if a >= 2 else 0
+                axis = a % 2
+                cols = (p.jdof[k, axis], p.sdof[k, axis])
+                for m in range(2):
+                    col = cols[m]
+                    if col < 0:
+                        continue
+                    sg = 1.0 if m == 0 else -1.0
+                    for i in range(n):
+                        J[n + i, off + col] += sg * (_column(p, k, 0, i) * dfx
+                                                     + _column(p, k, 1, i) * dfy)  # fmt: skip
+    return 0
+
+
+def _is_structure(p):
+    return pb.is_record(p, StructureRunupParams)
+
+
+@overload(pb.rhs)
+def _rhs(p, t, y, out):
+    if _is_structure(p):
+        return lambda p, t, y, out: structure_eom(p, t, y, out, p.nojac, out, y.size < 0,
+                                                  y.size < 0)  # fmt: skip
+    return None
+
+
+@overload(pb.rhs_jac_dt)
+def _rhs_jac_dt(p, t, y, f, J, dT):
+    if _is_structure(p):
+        return lambda p, t, y, f, J, dT: structure_eom_jac(p, t, y, f, J, dT)
+    return None
+
+
+@nb.njit(cache=True, inline="always")
+def structure_eom_jac(p, t, y, f, J, dT):
+    """Right-hand side, Jacobian and time derivative (flags computed, not literals)."""
+    yes = y.size >= 0
+    return structure_eom(p, t, y, f, J, dT, yes, yes)
+
+
+@nb.njit(cache=True)
+def structure_outside(p, y):
+    """Any journal outside its model's domain (not inlined: loops through an inlined overload
+    upset numba's SSA reconstruction)."""
+    for k in range(p.codes.size):
+        X, Y = _journal(p, k, y, 0)
+        c = p.clear[k]
+        if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
+            return True
+    return False
+
+
+@overload(pb.outside, inline="always")
+def _outside(p, y):
+    if _is_structure(p):
+        return lambda p, y: structure_outside(p, y)
+    return None
+
+
+@overload(pb.second_order_dofs, inline="always")
+def _second_order_dofs(p):
+    if _is_structure(p):
+        return lambda p: p.minv.shape[0]
+    return None
+
+
+@overload(pb.phase, inline="always")
+def _phase(p, t):
+    """Rotor angle (rad) and speed (rad/s): the envelope is per revolution."""
+    if _is_structure(p):
+
+        def impl(p, t):
+            phi, om, _, _ = _profile(t, p.breaks, p.coefs)
+            return phi, om
+
+        return impl
+    return None
+
+
+@nb.njit(cache=True)
+def structure_measures(p, y, out):
+    """eps of every station, then the radius (m) of every observed disk."""
+    ns = p.codes.size
+    for k in range(ns):
+        X, Y = _journal(p, k, y, 0)
+        out[k] = math.sqrt(X * X + Y * Y) / p.clear[k]
+    for d in range(p.ddof.shape[0]):
+        a = y[p.ddof[d, 0]]
+        b = y[p.ddof[d, 1]]
+        out[ns + d] = math.sqrt(a * a + b * b)
+
+
+@nb.njit(cache=True)
+def structure_event(p, y):
+    """max_k eps_k / eps_stop_k: the run stops where it reaches 1."""
+    v = 0.0
+    for k in range(p.codes.size):
+        X, Y = _journal(p, k, y, 0)
+        e = math.sqrt(X * X + Y * Y) / (p.clear[k] * p.eps_stop[k])
+        if e > v:
+            v = e
+    return v
+
+
+@overload(pb.measures, inline="always")
+def _measures(p, t, y, out):
+    if _is_structure(p):
+        return lambda p, t, y, out: structure_measures(p, y, out)
+    return None
+
+
+@overload(pb.event_value, inline="always")
+def _event_value(p, t, y):
+    if _is_structure(p):
+        return lambda p, t, y: structure_event(p, y)
+    return None
+
+
+@overload(pb.channels, inline="always")
+def _channels(p, t, y, out):
+    """No output channels beyond the states."""
+    if _is_structure(p):
+        return lambda p, t, y, out: None
+    return None

@@ -1,0 +1,550 @@
+r"""Run-ups of finite-element rotors with nonlinear film stations (any number of bearings).
+
+:func:`runup_structure` (also reached as :func:`liquidrotor.runup` with a
+:class:`~liquidrotor.structure.Structure`) integrates
+
+.. math::
+
+    M q'' + (C + \phi' G) q' + K q = f_g + \sum_k B_k F_k + \sum_d f_d(t)
+
+(:mod:`.structure_integrator` has the equations, the film forces F_k of the stations and the
+imbalances f_d) with the compiled Rosenbrock engine of :mod:`liquidrotor.integrate`, at the
+prescribed speed of a :class:`~liquidrotor.model.profiles.SpeedProfile` (the ramp f0 + rate t
+by default), from the static equilibrium at the start speed
+(:func:`liquidrotor.structure.equilibrium`), at rest. The matrices come from a
+:class:`RunupModel`: by default the structure's own (every dof), or any model with its
+matrices and the coordinates of its stations and nodes (a reduced model whose boundary keeps
+the stations' journals physical).
+
+The result is an xarray Dataset indexed by ``station`` (the film stations' tags) and ``disk``
+(the disks' nodes): journal displacement ``x``, ``y`` (m), eccentricity ``eps`` and minimum film
+``h_min`` per station on ``t``; disk displacements ``disk_x``, ``disk_y``; per rotor
+revolution the max and min of every station's eps and every disk's radius. The status is
+``completed``, ``contact`` (a journal reached its model's domain limit or ``eps_contact``),
+``film_limit`` (the steps collapsed with a film thinner than
+:data:`~liquidrotor.analyses.runup.FILM_VALIDITY_FRACTION` of its clearance),
+``step_size_collapse`` or ``interrupted`` (Ctrl-C between chunks keeps what was computed).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import xarray as xr
+
+from .. import integrate as ig
+from ..bearings.codes import CLOSED_FORM, ClosedFormCode, KernelCode
+from ..bearings.dispatch import kernel_data
+from ..errors import ParameterError, replace_options
+from ..model.profiles import SpeedProfile
+from ..structure import FilmBearingStation, Imbalance, Structure, equilibrium, gravity_load
+from ..structure.statics import G_STANDARD
+from .runup import FILM_VALIDITY_FRACTION, RunupOptions, _speed_profile
+from .runup_integrator import STATUS_NAMES
+from .structure_integrator import StructureRunupParams
+
+__all__ = ["RunupModel", "runup_structure"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True, eq=False)
+class RunupModel:
+    """The equations a structure's run-up integrates: matrices, stations, node coordinates.
+
+    Parameters
+    ----------
+    M, C, G, K : numpy.ndarray
+        Mass (symmetric positive definite, any pattern), damping, gyroscopic (per rad/s) and
+        stiffness matrices on the model's n coordinates.
+    f_gravity : numpy.ndarray
+        The constant load on the coordinates (gravity), N.
+    stations : sequence of FilmBearingStation
+        The nonlinear stations.
+    node_dofs : mapping of str to (int, int)
+        The coordinates of the physical x, y displacement of each node the model keeps
+        (the stations' journals and supports, the disks and the imbalances' nodes).
+    dofs : sequence of str
+        Names of the n coordinates.
+    q0 : numpy.ndarray, optional
+        The static equilibrium at the start speed (default: solved on the model).
+
+    Raises
+    ------
+    ParameterError
+        For matrices of the wrong shape or not finite, or a station whose journal or support
+        the model does not keep.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> from liquidrotor.structure import Structure, ShaftElement, FilmBearingStation
+    >>> b = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
+    >>> s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.1)],
+    ...               films=[FilmBearingStation("A", **b), FilmBearingStation("B", **b)])
+    >>> m = RunupModel.from_structure(s)
+    >>> m.M.shape, m.node_dofs["B"]
+    ((8, 8), (4, 5))
+    """
+
+    M: np.ndarray
+    C: np.ndarray
+    G: np.ndarray
+    K: np.ndarray
+    f_gravity: np.ndarray
+    stations: tuple[FilmBearingStation, ...]
+    node_dofs: Mapping[str, tuple[int, int]]
+    dofs: tuple[str, ...]
+    q0: np.ndarray | None = field(default=None)
+
+    def __post_init__(self) -> None:
+        n = np.asarray(self.M).shape[0]
+        for key in ("M", "C", "G", "K"):
+            a = np.array(getattr(self, key), dtype=float)
+            if a.shape != (n, n) or not np.all(np.isfinite(a)):
+                raise ParameterError(f"RunupModel: {key} must be a finite {n} x {n} matrix, "
+                                     f"got shape {a.shape}")  # fmt: skip
+            object.__setattr__(self, key, a)
+        f = np.array(self.f_gravity, dtype=float).reshape(-1)
+        if f.size != n or not np.all(np.isfinite(f)):
+            raise ParameterError(f"RunupModel: f_gravity must be {n} finite numbers")
+        object.__setattr__(self, "f_gravity", f)
+        object.__setattr__(self, "stations", tuple(self.stations))
+        object.__setattr__(self, "dofs", tuple(self.dofs))
+        if len(self.dofs) != n:
+            raise ParameterError(f"RunupModel: dofs must name the {n} coordinates")
+        nd = {str(k): (int(v[0]), int(v[1])) for k, v in dict(self.node_dofs).items()}
+        for k, (a, b) in nd.items():
+            if not (0 <= a < n and 0 <= b < n):
+                raise ParameterError(f"RunupModel: node_dofs[{k!r}] = {(a, b)} out of range")
+        object.__setattr__(self, "node_dofs", nd)
+        for st in self.stations:
+            for node in (st.node, st.link):
+                if node is not None and node not in nd:
+                    raise ParameterError(f"RunupModel: station {st.tag!r}: node {node!r} is "
+                                         "not kept by the model (node_dofs)")  # fmt: skip
+        if self.q0 is not None:
+            q = np.array(self.q0, dtype=float).reshape(-1)
+            if q.size != n or not np.all(np.isfinite(q)):
+                raise ParameterError(f"RunupModel: q0 must be {n} finite numbers")
+            object.__setattr__(self, "q0", q)
+
+    @property
+    def n(self) -> int:
+        """Number of coordinates."""
+        return self.M.shape[0]
+
+    @classmethod
+    def from_structure(cls, structure: Structure, speed: float = 0.0, gravity: str = "across",
+                       g: float = G_STANDARD) -> RunupModel:  # fmt: skip
+        """The unreduced model of a structure: every dof, the matrices at ``speed``.
+
+        Parameters
+        ----------
+        structure : Structure
+            The rotor with its film stations.
+        speed : float, optional
+            Speed (rad/s) at which speed-dependent linear bearings are taken.
+        gravity : {"across", "along", "off"}, optional
+            The gravity load (:func:`~liquidrotor.structure.gravity_load`).
+        g : float, optional
+            Gravity, m/s^2.
+
+        Returns
+        -------
+        RunupModel
+
+        Raises
+        ------
+        ParameterError
+            For a bad gravity option.
+        """
+        m = structure.matrices(float(speed))
+        nodes = {}
+        for d in structure.dofs:
+            node, _, ax = d.rpartition(".")
+            if ax == "x":
+                i = structure.dof_index(d)
+                nodes[node] = (i, i + 1)
+        return cls(m.M, m.C, m.G, m.K, gravity_load(structure, gravity, g), structure.films,
+                   nodes, structure.dofs)  # fmt: skip
+
+
+def _model_equilibrium(model: RunupModel, omega: float) -> np.ndarray:
+    """Newton on K q - sum B_k F_k(B_k^T q) - f_g = 0 in the model's coordinates."""
+    sel = _station_dofs(model)
+    q = np.zeros(model.n)
+    c_max = max(st.C for st in model.stations)
+    for _ in range(100):
+        R = model.K @ q - model.f_gravity
+        J = model.K.copy()
+        for k, st in enumerate(model.stations):
+            (jx, jy), (sx, sy) = sel[k]
+            d = q[[jx, jy]] - (q[[sx, sy]] if sx >= 0 else 0.0)
+            F = np.array(st.force(d[0], d[1], speed=omega))
+            Jf = st.jacobian(d[0], d[1], speed=omega)[:, :2]
+            for rows, sg in (((jx, jy), 1.0), ((sx, sy), -1.0)):
+                if rows[0] < 0:
+                    continue
+                R[list(rows)] -= sg * F
+                for cols, sc in (((jx, jy), 1.0), ((sx, sy), -1.0)):
+                    if cols[0] >= 0:
+                        J[np.ix_(rows, cols)] -= sg * sc * Jf
+        dq = np.linalg.solve(J, -R)
+        a = 1.0
+        while any(np.hypot(*(q + a * dq)[list(sel[k][0])]) >= st.C
+                  for k, st in enumerate(model.stations)) and a > 1e-6:  # fmt: skip
+            a *= 0.5
+        q = q + a * dq
+        if np.max(np.abs(a * dq)) < 1e-13 * c_max:
+            return q
+    raise ParameterError("runup: no static equilibrium of the model at the start speed; "
+                         "give RunupModel(q0=...)")  # fmt: skip
+
+
+def _station_dofs(model: RunupModel) -> list:
+    out = []
+    for st in model.stations:
+        j = model.node_dofs[st.node]
+        s = model.node_dofs[st.link] if st.link is not None else (-1, -1)
+        out.append((j, s))
+    return out
+
+
+@dataclass(frozen=True)
+class _Setup:
+    model: RunupModel
+    prof: SpeedProfile
+    opts: RunupOptions
+    t_end: float
+    atol: np.ndarray
+    omega_max: float
+    eps_stop: np.ndarray
+    disks: tuple[str, ...]
+    params: StructureRunupParams
+
+
+def runup_structure(
+    structure: Structure,
+    t_end: float = 5.0,
+    f0: float = 10.0,
+    rate: float = 20.0,
+    rtol: float | None = None,
+    atol: float | Sequence[float] | None = None,
+    *,
+    profile: SpeedProfile | Callable[[float], float] | None = None,
+    options: RunupOptions | None = None,
+    progress: Callable[[float, float], None] | None = None,
+    label: str | None = None,
+    state0: Sequence[float] | None = None,
+    imbalances: Sequence[Imbalance] = (),
+    gravity: str = "across",
+    g: float = G_STANDARD,
+    model: RunupModel | None = None,
+    **option_kw,
+) -> xr.Dataset:
+    """Simulate a run-up of a finite-element rotor with nonlinear film stations.
+
+    Parameters
+    ----------
+    structure : Structure
+        The rotor, with its :class:`~liquidrotor.structure.FilmBearingStation` s.
+    t_end : float
+        End time, s (> 0).
+    f0, rate : float
+        Start speed (Hz) and rate (Hz/s) of the ramp; ignored when ``profile`` is given.
+    rtol, atol : float, optional
+        Tolerances (default those of ``options``); ``atol`` in SI per state (default rtol
+        times the smallest clearance for displacements, that over the shaft length for
+        rotations, times the top speed for velocities).
+    profile : SpeedProfile or callable, optional
+        A speed profile; a callable f(t) in Hz is sampled on [0, t_end].
+    options : RunupOptions, optional
+        Numerical options (``snapshots`` are the paper rotor's and are not used here).
+    progress : callable, optional
+        Called as progress(t, f_hz) after every chunk.
+    label : str, optional
+        Stored as ``attrs["variant"]``.
+    state0 : sequence of float, optional
+        The state [q, q'] at t = 0 in the model's coordinates (default: the static
+        equilibrium at the start speed, at rest).
+    imbalances : sequence of Imbalance, optional
+        Imbalances at nodes (m e and phase, :class:`~liquidrotor.structure.Imbalance`).
+    gravity : {"across", "along", "off"}, optional
+        Gravity across the axis (+x), along it, or off.
+    g : float, optional
+        Gravity, m/s^2.
+    model : RunupModel, optional
+        The equations on other coordinates (e.g. a reduced model); default
+        :meth:`RunupModel.from_structure`.
+    **option_kw
+        Fields of :class:`~liquidrotor.analyses.runup.RunupOptions`.
+
+    Returns
+    -------
+    xarray.Dataset
+        On ``t`` x ``station``: ``x``, ``y`` (m), ``eps``, ``h_min`` (m); on ``t`` x ``disk``:
+        ``disk_x``, ``disk_y`` (m); ``f`` (Hz) and ``phi`` (rad) on ``t``; per ``revolution``:
+        ``eps_max``, ``eps_min`` (x ``station``), ``disk_max``, ``disk_min`` (m, x ``disk``),
+        ``rev_t``, ``rev_f``. ``attrs["status"]`` and ``attrs["message"]`` say how it ended.
+
+    Raises
+    ------
+    ParameterError
+        For a bad time, profile, speed, option, imbalance node or state0, a rigid station (a
+        model without a film: use a stiff BearingElement), a linear bearing whose
+        coefficients change with speed, or no film station.
+    BearingContactError
+        When the films cannot carry the load at the start speed.
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> from liquidrotor.structure import Structure, ShaftElement, FilmBearingStation
+    >>> b = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
+    >>> s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.1)],
+    ...               films=[FilmBearingStation("A", **b), FilmBearingStation("B", **b)])
+    >>> ds = runup_structure(s, t_end=0.02, f0=25.0, rate=0.0)
+    >>> ds.attrs["status"], ds["eps"].sizes["station"]
+    ('completed', 2)
+    """
+    if not isinstance(structure, Structure):
+        raise ParameterError(f"runup_structure: structure must be a Structure, "
+                             f"got {type(structure).__name__}")  # fmt: skip
+    t_end = float(t_end)
+    if not (math.isfinite(t_end) and t_end > 0.0):
+        raise ParameterError(f"t_end must be a finite time > 0 s, got {t_end!r}")
+    given = {k: v for k, v in (("rtol", rtol), ("atol", atol)) if v is not None}
+    opts = replace_options(options or RunupOptions(), "runup", **given, **option_kw)
+    prof = _speed_profile(profile, f0, rate, t_end)
+    omega0 = float(prof.omega(0.0))
+    if omega0 <= 0.0:
+        raise ParameterError("the run-up must start at a speed > 0 (a film carries no static "
+                             "load at rest)")  # fmt: skip
+    omega_max = float(np.max(prof.omega(np.linspace(0.0, t_end, 4001))))
+    if model is None:
+        model = RunupModel.from_structure(structure, omega0, gravity, g)
+        K1 = structure.matrices(omega_max)
+        if not (np.allclose(K1.K, model.K, rtol=1e-12, atol=0.0)
+                and np.allclose(K1.C, model.C, rtol=1e-12, atol=0.0)):  # fmt: skip
+            raise ParameterError("runup: a linear bearing's coefficients change with speed; "
+                                 "run-ups take constant BearingElement coefficients (model the "
+                                 "bearing as a FilmBearingStation)")  # fmt: skip
+        start = None if state0 is not None else equilibrium(structure, omega0, gravity, g).q
+    elif not isinstance(model, RunupModel):
+        raise ParameterError(f"model must be a RunupModel, got {type(model).__name__}")
+    else:
+        start = model.q0
+    setup = _setup(structure, model, prof, opts, t_end, omega_max, imbalances)
+    n = model.n
+    if state0 is None:
+        q = start if start is not None else _model_equilibrium(model, omega0)
+        y0 = np.concatenate([q, np.zeros(n)])
+    else:
+        y0 = _given_state(setup, state0)
+    obs = _observers(setup)
+    tab = ig.method_named(opts.method).tableau()
+    method = ig.Method(tab, ig.controller(opts.controller, tab.expo, h_max=np.inf),
+                       ig.Tolerances(opts.rtol, setup.atol))  # fmt: skip
+    run = ig.new_run(y0, min(1e-6, 0.01 / max(omega_max, 1.0)), n, method)
+    status, wall = _integrate(setup, method, run, obs, progress)
+    y = np.array(run.y)
+    if status == "step_size_collapse" and _films(setup, y)[2].min() < FILM_VALIDITY_FRACTION:
+        status = "film_limit"
+    ds = _dataset(setup, obs, float(run.clock[0]), y, status, run.stats, wall)
+    ds.attrs["start"] = "equilibrium" if state0 is None else "state0"
+    ds.attrs["variant"] = label or "structure"
+    return ds
+
+
+def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup:
+    stations = model.stations
+    if not stations:
+        raise ParameterError("runup: the structure has no FilmBearingStation (a linear rotor's "
+                             "response is unbalance_response)")  # fmt: skip
+    codes, datas, eps_stop = [], [], []
+    for st in stations:
+        if st.pinned:
+            raise ParameterError(f"runup: station {st.tag!r} is a {st.model.model} bearing "
+                                 "without a film, which pins its journal: run-ups take film "
+                                 "models only (use a stiff BearingElement instead)")  # fmt: skip
+        code, data = kernel_data(st.model, force_scale=st.scale, lscale=st.C, velocity_scale=1.0)
+        codes.append(code.code)
+        datas.append(data)
+        lim = st.model.eps_limit
+        if opts.eps_contact is not None:
+            if opts.eps_contact > lim:
+                raise ParameterError(f"eps_contact = {opts.eps_contact:g} lies beyond the "
+                                     f"domain of station {st.tag!r} ({st.model.model}, eps up "
+                                     f"to {lim:g})")  # fmt: skip
+            lim = opts.eps_contact
+        eps_stop.append(lim)
+    family = ClosedFormCode(0) if all(c in CLOSED_FORM for c in codes) else KernelCode(0)
+    width = max(d.size for d in datas)
+    bdata = np.zeros((len(datas), width))
+    for k, d in enumerate(datas):
+        bdata[k, : d.size] = d
+    bdata.setflags(write=False)
+    sel = _station_dofs(model)
+    jdof = np.array([j for j, _ in sel], dtype=np.int64).reshape(-1, 2)
+    sdof = np.array([s for _, s in sel], dtype=np.int64).reshape(-1, 2)
+    imbs = tuple(imbalances)
+    for i, im in enumerate(imbs):
+        if not isinstance(im, Imbalance):
+            raise ParameterError(f"imbalances[{i}] must be an Imbalance, got {type(im).__name__}")
+        if im.node not in model.node_dofs:
+            raise ParameterError(f"imbalances[{i}]: node {im.node!r} is not a node of the model")
+    idof = np.array([model.node_dofs[im.node] for im in imbs], dtype=np.int64).reshape(-1, 2)
+    disks = tuple(d.node for d in structure.disks if d.node in model.node_dofs)
+    ddof = np.array([model.node_dofs[d] for d in disks], dtype=np.int64).reshape(-1, 2)
+    try:
+        L = np.linalg.cholesky(model.M)
+    except np.linalg.LinAlgError:
+        raise ParameterError("runup: the mass matrix is not positive definite") from None
+    Li = np.linalg.inv(L)
+    minv = Li.T @ Li  # M^-1 from the Cholesky factor, once
+    params = StructureRunupParams(
+        prof.breaks, prof.coefs, minv, -minv @ model.K, -minv @ model.C, -minv @ model.G,
+        minv @ model.f_gravity, jdof, sdof, np.array(codes, dtype=np.int64), bdata,
+        np.array([st.scale for st in stations]), np.array([st.C for st in stations]),
+        np.array(eps_stop, dtype=float), family, idof,
+        np.array([im.me for im in imbs], dtype=float), np.array([im.phase for im in imbs],
+                                                                dtype=float),
+        ddof, np.empty((0, 0)),
+    )  # fmt: skip
+    n = model.n
+    if opts.atol is None:
+        c_min = min(st.C for st in stations)
+        z = structure.positions.values()
+        length = max(z) - min(z)
+        scale = np.array([c_min / length if d.split(".")[-1].startswith("theta") else c_min
+                          for d in model.dofs])  # fmt: skip
+        atol = opts.rtol * np.concatenate([scale, scale * max(omega_max, 1.0)])
+    else:
+        atol = np.broadcast_to(np.asarray(opts.atol, dtype=float), (2 * n,)).copy()
+    return _Setup(model, prof, opts, t_end, atol, omega_max, np.array(eps_stop), disks, params)
+
+
+def _given_state(setup: _Setup, state0) -> np.ndarray:
+    n = setup.model.n
+    try:
+        y = np.array(state0, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise ParameterError(f"state0 must be {2 * n} numbers, got {state0!r}") from None
+    if y.size != 2 * n or not np.all(np.isfinite(y)):
+        raise ParameterError(f"state0 must be {2 * n} finite numbers ([q, q'] of the model), "
+                             f"got {y.size}")  # fmt: skip
+    eps = _films(setup, y)[1]
+    for k, st in enumerate(setup.model.stations):
+        if st.model.outside_domain(eps[k]):
+            raise ParameterError(f"state0 puts the journal of station {st.tag!r} at eps "
+                                 f"{eps[k]:.4g}, outside its {st.model.model} bearing's domain")
+    return y
+
+
+def _films(setup: _Setup, Y: np.ndarray):
+    """Journal x, y (..., ns), eps and h_min / C of states Y (..., 2n)."""
+    p = setup.params
+    Y = np.asarray(Y)
+    x = Y[..., p.jdof[:, 0]] - np.where(p.sdof[:, 0] >= 0, Y[..., p.sdof[:, 0]], 0.0)
+    y = Y[..., p.jdof[:, 1]] - np.where(p.sdof[:, 1] >= 0, Y[..., p.sdof[:, 1]], 0.0)
+    eps = np.hypot(x, y) / p.clear
+    return (x, y), eps, 1.0 - eps
+
+
+def _observers(setup: _Setup) -> ig.Observers:
+    opts = setup.opts
+    n = math.floor(setup.t_end * opts.fs_out + 1e-9) + 1
+    size = n * 2 * setup.model.n * 8
+    if size > 2e9:
+        raise ParameterError(f"the run-up's series would take {size / 1e9:.3g} GB: lower fs_out "
+                             "or t_end")  # fmt: skip
+    n_rev = int(float(setup.prof.phi(setup.t_end)) / (2 * math.pi)) + 4
+    ns, nk = len(setup.model.stations), len(setup.disks)
+    return ig.Observers(ig.Sampling(16.0, 8), ig.ThresholdEvent(1.0, 60),
+                        ig.envelope(n_rev, ns + nk),
+                        ig.streams([0.0], [1.0 / opts.fs_out], [n], 2 * setup.model.n))  # fmt: skip
+
+
+def _integrate(setup: _Setup, method, run, obs, progress) -> tuple[str, float]:
+    """Chunks of simulated time through the compiled engine; Ctrl-C keeps what was computed."""
+    status = ig.RUNNING
+    wall0 = time.perf_counter()
+    try:
+        while status == ig.RUNNING:
+            t_stop = min(run.clock[0] + setup.opts.chunk, setup.t_end)
+            status = ig.integrate(setup.params, method, run, obs, t_stop, setup.t_end)
+            if progress is not None:
+                progress(float(run.clock[0]), float(setup.prof.f_hz(run.clock[0])))
+    except KeyboardInterrupt:
+        status = None
+        log.warning("run-up interrupted at t = %.4g s; keeping what was computed", run.clock[0])
+    name = "interrupted" if status is None else STATUS_NAMES.get(status, "unknown")
+    return name, time.perf_counter() - wall0
+
+
+def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
+    model, prof, p = setup.model, setup.prof, setup.params
+    tags = [st.tag for st in model.stations]
+    st = obs.streams
+    m0 = int(min(st.next[0], st.n[0]))
+    tt = st.tbuf[:m0]
+    Y = st.buf[:m0]
+    (x, yy), eps, film = _films(setup, Y)
+    ts, tk = ("t", "station"), ("t", "disk")
+    ds = xr.Dataset(coords={"t": ("t", tt, {"units": "s", "long_name": "time"}),
+                            "station": ("station", tags, {"long_name": "film station"}),
+                            "disk": ("disk", list(setup.disks), {"long_name": "disk node"})})
+    ds["f"] = ("t", prof.f_hz(tt), {"units": "Hz", "long_name": "rotor speed"})
+    ds["phi"] = ("t", prof.phi(tt), {"units": "rad", "long_name": "rotor angle"})
+    ds["x"] = (ts, x, {"units": "m", "long_name": "journal displacement x (down)"})
+    ds["y"] = (ts, yy, {"units": "m", "long_name": "journal displacement y (horizontal)"})
+    ds["eps"] = (ts, eps, {"units": "1", "long_name": "journal eccentricity ratio"})
+    ds["h_min"] = (ts, film * p.clear, {"units": "m", "long_name": "minimum film thickness"})
+    ds["disk_x"] = (tk, Y[:, p.ddof[:, 0]], {"units": "m", "long_name": "disk displacement x"})
+    ds["disk_y"] = (tk, Y[:, p.ddof[:, 1]], {"units": "m", "long_name": "disk displacement y"})
+    env = obs.envelope
+    e = slice(0, ig.close_envelope(env))
+    ns = len(tags)
+    ds = ds.assign_coords(revolution=("revolution", env.period[e],
+                                      {"long_name": "rotor revolution"}))  # fmt: skip
+    ds["rev_t"] = ("revolution", env.t[e], {"units": "s", "long_name": "end of the revolution"})
+    ds["rev_f"] = ("revolution", env.rate[e] / (2 * math.pi),
+                   {"units": "Hz", "long_name": "rotor speed at the revolution's end"})
+    vals = env.vals[e]
+    rs, rk = ("revolution", "station"), ("revolution", "disk")
+    ds["eps_max"] = (rs, vals[:, 0 : 2 * ns : 2], {"units": "1", "long_name": "max eps"})
+    ds["eps_min"] = (rs, vals[:, 1 : 2 * ns : 2], {"units": "1", "long_name": "min eps"})
+    ds["disk_max"] = (rk, vals[:, 2 * ns :: 2], {"units": "m", "long_name": "max disk radius"})
+    ds["disk_min"] = (rk, vals[:, 2 * ns + 1 :: 2], {"units": "m",
+                                                     "long_name": "min disk radius"})
+    _, eps_f, film_f = _films(setup, y)
+    f_end = float(prof.f_hz(t_final))
+    where = f"t = {t_final:.6g} s, {f_end:.6g} Hz"
+    k = int(np.argmax(eps_f / setup.eps_stop))
+    msg = {
+        "completed": f"reached t_end = {t_final:.6g} s at {f_end:.6g} Hz",
+        "contact": f"station {tags[k]!r} reached eps = {setup.eps_stop[k]:g} (its model's limit "
+        f"or eps_contact) at {where}: stopped",
+        "film_limit": f"film at station {tags[k]!r} {film_f[k] * p.clear[k] * 1e6:.3g} µm thin "
+        f"at {where} (eps = {eps_f[k]:.5g}): the film model does not hold there; stopped",
+        "interrupted": f"interrupted at {where}; results up to there kept",
+    }.get(status, f"step size collapsed at {where}, largest eps {eps_f.max():.6g}: the "
+                  "integrator cannot proceed (try a smaller rtol or another method)")
+    ds.attrs.update({
+        "title": "liquidrotor run-up of a structure", "status": status, "message": msg,
+        "t_final": t_final, "f_final": f_end, "state_final": y,
+        "min_film_final": float(np.min(film_f * p.clear)),
+        "revolutions": float(prof.phi(t_final)) / (2 * math.pi), "profile": prof.description,
+        "integrator": f"{setup.opts.method.upper()} (compiled, analytic Jacobian)",
+        "rtol": setup.opts.rtol, "atol": setup.atol, "fs_out": setup.opts.fs_out,
+        "eps_contact": setup.eps_stop, "steps": int(stats[0]), "rejected_steps": int(stats[1]),
+        "rhs_evaluations": int(stats[2]), "wall_time_s": wall, "n_coordinates": model.n,
+        "Conventions": "x down (gravity), y horizontal; lengths in m",
+    })  # fmt: skip
+    return ds
