@@ -195,8 +195,11 @@ def runup(
 
     Parameters
     ----------
-    rotor : Dimensional
-        The rotor (use ``rotor.variant(...)`` for the empty or equivalent-mass model).
+    rotor : Dimensional or Structure
+        The rotor (use ``rotor.variant(...)`` for the empty or equivalent-mass model); a
+        finite-element :class:`~liquidrotor.structure.Structure` with film stations runs
+        through :func:`~liquidrotor.analyses.structure_runup.runup_structure` (its keywords
+        ``imbalances``, ``gravity``, ``model`` pass through ``**option_kw``).
     t_end : float
         End time in s (> 0).
     f0, rate : float
@@ -249,6 +252,14 @@ def runup(
     >>> ds.attrs["status"], float(ds["eps_B"].max()) < 1
     ('completed', True)
     """
+    from ..structure.assembly import Structure
+
+    if isinstance(rotor, Structure):  # a finite-element rotor: its own run-up
+        from .structure_runup import runup_structure
+
+        return runup_structure(rotor, t_end, f0, rate, rtol, atol, profile=profile,
+                               options=options, progress=progress, label=label, state0=state0,
+                               **option_kw)  # fmt: skip
     _check_rotor(rotor)
     t_end = float(t_end)
     if not (math.isfinite(t_end) and t_end > 0.0):
