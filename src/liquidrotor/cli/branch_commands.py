@@ -27,6 +27,7 @@ from .common import (
     computing,
     console,
     fail,
+    in_units,
     interruptible,
     load,
     say,
@@ -90,7 +91,8 @@ def bifurcation(
             with computing(f"{name}: "):
                 br = continue_periodic(pv, lo, hi, segments=segments, progress=report)
             style = "green" if br.status == "completed" else "yellow"
-            say(f"{name}: {len(br.points)} points, {br.status}: {br.message}", style=style,
+            say(f"{name}: {len(br.points)} points, {br.status}: {in_units(br.message, sc)}",
+                style=style,
                 con=bar.console)  # fmt: skip
             for b in br.events:  # bifurcations, neutral saddles and user events, as met
                 ratio = "-" if b.frequency_ratio is None else f"{b.frequency_ratio:.4f}"
@@ -172,7 +174,8 @@ def ns_curve(
                 except ShootingError as exc:
                     say(f"{name}: no curve: {exc}", style="yellow")
                     continue  # fmt: skip
-            say(f"{name}: {curve.kind} curve, {len(curve.l1)} points; {curve.message}")
+            say(f"{name}: {curve.kind} curve, {len(curve.l1)} points; "
+                f"{in_units(curve.message, sc)}")
             for ev in curve.events:
                 say(f"   {ev[0]} at {sc.speed_text(ev[1])}, {second} = {ev[2]:.5g} {ev[3]}")
             ds = curve.to_dataset()

@@ -14,6 +14,8 @@ Conventions of every command:
 from __future__ import annotations
 
 import enum
+import math
+import re
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -29,7 +31,15 @@ from ..bearings import CHOICES
 from ..errors import ParameterError
 from ..io import prepare_output_dir, write_csv, write_netcdf
 from ..model.parameters import VARIANTS
-from ..units import LENGTH_UNITS, SPEED_UNITS, Scales, parse_speed, rotor_scales, speed_to_omega_bar
+from ..units import (
+    LENGTH_UNITS,
+    SPEED_UNITS,
+    Scales,
+    number,
+    parse_speed,
+    rotor_scales,
+    speed_to_omega_bar,
+)
 
 #: Width of tables written to a file or pipe (a terminal gives its own): rich's default of 80
 #: columns cut the bifurcation table's words ("supercri…", "equivale…").
@@ -129,14 +139,15 @@ SpeedUnitOpt = Annotated[
     SpeedUnit | None,
     typer.Option(
         "--speed-unit",
+        case_sensitive=False,
         help="Unit of speeds given without a suffix and of tables and figures (a suffix such "
         "as 300Hz or 18000rpm always wins).",
     ),
 ]
 LengthUnitOpt = Annotated[
     LengthUnit | None,
-    typer.Option("--length-unit", help="Length unit of tables and figures (C: clearances; "
-                 "default um with an SI speed unit, C with omega_bar)."),
+    typer.Option("--length-unit", case_sensitive=False, help="Length unit of tables and "
+                 "figures (C: clearances; default um with an SI speed unit, C with omega_bar)."),
 ]  # fmt: skip
 FormatOpt = Annotated[FigureFormat, typer.Option("--format", help="File format of the figures.")]
 
@@ -153,6 +164,26 @@ def above(bound: float, upper: float | None = None):
     return check
 
 
+def seconds(text, name: str) -> float:
+    """A time option's value in s: a number of seconds or a time with a unit (1s, 500ms, 2min).
+
+    Raises ``typer.Exit(2)`` with one ``error:`` line naming the option for anything else.
+    """
+    from ..units import Q_, is_quantity
+
+    try:
+        t = float(text)
+    except ValueError:
+        try:
+            q = Q_(str(text).strip())
+            t = float(q.to("s").magnitude) if is_quantity(q) else float(q)
+        except Exception:  # pint's parser raises many kinds; all mean "not a time"
+            t = None
+    if t is None or not math.isfinite(t):
+        fail(f"{name} must be a time in s (70, 1s, 500ms, 2min), got {text!r}")
+    return t
+
+
 def speed_help(what: str, default: str) -> str:
     return f"{what}: a number in --speed-unit or with a unit (300Hz, 18000rpm); default {default}."
 
@@ -164,6 +195,9 @@ def load(path: Path | None, bearing=None):
     from ..io import load_rotor
     from ..model import presets
 
+    if path is not None and not path.exists() and _looks_like_unit(str(path)):
+        fail(f"rotor file not found: {path}; {str(path)!r} looks like a unit: write a number "
+             f"and its unit together (300{path}, not 300 {path})")
     try:
         p = presets.paper() if path is None else load_rotor(path)
     except Exception as exc:  # any failure to read a user's file is an input error
@@ -173,6 +207,21 @@ def load(path: Path | None, bearing=None):
         return p
     with checking(f"--bearing {value(bearing)}: "):
         return p.replace(bearing=choose_bearing(value(bearing), like=p.bearing))
+
+
+def _looks_like_unit(text: str) -> bool:
+    """Whether a missing rotor file's name is a unit (``--f0 300 Hz`` left "Hz" positional)."""
+    from ..units import ureg
+
+    if text in ("rad/s", "rpm/s", "Hz/s", "rad/s**2"):
+        return True
+    if any(c in text for c in "./\\") or len(text) > 12:
+        return False
+    try:
+        ureg.Unit(text)
+    except Exception:  # pint's parser raises many kinds; all mean "not a unit"
+        return False
+    return True
 
 
 def variants(rotor, names) -> list[str]:
@@ -185,21 +234,40 @@ def variants(rotor, names) -> list[str]:
     return names
 
 
+#: Display units of speeds typed with a suffix (pint's unit names), for :class:`Units`.
+_SUFFIX_UNITS = {"hertz": "Hz", "revolutions_per_minute": "rpm", "radian / second": "rad/s"}
+
+
 class Units:
-    """A command's units: how plain numbers in speed options are read, and how results show."""
+    """A command's units: how plain numbers in speed options are read, and how results show.
+
+    Results show in ``--speed-unit``; without it, in the unit of the first speed the user
+    typed with a suffix (``--at 24000rpm`` shows rpm), else in ``default_speed``.
+    """
 
     def __init__(self, rotor, speed_unit=None, length_unit=None, default_speed="omega_bar"):
         self.C, self.g = rotor_scales(rotor)
+        self.explicit = speed_unit is not None
         self.speed_unit = value(speed_unit) or default_speed
-        si = self.speed_unit != "omega_bar"
-        length = value(length_unit) or ("um" if si else "C")
-        with checking():
-            if self.C is None and (si or length != "C"):
-                raise ParameterError(
-                    "a Dimensionless rotor has no clearance: use --speed-unit omega_bar and "
-                    "--length-unit C"
-                )
-            self.scales = Scales(self.C, self.g, self.speed_unit, length)
+        self.length_unit = value(length_unit)
+        self.display = self.speed_unit
+        self._scales = None
+        self.scales  # noqa: B018 (checks the units now: exit 2 before anything else)
+
+    @property
+    def scales(self) -> Scales:
+        """The display units of tables, summary lines and figures."""
+        if self._scales is None or self._scales.speed_unit != self.display:
+            si = self.display != "omega_bar"
+            length = self.length_unit or ("um" if si else "C")
+            with checking():
+                if self.C is None and (si or length != "C"):
+                    raise ParameterError(
+                        "a Dimensionless rotor has no clearance: use --speed-unit omega_bar and "
+                        "--length-unit C"
+                    )
+                self._scales = Scales(self.C, self.g, self.display, length)
+        return self._scales
 
     def omega_bar(self, text, name: str, default=None) -> float:
         """The omega_bar of a speed option's text (``default`` when the option is absent)."""
@@ -210,7 +278,38 @@ class Units:
             w = speed_to_omega_bar(q, self.C, self.g, name)
             if not w > 0:
                 raise ParameterError(f"{name} must be a speed > 0, got {text!r}")
-            return float(w)
+        if not self.explicit and self.display == "omega_bar" and hasattr(q, "units"):
+            self.display = _SUFFIX_UNITS.get(str(q.units), "rad/s" if "radian" in str(
+                q.units) else "Hz")  # fmt: skip
+        return float(w)
+
+
+def speed_cell(sc: Scales, omega_bar: float) -> str:
+    """A speed in the display unit, omega_bar beside it: "n = 24000 rpm (ω̄ = 2.537)"."""
+    text = sc.speed_text(omega_bar)
+    return text if sc.speed_unit == "omega_bar" else f"{text} (ω̄ = {number(omega_bar)})"
+
+
+_NUM = r"(\d+(?:\.\d+)?(?:e[-+]?\d+)?)"
+_OMEGA_BAR = re.compile(rf"omega_bar {_NUM}(?:\.\.{_NUM})?")
+
+
+def in_units(text: str, sc: Scales) -> str:
+    """A result's message with its speeds ("omega_bar 2.65") in the display unit first.
+
+    "onset of instability at omega_bar 2.65" reads "... at n = 25088 rpm (ω̄ 2.65)" with
+    rpm; in omega_bar the text is unchanged.
+    """
+    if sc.speed_unit == "omega_bar":
+        return str(text)
+    unit = " " + {"Hz": "Hz", "rpm": "rpm", "rad/s": "rad/s"}[sc.speed_unit]
+
+    def sub(m: re.Match) -> str:
+        ends = [g for g in m.groups() if g is not None]
+        shown = "..".join(number(float(sc.speed(float(e)))) for e in ends)
+        return f"{shown}{unit} (ω̄ {m.group(0)[len('omega_bar '):]})"
+
+    return _OMEGA_BAR.sub(sub, str(text))
 
 
 def start(rotor_path, bearing, variant, speed_unit=None, length_unit=None, **units_kw):

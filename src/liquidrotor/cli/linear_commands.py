@@ -29,8 +29,10 @@ from .common import (
     computing,
     console,
     fail,
+    in_units,
     interruptible,
     say,
+    speed_cell,
     speed_help,
     start,
     table,
@@ -99,7 +101,7 @@ def linear(
             freqs = ", ".join(number(float(sc.speed(w))) for w in fb)
             crit = criticality_cell(st.criticality, st.lyapunov_coefficient)
             add_row(t, name, freqs, onset, ratio, crit, st.status.replace("_", " "))
-            notes.append(f"{name}: {st.message}")
+            notes.append(f"{name}: {in_units(st.message, sc)}")
             ds = st.to_dataset()
             ds.attrs["variant"] = name
             ds["fixed_bearing_omega_bar"] = ("fixed_mode", fb, {"units": "1"})
@@ -136,7 +138,7 @@ def print_coefficients(p, name, speeds, sc) -> None:
     for w in speeds:
         bc = bearing_coefficients(p, w)
         K, D = (bc.K, bc.D) if si else (bc.K_bar, bc.D_bar)
-        add_row(t, sc.speed_text(w), f"{equilibrium(p, w).eps:.4f}", _matrix(K), _matrix(D))
+        add_row(t, speed_cell(sc, w), f"{equilibrium(p, w).eps:.4f}", _matrix(K), _matrix(D))
     console.print(t)
 
 

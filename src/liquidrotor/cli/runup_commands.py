@@ -32,6 +32,7 @@ from .common import (
     interruptible,
     load,
     say,
+    seconds,
     variants,
 )
 
@@ -91,7 +92,8 @@ def runup(
     rotor: RotorArg = None,
     bearing: BearingOpt = None,
     variant: VariantOpt = None,
-    t_end: Annotated[float, typer.Option("--t-end", help="End time in s.")] = 70.0,
+    t_end: Annotated[str, typer.Option(
+        "--t-end", help="End time: s, or with a unit (1s, 500ms, 2min).")] = "70",
     f0: Annotated[str, typer.Option(
         help="Start speed (eq. 19): Hz, or with a unit (600rpm).")] = "10",
     rate: Annotated[str, typer.Option(
@@ -125,6 +127,7 @@ def runup(
     """Run-up simulation: a NetCDF file per variant, envelopes, orbits and run-up views."""
     from ..units import parse_rate, parse_speed, speed_to_hz
 
+    t_end = seconds(t_end, "--t-end")
     p = load(rotor, bearing)
     names = variants(p, variant)
     if not isinstance(p, Dimensional):

@@ -28,9 +28,11 @@ from .common import (
     computing,
     console,
     fail,
+    in_units,
     interruptible,
     load,
     say,
+    speed_cell,
     speed_help,
     start,
     table,
@@ -86,7 +88,8 @@ def campbell(
         for name in names:
             pv = p.variant(name)
             cd = run(pv, np.linspace(lo, hi, n))
-            say(f"{name}: {cd.message}", style="green" if cd.status == "completed" else "yellow")
+            say(f"{name}: {in_units(cd.message, sc)}",
+                style="green" if cd.status == "completed" else "yellow")
             ds = cd.to_dataset()
             ds.attrs["variant"] = name
             o.netcdf(ds, f"campbell_{name}.nc")
@@ -98,8 +101,10 @@ def campbell(
                 mode = "-"
                 if m.frequency is not None:
                     f_text = number(float(sc.speed(m.frequency)))
-                    mode = f"{m.whirl}, {f_text} ({m.frequency / w:.3f}x)"
-                add_row(t, name, sc.speed_text(w), mode,
+                    f_unit = sc.frequency_label("")[2:-1]  # Hz, cpm, rad/s ("-": omega_bar)
+                    f_unit = "" if f_unit == "-" else " " + f_unit
+                    mode = f"{m.whirl}, {f_text}{f_unit} ({m.frequency / w:.3f}x)"
+                add_row(t, name, speed_cell(sc, w), mode,
                         "-" if m.log_dec is None else f"{m.log_dec:.4g}",
                         "yes" if m.stable else "NO",
                         "above" if m.meets_threshold else "below")  # fmt: skip
@@ -151,7 +156,7 @@ def unbalance(
             for m in methods:
                 with console.status(f"{name}: {m} response ..."), computing(f"{name}, {m}: "):
                     r = unbalance_response(pv, np.linspace(lo, hi, n), method=m, e_D=e)
-                say(f"{name} ({m}): {r.message}")
+                say(f"{name} ({m}): {in_units(r.message, u.scales)}")
                 ds = r.to_dataset()
                 ds.attrs["variant"] = name
                 o.netcdf(ds, f"unbalance_{name}_{m}.nc")
@@ -219,5 +224,5 @@ def coefficients(
                 o.csv(f"{stem}.csv", *tab.rows())
                 units = u.scales if tab.K is not None and u.scales.is_si else "dimensionless"
                 o.figure(tab.plot(units=units), stem)
-                say(f"{name}, {pv.bearing.model} bearing: {tab.message}")
+                say(f"{name}, {pv.bearing.model} bearing: {in_units(tab.message, u.scales)}")
     o.report()
