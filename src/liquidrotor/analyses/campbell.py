@@ -25,6 +25,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..io import rotor_attrs
+from ..limits import check_scan
 from ..model.parameters import Dimensional, Dimensionless
 from ..units import rotor_scales, speed_to_omega_bar, with_si_speeds
 from .modal import linearise, modes_of
@@ -43,6 +44,7 @@ def _speeds(p, speeds, name="speeds") -> np.ndarray:
     w = np.atleast_1d(speed_to_omega_bar(speeds, C, g, name)).astype(float)
     if w.ndim != 1 or w.size == 0:
         raise ParameterError(f"{name} must be a non-empty 1-d sequence of speeds")
+    check_scan(f"the number of {name}", w.size, minimum=1)
     if np.any(w <= 0.0):
         raise ParameterError(
             f"{name} must all be > 0 (the film's equilibrium needs rotation), got {w.min():.4g}"

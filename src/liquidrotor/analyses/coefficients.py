@@ -20,6 +20,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..io import rotor_attrs, write_csv
+from ..limits import check_scan
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..units import rotor_scales, speed_to_omega_bar, with_si_speeds
 from .linear import bearing_coefficients, equilibrium
@@ -220,6 +221,7 @@ def coefficient_table(p: Dimensional | Dimensionless, speeds) -> CoefficientTabl
     w = np.atleast_1d(speed_to_omega_bar(speeds, C, g, "speeds")).astype(float)
     if w.ndim != 1 or w.size == 0 or np.any(w <= 0):
         raise ParameterError("speeds must be a non-empty 1-d sequence of speeds > 0")
+    check_scan("the number of speeds", w.size, minimum=1)
     bcs = [bearing_coefficients(p, wk) for wk in w]
     eqs = [equilibrium(q, wk) for wk in w]
     si = isinstance(p, Dimensional)

@@ -19,6 +19,7 @@ from scipy.optimize import brentq
 from ..bearings import bearing_force
 from ..errors import ParameterError
 from ..io import rotor_attrs
+from ..limits import check_scan
 from ..model.matrices import matrices
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
@@ -376,9 +377,8 @@ def balanced_stability(
     hi = _check_speed("omega_max", omega_max, p)
     if not hi > lo:
         raise ParameterError(f"omega_max = {hi!r} must be > omega_min = {lo!r}")
-    if int(n) < 2:
-        raise ParameterError(f"n must be >= 2, got {n!r}")
-    grid = np.linspace(lo, hi, int(n))
+    n = check_scan("n", n)
+    grid = np.linspace(lo, hi, n)
     lams = np.array([linear_eigenvalues(q, w) for w in grid])
     eps = np.array([equilibrium(q, w).eps for w in grid])
     growth = lams[:, 0].real

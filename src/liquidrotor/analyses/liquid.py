@@ -32,6 +32,7 @@ from scipy.optimize import brentq
 from threadpoolctl import threadpool_limits
 
 from ..errors import ParameterError
+from ..limits import check_scan, check_size
 from ..model.continuum import LiquidBlocks, LiquidModel, liquid_model
 from ..model.fill import DimensionlessFill, LiquidFill
 from ..model.parameters import Dimensional, Dimensionless
@@ -335,9 +336,7 @@ def _grid(rotor, f_min, f_max, n, unit) -> tuple[np.ndarray, np.ndarray]:
             raise ParameterError(f"{name} must be a finite number > 0, got {v!r}")
     if not f_max > f_min:
         raise ParameterError(f"f_max = {f_max!r} must be > f_min = {f_min!r}")
-    if int(n) < 2:
-        raise ParameterError(f"n must be >= 2, got {n!r}")
-    speed = np.linspace(f_min, f_max, int(n))
+    speed = np.linspace(f_min, f_max, check_scan("n", n))
     if unit == "omega_bar":
         return speed, speed
     if not isinstance(rotor, Dimensional):
@@ -470,6 +469,9 @@ def continuum_stability(
     >>> [(round(lo), round(hi)) for lo, hi in st.bands], st.status
     ([(460, 1152)], 'ok')
     """
+    if n_cheb is not None:  # a dense complex pencil of about 4 (n_cheb + 1) rows, a few copies
+        check_size("n_cheb", n_cheb, minimum=8, maximum=4096,
+                   memory=lambda m: 8 * (4 * (m + 1)) ** 2 * 16, what="the viscous pencil")
     speed, grid = _grid(rotor, f_min, f_max, n, unit)
     fq = _dimensionless_fill(rotor, fill)
     st = Structure.of(rotor, load=fq.mass)

@@ -29,6 +29,7 @@ import math
 from typing import Any, ClassVar
 
 from ..errors import ParameterError
+from ..limits import check_scan
 
 __all__ = ["QUANTITIES", "Quantity", "get_quantity", "resolve_output"]
 
@@ -85,6 +86,8 @@ class Quantity(abc.ABC):
                     f"{self.name}: unknown option {k!r}{hint} (allowed: {sorted(self.options)})"
                 )
             _check_type(f"{self.name}: option {k}", v, self.options[k])
+            if k == "n":  # scan points: bounded by what a run can hold
+                check_scan(f"{self.name}: option n", v)
         return {**self.options, **options}
 
     @abc.abstractmethod

@@ -36,6 +36,7 @@ from scipy.optimize import differential_evolution, minimize
 from threadpoolctl import threadpool_limits
 
 from ..errors import ParameterError
+from ..limits import check_scan, check_size
 from ..model.continuum import exact_ring, liquid_model
 from ..model.fill import LiquidFill
 from ..model.parameters import Dimensional
@@ -264,6 +265,8 @@ def _ring_from(x, fq, variant, w_ref) -> RingLiquid:
 
 #: The smallest optimiser budget fit_ring accepts (two DE generations of 24 and a polish).
 MIN_EVALUATIONS = 60
+#: Largest budget of the fit (each evaluation scans every fitting rotor).
+MAX_EVALUATIONS = 100_000
 
 
 def fit_ring(
@@ -399,6 +402,7 @@ def _check_budget(n, max_evaluations) -> None:
     """Refuse scans too coarse to find a band and budgets below one optimiser generation."""
     if isinstance(n, bool) or not isinstance(n, int) or n < 4:
         raise ParameterError(f"n must be an integer >= 4 (scan points per rotor), got {n!r}")
+    check_scan("n", n, minimum=4)
     if isinstance(max_evaluations, bool) or not isinstance(max_evaluations, int) or (
         max_evaluations < MIN_EVALUATIONS
     ):
@@ -406,6 +410,8 @@ def _check_budget(n, max_evaluations) -> None:
             f"max_evaluations must be an integer >= {MIN_EVALUATIONS} (two generations of the "
             f"differential evolution and a local polish), got {max_evaluations!r}"
         )
+    check_size("max_evaluations", max_evaluations, minimum=MIN_EVALUATIONS,
+               maximum=MAX_EVALUATIONS)
 
 
 def _band_rows(base, points, rbands, unit: str) -> list[dict]:

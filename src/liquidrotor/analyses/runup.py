@@ -37,6 +37,7 @@ import xarray as xr
 
 from .. import integrate as ig
 from ..errors import ParameterError, replace_options
+from ..limits import MAX_COUNT
 from ..model.parameters import Dimensional
 from ..model.profiles import SpeedProfile
 from ..model.systems import DimensionalSystem
@@ -293,6 +294,12 @@ MAX_RESULT_BYTES = 2_000_000_000
 def _check_size(setup) -> None:
     """Refuse a run whose results would not fit in memory (a huge t_end or fs_out)."""
     opts = setup.opts
+    chunks = setup.t_end / opts.chunk  # each chunk returns to Python (progress, Ctrl-C)
+    if not chunks <= MAX_COUNT:
+        raise ParameterError(
+            f"chunk = {opts.chunk!r} s splits t_end = {setup.t_end:g} s into {chunks:.3g} "
+            f"chunks, more than {MAX_COUNT}: use chunk >= {setup.t_end / MAX_COUNT:.3g} s"
+        )
     samples = setup.t_end * opts.fs_out + 1 + len(setup.snapshots) * opts.snapshot_revs * (
         opts.samples_per_rev
     )

@@ -34,6 +34,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..io import rotor_attrs
+from ..limits import check_scan
 from ..model.matrices import DOFS
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
@@ -269,6 +270,7 @@ def _speed_grid(p, speeds) -> np.ndarray:
     w = np.atleast_1d(speed_to_omega_bar(speeds, C, g, "speeds")).astype(float)
     if w.ndim != 1 or w.size == 0 or np.any(w <= 0):
         raise ParameterError("speeds must be a non-empty 1-d sequence of speeds > 0")
+    check_scan("the number of speeds", w.size, minimum=1)
     return w
 
 

@@ -31,6 +31,7 @@ from .common import (
     interruptible,
     load,
     say,
+    sized,
     speed_help,
     start,
     table,
@@ -69,8 +70,12 @@ def bifurcation(
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
     from ..analyses.branches import continue_periodic
+    from ..limits import MAX_SEGMENTS
     from ..plots import VARIANT_STYLE, plot_branch
 
+    # a dense Jacobian of (segments x 10 states)^2 doubles, a few copies
+    segments = sized("--segments", segments, maximum=MAX_SEGMENTS,
+                     memory=lambda m: 4 * (10 * m) ** 2 * 8, what="the shooting Jacobian")
     p, names, u = start(rotor, bearing, variant, speed_unit, length_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 2.0, 7.0)
     o = Output(out, fmt)

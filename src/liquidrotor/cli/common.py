@@ -184,6 +184,18 @@ def seconds(text, name: str) -> float:
     return t
 
 
+def sized(name: str, n, **bounds) -> int:
+    """A size option checked before anything is allocated (exit 2 naming it, with the estimate).
+
+    ``bounds`` are those of :func:`liquidrotor.limits.check_size`; without them the option is a
+    speed scan's number of points (:func:`liquidrotor.limits.check_scan`).
+    """
+    from ..limits import check_scan, check_size
+
+    with checking():
+        return check_size(name, n, **bounds) if bounds else check_scan(name, n)
+
+
 def speed_help(what: str, default: str) -> str:
     return f"{what}: a number in --speed-unit or with a unit (300Hz, 18000rpm); default {default}."
 

@@ -32,6 +32,7 @@ from .common import (
     in_units,
     interruptible,
     say,
+    sized,
     speed_cell,
     speed_help,
     start,
@@ -81,6 +82,7 @@ def linear(
     """Linear analysis: fixed-bearing eigenfrequencies, onset of instability, K and D."""
     from ..plots import VARIANT_STYLE, plot_balanced_stability
 
+    n = sized("--n", n)
     p, names, u = start(rotor, bearing, variant, speed_unit, length_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
     at_w = [u.omega_bar(a, "--at") for a in at] if at else [0.5 * (lo + hi)]

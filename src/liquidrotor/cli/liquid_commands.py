@@ -23,6 +23,7 @@ from .common import (
     interruptible,
     load,
     say,
+    sized,
     table,
     value,
 )
@@ -62,10 +63,13 @@ def liquid(
     out: OutOpt = Path("results/liquid"),
 ) -> None:  # fmt: skip
     """The liquid from its physical data: ring fitted to the continuous model, charts, report."""
+    from ..analyses.ring_fit import MAX_EVALUATIONS
     from ..io import load_fill
     from ..model.fill import LiquidFill
     from ..studies.liquid import liquid_outputs
 
+    n = sized("--n", n)
+    evaluations = sized("--evaluations", evaluations, minimum=60, maximum=MAX_EVALUATIONS)
     p = load(rotor)
     with checking():
         fill = load_fill(fill_file)

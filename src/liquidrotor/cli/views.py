@@ -32,6 +32,7 @@ from .common import (
     interruptible,
     load,
     say,
+    sized,
     speed_cell,
     speed_help,
     start,
@@ -73,6 +74,7 @@ def campbell(
     from ..analyses.campbell import campbell as run
     from ..analyses.campbell import stability_margin
 
+    n = sized("--n", n)
     p, names, u = start(rotor, bearing, variant, speed_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
     at_w = [u.omega_bar(a, "--at") for a in at] if at else []
@@ -140,6 +142,7 @@ def unbalance(
     from ..plots import plot_bode, plot_polar
     from ..units import parse_length
 
+    n = sized("--n", n)
     p, names, u = start(rotor, bearing, variant, speed_unit, length_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
     e = None
@@ -201,6 +204,7 @@ def coefficients(
     """Bearing coefficient tables K(speed), D(speed) in SI: NetCDF, CSV and a figure."""
     from ..analyses.coefficients import coefficient_table
 
+    n = sized("--n", n)
     models = [value(b) for b in bearing] if bearing else [None]
     if "rigid" in models:
         fail("--bearing rigid: a rigid bearing holds the journal; it has no stiffness or "

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterError
+from ..limits import MAX_SEGMENTS, check_size
 from .kinds import Classified, Event, resolve
 from .shooting import MAX_STEPS, ShootingError
 
@@ -131,6 +132,7 @@ class ContinuationOptions:
             if int(getattr(self, name)) < (2 if name == "max_points" else 1):
                 raise ParameterError(f"{name} must be >= {2 if name == 'max_points' else 1}, "
                                      f"got {getattr(self, name)}")  # fmt: skip
+        check_size("segments", self.segments, maximum=MAX_SEGMENTS)
         if self.nsteps is not None and not 1 <= int(self.nsteps) <= MAX_STEPS:
             raise ParameterError(f"nsteps must be in 1..{MAX_STEPS} or None, got {self.nsteps}")
         if not (0 < self.newton_tol <= MAX_NEWTON_TOL and self.locate_tol > 0):

@@ -20,6 +20,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ..limits import MAX_SEGMENTS, check_size
 from .flow import generic_flow
 
 __all__ = [
@@ -453,8 +454,9 @@ def solve_periodic(
     >>> orb.z0.shape, orb.residual < 1e-10
     ((2, 8), True)
     """
-    if segments < 1:
-        raise ValueError(f"segments must be >= 1, got {segments!r}")
+    # the Newton system is a dense (segments n) x (segments n) matrix, with a few copies
+    check_size("segments", segments, maximum=MAX_SEGMENTS,
+               memory=lambda m: 4 * (m * problem.n) ** 2 * 8, what="the shooting Jacobian")
     if z_guess is None:
         if problem.guess is None:
             raise ValueError("z_guess is required for a problem without a default guess")
