@@ -74,6 +74,10 @@ def centreline(ds: xr.Dataset, station: str = "B", revs: float = 10.0) -> xr.Dat
     xn, yn = _station(station)
     x, y = series(ds, xn, "C"), series(ds, yn, "C")
     phi, t, w, f = ds["phi_D"].values, ds["t"].values, omega_bar_series(ds), ds["f_D"].values
+    if phi.size < 2:
+        raise ParameterError(
+            f"the run-up is too short for a centreline window ({phi.size} samples)"
+        )
     edges = np.searchsorted(phi, np.arange(phi[0], phi[-1] + 1e-9, 2 * math.pi * revs))
     edges = np.unique(np.r_[edges, phi.size])
     rows = [(a, b) for a, b in itertools.pairwise(edges) if b - a >= 2]

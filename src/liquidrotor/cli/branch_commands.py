@@ -12,6 +12,7 @@ from ..io import rotor_attrs
 from ..model.parameters import numeric_fields
 from .app import app
 from .common import (
+    EXIT_FAILED,
     BearingOpt,
     FormatOpt,
     LengthUnitOpt,
@@ -83,7 +84,7 @@ def bifurcation(
     t = table(f"Bifurcations of the periodic solution, {sc.speed_text(lo)} to {sc.speed_text(hi)}",
               ("variant", "kind", "MATCONT", sc.speed_symbol(), "torus ratio", "|mu| max",
                "criticality (coefficient)"))  # fmt: skip
-    fig = None
+    fig, points = None, 0
     cols = (SpinnerColumn(), TextColumn("{task.description}", markup=False), TimeElapsedColumn())
     with interruptible(o), Progress(*cols, console=console) as bar:
         for name in names:
@@ -109,9 +110,17 @@ def bifurcation(
             o.netcdf(ds, f"branch_{name}.nc")
             fig = plot_branch(br, ax=None if fig is None else fig.axes[0], label=name,
                               style=VARIANT_STYLE[name], units=sc)  # fmt: skip
+            points += len(br.points)
         o.figure(fig, "branches")
-    console.print(t)
+    if t.row_count:
+        console.print(t)
+    else:
+        say(f"no bifurcation points between {sc.speed_text(lo)} and {sc.speed_text(hi)}"
+            + ("" if points else ": the branches have no points (see the lines above)"),
+            style="yellow")  # fmt: skip
     o.report()
+    if not points:  # nothing asked for exists
+        raise typer.Exit(EXIT_FAILED)
 
 
 @app.command("ns-curve")
@@ -191,3 +200,6 @@ def ns_curve(
         if fig is not None:
             o.figure(fig, "curves")
     o.report()
+    if fig is None:  # no variant gave a curve: nothing asked for exists
+        fail(f"no {kind} curve: no variant has one to continue over {sc.speed_text(lo)} to "
+             f"{sc.speed_text(hi)} (see the lines above)", EXIT_FAILED)

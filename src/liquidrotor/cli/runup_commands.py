@@ -54,6 +54,7 @@ def check_runup(p, names, kw) -> None:
         prof = SpeedProfile.ramp(kw["f0"], kw["rate"])
         prof.check(t_end)
         omega0 = float(prof.omega(0.0))
+        _check_snapshots(p, prof, t_end, kw.get("snapshots", ()))
         for name in names:
             pv = p.variant(name)
             if pv.is_filled and omega0 <= math.sqrt(pv.g / pv.R_F):
@@ -63,6 +64,21 @@ def check_runup(p, names, kw) -> None:
                     f"omega must exceed sqrt(g/R_F) = {w_min:.4g} rad/s "
                     f"({w_min / (2 * math.pi):.4g} Hz) for a circular liquid distribution"
                 )
+
+
+def _check_snapshots(p, prof, t_end: float, snapshots) -> None:
+    """Refuse a --snapshot speed the run never passes (it would be silently missing)."""
+    ends = [float(prof.omega(t)) for t in (0.0, t_end)]
+    k = math.sqrt(p.C / p.g)  # omega_bar per rad/s
+    lo, hi = min(ends) * k, max(ends) * k
+    for w in snapshots:
+        if not lo - 1e-9 * hi <= w <= hi + 1e-9 * hi:
+            hz = [x / (2 * math.pi) for x in sorted(ends)]
+            raise ParameterError(
+                f"--snapshot at {w / k / (2 * math.pi):.4g} Hz (omega_bar {w:.4g}) is outside "
+                f"the run, which goes from {hz[0]:.4g} to {hz[1]:.4g} Hz (omega_bar {lo:.4g} to "
+                f"{hi:.4g}) over t_end = {t_end:g} s"
+            )
 
 
 def kernels_cached(module=None) -> bool | None:
@@ -155,10 +171,17 @@ def runup(
                 "about 20 s on 2 cores; later runs start at once", style="yellow")  # fmt: skip
         interrupted = run_variants(p, names, kw, jobs_n, o, runs, cached)
         summary(runs, kw["t_end"])
-        runup_figures(runs, o, u.scales)
+        empty = [name for name, ds in runs.items() if ds.sizes["t"] == 0]
+        for name in empty:  # a result all the same: its file is written, it has nothing to draw
+            err.print(f"{name}: the run recorded no samples (t_end = {kw['t_end']:g} s, one "
+                      f"sample every {1 / kw['fs_out']:g} s; {runs[name].attrs['message']}): "
+                      "no figures of it", markup=False, highlight=False)  # fmt: skip
+        runup_figures({k: v for k, v in runs.items() if k not in empty}, o, u.scales)
     o.report()
     if interrupted:
         raise typer.Exit(EXIT_INTERRUPTED)
+    if runs and len(empty) == len(runs):  # nothing asked for exists: a failed run
+        raise typer.Exit(EXIT_FAILED)
 
 
 def with_contact(p, stiffness, damping, friction, min_film):

@@ -261,6 +261,10 @@ class Branch:
         import xarray as xr
 
         mu = self.multipliers
+        if mu.ndim != 2:  # a branch without points is a result too: empty (point, mode) arrays
+            mu = np.zeros((len(self.points), 0), dtype=complex)
+        z0 = np.array([q.zs[0] for q in self.points]).reshape(len(self.points), -1) if (
+            self.points) else np.zeros((0, 0))  # fmt: skip
         ds = xr.Dataset(
             {
                 "omega_bar": ("point", self.omega, {"units": "1"}),
@@ -274,7 +278,7 @@ class Branch:
                 ),
                 "multiplier_real": (("point", "mode"), mu.real),
                 "multiplier_imag": (("point", "mode"), mu.imag),
-                "state0": (("point", "state"), np.array([q.zs[0] for q in self.points])),
+                "state0": (("point", "state"), z0),
             },
             coords={"param": ("point", self.param, {"long_name": self.parameter})},
         )

@@ -55,7 +55,10 @@ def plot_branch(branch, ax=None, label=None, style=None, measure="max_disk",
     y = sc.length(y) if is_length else np.asarray(y)
     st = np.asarray(branch.stable, dtype=bool)
     lines = set()
-    for a, b in runs_of(st):
+    if not x.size:  # an empty branch is drawn as a note on an empty axis
+        ax.text(0.5, 0.5, f"{label or 'branch'}: no points ({branch.status.replace('_', ' ')})",
+                transform=ax.transAxes, ha="center", va="center", color=color)  # fmt: skip
+    for a, b in runs_of(st) if st.size else ():
         sl = slice(a, min(b + 1, x.size))
         ax.plot(x[sl], y[sl], ls="-" if st[a] else "--", color=color, label="_nolegend_")
         lines.add("stable" if st[a] else "unstable")
