@@ -131,7 +131,7 @@ def reproduce(
     o = Output(out, expected_bytes=200_000_000 if not quick else 60_000_000)
     with interruptible(o), console.status("reproducing ...") as status, computing():
         res = run(p, o.path, quick=quick, jobs=jobs, progress=lambda s: status.update(str(s)))
-    t = table(f"paper against reproduction ({res.agreeing} of {len(res.rows)} agree)",
+    t = table(f"paper against reproduction ({res.tally()})",
               ("quantity", "paper", "reproduced", "residual", "agrees"))  # fmt: skip
     for r in res.rows:
         add_row(t, *r.cells())

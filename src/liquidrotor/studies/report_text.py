@@ -49,7 +49,7 @@ def report_markdown(res) -> str:
         "Rotor: `liquidrotor.presets.paper()` unless another rotor was given (where every value "
         "comes from: the docstring of `liquidrotor.presets`, and `docs/reproduction.md`).",
         "",
-        f"**{res.agreeing} of {len(res.rows)} reported quantities agree** within the tolerance "
+        f"**{res.tally()}** (reported quantities) within the tolerance "
         "of each row (eigenfrequencies: two decimals; speeds: 5 %; times: 10 %; orbit growth: "
         "30 %).",
         "",
@@ -66,13 +66,16 @@ def report_markdown(res) -> str:
             lines += [f"*{title}: not produced (see the notes)*", ""]
     lines += ["## What agrees and what does not", ""]
     good = [r.quantity for r in res.rows if r.agrees]
-    bad = [r for r in res.rows if not r.agrees]
+    bad = [r for r in res.rows if r.measured and not r.agrees]
+    missing = [r for r in res.rows if not r.measured]
     if good:
         lines.append("Agrees: " + "; ".join(good) + ".")
         lines.append("")
     for r in bad:
-        got = "not produced" if r.reproduced is None else f"{r.reproduced}"
-        lines.append(f"* {r.quantity}: paper {r.reported}, here {got}. {r.note}".rstrip())
+        lines.append(f"* {r.quantity}: paper {r.reported}, here {r.reproduced}. {r.note}".rstrip())
+    if missing:
+        lines += ["", "Not measured in this run (neither agreeing nor disagreeing):", ""]
+        lines += [f"* {r.quantity}: paper {r.reported}. {r.note}".rstrip() for r in missing]
     lines += ["", *special_points(res)]
     lines += ["", "### Why some targets conflict", "", CONFLICTS, "## Notes of the run", ""]
     lines += [f"* {n}" for n in res.notes]

@@ -135,7 +135,16 @@ class Comparison:
         return (self.reproduced - self.reported) / self.reported
 
     @property
+    def measured(self) -> bool:
+        """Whether the run produced the quantity (a missing or NaN value is "not measured")."""
+        rep = self.reproduced
+        return rep is not None and not (isinstance(rep, float) and math.isnan(rep))
+
+    @property
     def agrees(self) -> bool:
+        """Measured and within the tolerance (a row not measured neither agrees nor disagrees)."""
+        if not self.measured:
+            return False
         if isinstance(self.reported, str):
             return self.reproduced == self.reported
         r = self.residual
@@ -147,12 +156,13 @@ class Comparison:
         rep_s = "n/a" if rep is None else (f"{rep:.4g}" if isinstance(rep, float) else str(rep))
         rs = "" if self.residual is None else f"{self.residual:+.1%}"
         reported = self.reported if isinstance(self.reported, str) else f"{self.reported:g}"
-        return self.quantity, reported, rep_s, rs, "yes" if self.agrees else "no"
+        ok = "not measured" if not self.measured else ("yes" if self.agrees else "no")
+        return self.quantity, reported, rep_s, rs, ok
 
     def row(self) -> str:
         """The Markdown table row (a miss in bold)."""
         q, paper, rep, res, ok = self.cells()
-        ok = ok if self.agrees else "**no**"
+        ok = ok if self.agrees or not self.measured else "**no**"
         return f"| {q} | {paper} | {rep} | {res} | {ok} | {self.how} |"
 
 
@@ -196,6 +206,21 @@ class Reproduction:
     def agreeing(self) -> int:
         """How many compared quantities agree within their tolerance."""
         return sum(r.agrees for r in self.rows)
+
+    @property
+    def not_measured(self) -> int:
+        """How many quantities this run could not measure (e.g. beyond a --quick run-up)."""
+        return sum(not r.measured for r in self.rows)
+
+    @property
+    def disagreeing(self) -> int:
+        """How many measured quantities miss their tolerance."""
+        return len(self.rows) - self.agreeing - self.not_measured
+
+    def tally(self) -> str:
+        """"7 of 12 agree, 2 disagree, 3 not measured" (the last only when there are some)."""
+        text = f"{self.agreeing} of {len(self.rows)} agree, {self.disagreeing} disagree"
+        return text + (f", {self.not_measured} not measured" if self.not_measured else "")
 
     def table(self) -> str:
         """The comparison as a Markdown table.
@@ -482,7 +507,7 @@ def _write_comparison(res: Reproduction, out: Path) -> None:
     """``comparison.json`` (one row per compared quantity) and ``report.md``, atomically."""
     rows = [
         {"quantity": r.quantity, "reported": r.reported, "reproduced": r.reproduced,
-         "residual": r.residual, "agrees": r.agrees, "how": r.how}
+         "residual": r.residual, "agrees": r.agrees, "measured": r.measured, "how": r.how}
         for r in res.rows
     ]  # fmt: skip
     _atomic_text(out / "comparison.json", json.dumps(rows, indent=1))
