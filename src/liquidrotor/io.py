@@ -422,17 +422,37 @@ def save_rotor(
     >>> load_rotor(f) == presets.paper()
     True
     """
-    return _write_toml(rotor_to_dict(rotor), path, description)
+    units = getattr(type(rotor), "SI_UNITS", None)
+    if units is None:  # Dimensionless: Table 1's groups, numbers without units
+        units = dict.fromkeys(rotor_to_dict(rotor)["dimensionless"], "dimensionless")
+        table = "dimensionless"
+    else:
+        table = "dimensional"
+    return _write_toml(rotor_to_dict(rotor), path, description, {table: units})
 
 
-def _write_toml(data: dict, path: str | os.PathLike, description: str) -> Path:
+def _commented(text: str, comments: dict[str, dict[str, str]]) -> str:
+    """TOML text with ``# unit`` after each key of the named tables (as a user's file has)."""
+    out, table = [], None
+    for line in text.splitlines():
+        if line.startswith("[") and line.rstrip().endswith("]"):
+            table = line.strip()[1:-1]
+        key = line.split("=", 1)[0].strip() if "=" in line else None
+        unit = comments.get(table, {}).get(key) if key else None
+        out.append(f"{line}  # {unit}" if unit else line)
+    return "\n".join(out) + "\n"
+
+
+def _write_toml(data: dict, path: str | os.PathLike, description: str,
+                comments: dict[str, dict[str, str]] | None = None) -> Path:  # fmt: skip
     if description:
         data = {"description": description, **data}
     path = Path(path)
+    text = _commented(tomli_w.dumps(data), comments or {})
 
     def write(tmp):
         with open(tmp, "wb") as fh:
-            tomli_w.dump(data, fh)
+            fh.write(text.encode())
 
     _atomic_write(path, write)
     return path

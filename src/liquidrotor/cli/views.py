@@ -211,7 +211,7 @@ def coefficients(
              "damping coefficients")  # fmt: skip
     rotors = {m: load(rotor, m) for m in models}
     base = next(iter(rotors.values()))
-    names = variants(base, variant or (["filled"] if base.is_filled else None))
+    names = variants(base, variant)  # default every variant, as --variant says
     u = Units(base, speed_unit, default_speed="Hz" if base.__class__.__name__ == "Dimensional"
               else "omega_bar")  # fmt: skip
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
