@@ -218,7 +218,13 @@ class Reproduction:
         return len(self.rows) - self.agreeing - self.not_measured
 
     def tally(self) -> str:
-        """"7 of 12 agree, 2 disagree, 3 not measured" (the last only when there are some)."""
+        """The three counts as text.
+
+        Returns
+        -------
+        str
+            "7 of 12 agree, 2 disagree, 3 not measured" (the last only when there are some).
+        """
         text = f"{self.agreeing} of {len(self.rows)} agree, {self.disagreeing} disagree"
         return text + (f", {self.not_measured} not measured" if self.not_measured else "")
 
