@@ -177,9 +177,10 @@ def test_bifurcation_and_ns_curve_cli(tmp_path):
     with xr.open_dataset(tmp_path / "branch_filled.nc") as ds:
         assert ds.attrs["status"] == "completed" and "bif_kind" in ds and "bif_f_D" in ds
     assert (tmp_path / "branches.png").stat().st_size > 10_000
-    # no NS point below omega_bar 3: the default kind says so and writes nothing
+    # no NS point below omega_bar 3: the default kind says so, writes nothing and exits 1
     res = run("ns-curve", "-v", "filled", "--omega-max", "3.0", "--out", tmp_path / "ns")
-    assert res.exit_code == 0 and "no NS point on the branch (found: PD at" in res.stdout
+    assert res.exit_code == 1 and "no NS point on the branch (found: PD at" in res.stdout
+    assert "error: no NS curve" in res.stderr
     res = run("ns-curve", "-v", "filled", "--omega-max", "3.0", "--kind", "PD", "--factor", "1.3",
               "--out", tmp_path)  # fmt: skip
     assert res.exit_code == 0, res.output
