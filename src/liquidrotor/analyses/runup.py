@@ -294,12 +294,6 @@ MAX_RESULT_BYTES = 2_000_000_000
 def _check_size(setup) -> None:
     """Refuse a run whose results would not fit in memory (a huge t_end or fs_out)."""
     opts = setup.opts
-    chunks = setup.t_end / opts.chunk  # each chunk returns to Python (progress, Ctrl-C)
-    if not chunks <= MAX_COUNT:
-        raise ParameterError(
-            f"chunk = {opts.chunk!r} s splits t_end = {setup.t_end:g} s into {chunks:.3g} "
-            f"chunks, more than {MAX_COUNT}: use chunk >= {setup.t_end / MAX_COUNT:.3g} s"
-        )
     samples = setup.t_end * opts.fs_out + 1 + len(setup.snapshots) * opts.snapshot_revs * (
         opts.samples_per_rev
     )
@@ -310,6 +304,12 @@ def _check_size(setup) -> None:
             f"the run-up's results would take {size / 1e9:.3g} GB ({samples:.3g} samples at "
             f"fs_out = {opts.fs_out:g} Hz over t_end = {setup.t_end:g} s, {revs:.3g} "
             f"revolutions), more than {MAX_RESULT_BYTES / 1e9:g} GB: lower fs_out or t_end"
+        )
+    chunks = setup.t_end / opts.chunk  # each chunk returns to Python (progress, Ctrl-C)
+    if not chunks <= MAX_COUNT:
+        raise ParameterError(
+            f"chunk = {opts.chunk!r} s splits t_end = {setup.t_end:g} s into {chunks:.3g} "
+            f"chunks, more than {MAX_COUNT}: use chunk >= {setup.t_end / MAX_COUNT:.3g} s"
         )
 
 
