@@ -43,6 +43,7 @@ import xarray as xr
 
 from .. import integrate as ig
 from ..errors import ParameterError, replace_options
+from ..limits import MAX_COUNT
 from ..model.parameters import Dimensional
 from ..model.profiles import SpeedProfile
 from ..model.systems import DimensionalSystem
@@ -353,6 +354,12 @@ def _check_size(setup) -> None:
             f"the run-up's results would take {size / 1e9:.3g} GB ({samples:.3g} samples at "
             f"fs_out = {opts.fs_out:g} Hz over t_end = {setup.t_end:g} s, {revs:.3g} "
             f"revolutions), more than {MAX_RESULT_BYTES / 1e9:g} GB: lower fs_out or t_end"
+        )
+    chunks = setup.t_end / opts.chunk  # each chunk returns to Python (progress, Ctrl-C)
+    if not chunks <= MAX_COUNT:
+        raise ParameterError(
+            f"chunk = {opts.chunk!r} s splits t_end = {setup.t_end:g} s into {chunks:.3g} "
+            f"chunks, more than {MAX_COUNT}: use chunk >= {setup.t_end / MAX_COUNT:.3g} s"
         )
 
 

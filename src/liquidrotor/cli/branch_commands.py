@@ -12,6 +12,7 @@ from ..io import rotor_attrs
 from ..model.parameters import numeric_fields
 from .app import app
 from .common import (
+    EXIT_FAILED,
     BearingOpt,
     FormatOpt,
     LengthUnitOpt,
@@ -27,9 +28,11 @@ from .common import (
     computing,
     console,
     fail,
+    in_units,
     interruptible,
     load,
     say,
+    sized,
     speed_help,
     start,
     table,
@@ -68,8 +71,12 @@ def bifurcation(
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
     from ..analyses.branches import continue_periodic
+    from ..limits import MAX_SEGMENTS
     from ..plots import VARIANT_STYLE, plot_branch
 
+    # a dense Jacobian of (segments x 10 states)^2 doubles, a few copies
+    segments = sized("--segments", segments, maximum=MAX_SEGMENTS,
+                     memory=lambda m: 4 * (10 * m) ** 2 * 8, what="the shooting Jacobian")
     p, names, u = start(rotor, bearing, variant, speed_unit, length_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 2.0, 7.0)
     o = Output(out, fmt)
@@ -77,7 +84,7 @@ def bifurcation(
     t = table(f"Bifurcations of the periodic solution, {sc.speed_text(lo)} to {sc.speed_text(hi)}",
               ("variant", "kind", "MATCONT", sc.speed_symbol(), "torus ratio", "|mu| max",
                "criticality (coefficient)"))  # fmt: skip
-    fig = None
+    fig, points = None, 0
     cols = (SpinnerColumn(), TextColumn("{task.description}", markup=False), TimeElapsedColumn())
     with interruptible(o), Progress(*cols, console=console) as bar:
         for name in names:
@@ -90,7 +97,8 @@ def bifurcation(
             with computing(f"{name}: "):
                 br = continue_periodic(pv, lo, hi, segments=segments, progress=report)
             style = "green" if br.status == "completed" else "yellow"
-            say(f"{name}: {len(br.points)} points, {br.status}: {br.message}", style=style,
+            say(f"{name}: {len(br.points)} points, {br.status}: {in_units(br.message, sc)}",
+                style=style,
                 con=bar.console)  # fmt: skip
             for b in br.events:  # bifurcations, neutral saddles and user events, as met
                 ratio = "-" if b.frequency_ratio is None else f"{b.frequency_ratio:.4f}"
@@ -102,9 +110,17 @@ def bifurcation(
             o.netcdf(ds, f"branch_{name}.nc")
             fig = plot_branch(br, ax=None if fig is None else fig.axes[0], label=name,
                               style=VARIANT_STYLE[name], units=u.figures)  # fmt: skip
+            points += len(br.points)
         o.figure(fig, "branches")
-    console.print(t)
+    if t.row_count:
+        console.print(t)
+    else:
+        say(f"no bifurcation points between {sc.speed_text(lo)} and {sc.speed_text(hi)}"
+            + ("" if points else ": the branches have no points (see the lines above)"),
+            style="yellow")  # fmt: skip
     o.report()
+    if not points:  # nothing asked for exists
+        raise typer.Exit(EXIT_FAILED)
 
 
 @app.command("ns-curve")
@@ -172,7 +188,8 @@ def ns_curve(
                 except ShootingError as exc:
                     say(f"{name}: no curve: {exc}", style="yellow")
                     continue  # fmt: skip
-            say(f"{name}: {curve.kind} curve, {len(curve.l1)} points; {curve.message}")
+            say(f"{name}: {curve.kind} curve, {len(curve.l1)} points; "
+                f"{in_units(curve.message, sc)}")
             for ev in curve.events:
                 say(f"   {ev[0]} at {sc.speed_text(ev[1])}, {second} = {ev[2]:.5g} {ev[3]}")
             ds = curve.to_dataset()
@@ -183,3 +200,6 @@ def ns_curve(
         if fig is not None:
             o.figure(fig, "curves")
     o.report()
+    if fig is None:  # no variant gave a curve: nothing asked for exists
+        fail(f"no {kind} curve: no variant has one to continue over {sc.speed_text(lo)} to "
+             f"{sc.speed_text(hi)} (see the lines above)", EXIT_FAILED)

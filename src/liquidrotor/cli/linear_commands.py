@@ -23,8 +23,11 @@ from .common import (
     computing,
     console,
     fail,
+    in_units,
     interruptible,
     say,
+    sized,
+    speed_cell,
     speed_help,
     start,
     table,
@@ -74,6 +77,7 @@ def linear(
     from ..analyses.linear import balanced_stability, fixed_bearing_frequencies
     from ..plots import VARIANT_STYLE, plot_balanced_stability
 
+    n = sized("--n", n)
     p, names, u = start(rotor, bearing, variant, speed_unit, length_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
     at_w = [u.omega_bar(a, "--at") for a in at] if at else [0.5 * (lo + hi)]
@@ -94,7 +98,7 @@ def linear(
             freqs = ", ".join(number(float(sc.speed(w))) for w in fb)
             crit = criticality_cell(st.criticality, st.lyapunov_coefficient)
             add_row(t, name, freqs, onset, ratio, crit, st.status.replace("_", " "))
-            notes.append(f"{name}: {st.message}")
+            notes.append(f"{name}: {in_units(st.message, sc)}")
             ds = st.to_dataset()
             ds.attrs["variant"] = name
             ds["fixed_bearing_omega_bar"] = ("fixed_mode", fb, {"units": "1"})
@@ -133,7 +137,7 @@ def print_coefficients(p, name, speeds, sc) -> None:
     for w in speeds:
         bc = bearing_coefficients(p, w)
         K, D = (bc.K, bc.D) if si else (bc.K_bar, bc.D_bar)
-        add_row(t, sc.speed_text(w), f"{equilibrium(p, w).eps:.4f}", _matrix(K), _matrix(D))
+        add_row(t, speed_cell(sc, w), f"{equilibrium(p, w).eps:.4f}", _matrix(K), _matrix(D))
     console.print(t)
 
 

@@ -28,9 +28,12 @@ from .common import (
     computing,
     console,
     fail,
+    in_units,
     interruptible,
     load,
     say,
+    sized,
+    speed_cell,
     speed_help,
     start,
     table,
@@ -71,6 +74,7 @@ def campbell(
     from ..analyses.campbell import campbell as run
     from ..analyses.campbell import stability_margin
 
+    n = sized("--n", n)
     p, names, u = start(rotor, bearing, variant, speed_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
     at_w = [u.omega_bar(a, "--at") for a in at] if at else []
@@ -86,7 +90,8 @@ def campbell(
         for name in names:
             pv = p.variant(name)
             cd = run(pv, np.linspace(lo, hi, n))
-            say(f"{name}: {cd.message}", style="green" if cd.status == "completed" else "yellow")
+            say(f"{name}: {in_units(cd.message, sc)}",
+                style="green" if cd.status == "completed" else "yellow")
             ds = cd.to_dataset()
             ds.attrs["variant"] = name
             o.netcdf(ds, f"campbell_{name}.nc")
@@ -98,8 +103,10 @@ def campbell(
                 mode = "-"
                 if m.frequency is not None:
                     f_text = number(float(sc.speed(m.frequency)))
-                    mode = f"{m.whirl}, {f_text} ({m.frequency / w:.3f}x)"
-                add_row(t, name, sc.speed_text(w), mode,
+                    f_unit = sc.frequency_label("")[2:-1]  # Hz, cpm, rad/s ("-": omega_bar)
+                    f_unit = "" if f_unit == "-" else " " + f_unit
+                    mode = f"{m.whirl}, {f_text}{f_unit} ({m.frequency / w:.3f}x)"
+                add_row(t, name, speed_cell(sc, w), mode,
                         "-" if m.log_dec is None else f"{m.log_dec:.4g}",
                         "yes" if m.stable else "NO",
                         "above" if m.meets_threshold else "below")  # fmt: skip
@@ -135,6 +142,7 @@ def unbalance(
     from ..plots import plot_bode, plot_polar
     from ..units import parse_length
 
+    n = sized("--n", n)
     p, names, u = start(rotor, bearing, variant, speed_unit, length_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
     e = None
@@ -151,7 +159,7 @@ def unbalance(
             for m in methods:
                 with console.status(f"{name}: {m} response ..."), computing(f"{name}, {m}: "):
                     r = unbalance_response(pv, np.linspace(lo, hi, n), method=m, e_D=e)
-                say(f"{name} ({m}): {r.message}")
+                say(f"{name} ({m}): {in_units(r.message, u.scales)}")
                 ds = r.to_dataset()
                 ds.attrs["variant"] = name
                 o.netcdf(ds, f"unbalance_{name}_{m}.nc")
@@ -196,13 +204,14 @@ def coefficients(
     """Bearing coefficient tables K(speed), D(speed) in SI: NetCDF, CSV and a figure."""
     from ..analyses.coefficients import coefficient_table
 
+    n = sized("--n", n)
     models = [value(b) for b in bearing] if bearing else [None]
     if "rigid" in models:
         fail("--bearing rigid: a rigid bearing holds the journal; it has no stiffness or "
              "damping coefficients")  # fmt: skip
     rotors = {m: load(rotor, m) for m in models}
     base = next(iter(rotors.values()))
-    names = variants(base, variant or (["filled"] if base.is_filled else None))
+    names = variants(base, variant)  # default every variant, as --variant says
     u = Units(base, speed_unit, default_speed="Hz" if base.__class__.__name__ == "Dimensional"
               else "omega_bar")  # fmt: skip
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
@@ -219,5 +228,5 @@ def coefficients(
                 o.csv(f"{stem}.csv", *tab.rows())
                 units = u.figures if tab.K is not None and u.figures.is_si else "dimensionless"
                 o.figure(tab.plot(units=units), stem)
-                say(f"{name}, {pv.bearing.model} bearing: {tab.message}")
+                say(f"{name}, {pv.bearing.model} bearing: {in_units(tab.message, u.scales)}")
     o.report()
