@@ -195,3 +195,248 @@ def test_tutorial_runs(path, tmp_path, monkeypatch):
 
     figs = [v for v in ns.values() if isinstance(v, Figure)]
     assert figs, f"{path.name} makes no figure"
+
+
+# ------------------------------------------------------------------ the site stands on its own
+#: Pages of the site that are hand-over notes for the developers, not user documentation.
+DEVELOPER_NOTES = {"status.md"}
+#: Generated or built output inside docs/ (not sources).
+_BUILT = ("_build", "generated", "auto_examples", "jupyter_execute")
+ISSUE_NUMBER = re.compile(r"\bissues?\s*(?:#|no\.?\s*)?\d+", re.I)
+
+
+def _doc_sources() -> list[Path]:
+    """The site's sources: pages, tutorials, the gallery header, extensions, templates, CSS."""
+    exts = {".md", ".rst", ".py", ".txt", ".css", ".html", ".toml"}
+    return sorted(p for p in DOCS.rglob("*") if p.suffix in exts and p.is_file()
+                  and not set(p.relative_to(DOCS).parts) & set(_BUILT))  # fmt: skip
+
+
+def _rendered_docstrings() -> list[tuple[str, str]]:
+    """(where, text) of what the API pages render: module docstrings, docstrings of public
+    classes, functions and methods, and ``#:`` attribute comments, from the source files."""
+    import ast
+
+    out = []
+    for path in sorted((ROOT / "src" / "liquidrotor").rglob("*.py")):
+        rel = path.relative_to(ROOT).as_posix()
+        text = path.read_text()
+        tree = ast.parse(text)
+        out.append((rel, ast.get_docstring(tree) or ""))
+
+        stack = [(tree, "")]
+        while stack:
+            node, prefix = stack.pop()
+            for child in ast.iter_child_nodes(node):
+                kinds = ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef
+                if isinstance(child, kinds) and not child.name.startswith("_"):
+                    name = f"{prefix}{child.name}"
+                    out.append((f"{rel}:{name}", ast.get_docstring(child) or ""))
+                    if isinstance(child, ast.ClassDef):
+                        stack.append((child, name + "."))
+        out += [(f"{rel}:{n}", line) for n, line in enumerate(text.splitlines(), 1)
+                if line.lstrip().startswith("#:")]  # fmt: skip
+    return out
+
+
+def _cli_help_texts() -> list[tuple[str, str]]:
+    """Every help string of the command line (commands and their options)."""
+    import typer.main
+
+    from liquidrotor.cli import app
+
+    group = typer.main.get_command(app)
+    out = [("liquidrotor", group.help or "")]
+    for name, cmd in group.commands.items():
+        out.append((name, cmd.help or ""))
+        out += [(f"{name} {p.name}", getattr(p, "help", None) or "") for p in cmd.params]
+    return out
+
+
+def _user_texts() -> list[tuple[str, str]]:
+    pages = [(p.relative_to(ROOT).as_posix(), p.read_text()) for p in _doc_sources()
+             if p.name not in DEVELOPER_NOTES]  # fmt: skip
+    return [*pages, ("README.md", (ROOT / "README.md").read_text()), *_rendered_docstrings(),
+            *_cli_help_texts()]  # fmt: skip
+
+
+def test_user_documentation_links_nothing_outside_the_repository():
+    """The paper is cited by its reference and its corrections are the docs' own text: no
+    ``../shared`` (a directory beside the checkout, part of neither the repository nor the
+    site)."""
+    texts = [*_user_texts(), ("docs/status.md", (DOCS / "status.md").read_text())]
+    bad = [where for where, text in texts if re.search(r"\.\./shared|\bshared/paper\b", text)]
+    assert bad == []
+    equations = (DOCS / "theory" / "equations.md").read_text()
+    assert "(corrections)=\n## Corrections to the paper" in equations
+    section = equations.split("## Corrections to the paper")[1].split("\n### ")[0]
+    items = re.findall(r"^(\d+)\. (\*\*.+)$", section, flags=re.M)
+    assert [int(n) for n, _ in items] == list(range(1, 10))  # the nine, each with its place
+    assert all(re.search(r"Eqs?\. \(|Table 1|Coordinates|section 3", t) for _, t in items)
+    title = "Vibrations of rotors partially filled with liquids in hydrodynamically lubricated"
+    assert title in " ".join((DOCS / "model.md").read_text().split())
+
+
+def test_user_documentation_names_no_issue_numbers():
+    bad = [(where, m[0]) for where, text in _user_texts() for m in ISSUE_NUMBER.finditer(text)]
+    assert bad == []
+
+
+def _toctree_entries() -> list[tuple[str, str]]:
+    """(page, docname) of every entry of every toctree in the site's reST and Markdown pages."""
+    out = []
+    for page in _doc_sources():
+        if page.suffix not in {".rst", ".md"}:
+            continue
+        text = page.read_text()
+        blocks = re.findall(r"^\.\. toctree::\n((?:[ \t]+.*\n|[ \t]*\n)*)", text, flags=re.M)
+        blocks += re.findall(r"^```\{toctree\}.*\n((?:(?!```).*\n)*)```", text, flags=re.M)
+        for block in blocks:
+            for line in block.splitlines():
+                entry = line.strip()
+                if not entry or entry.startswith(":"):
+                    continue
+                entry = re.sub(r"^.*<(.+)>$", r"\1", entry)  # "title <doc>"
+                base = page.parent.relative_to(DOCS)
+                doc = entry[1:] if entry.startswith("/") else (base / entry).as_posix()
+                out.append((page.relative_to(DOCS).as_posix(), doc.removeprefix("./")))
+    return out
+
+
+def _title(doc: str) -> str:
+    path = next(p for p in (DOCS / f"{doc}.md", DOCS / f"{doc}.rst") if p.exists())
+    text = path.read_text()
+    m = re.search(r"^# (.+)$", text, flags=re.M) if path.suffix == ".md" else (
+        re.search(r"^(\S.*)\n[=\-~#*]{3,}\s*$", text, flags=re.M))
+    return m[1].strip()
+
+
+def test_each_toctree_entry_is_listed_once():
+    """No page in two toctree places, and the pages of one toctree have distinct titles that
+    do not repeat each other (a page whose title is another's would read as listed twice)."""
+    entries = _toctree_entries()
+    assert ("theory/index.rst", "model") in entries and len(entries) > 10
+    docs = [d for _, d in entries if not d.startswith("auto_examples")]
+    assert sorted({d for d in docs if docs.count(d) > 1}) == []
+    for tree in {t for t, _ in entries}:
+        titles = [_title(d) for t, d in entries if t == tree and not d.startswith("auto_")]
+        stems = [re.sub(r"\s*\(.*?\)", "", t).split(":")[0].strip().lower() for t in titles]
+        assert len(set(stems)) == len(stems), (tree, titles)
+
+
+def _public_docstrings() -> list[tuple[str, str]]:
+    import inspect
+
+    out = []
+    for name in lr.__all__:
+        obj = getattr(lr, name)
+        home = getattr(obj, "__module__", None) or getattr(obj, "__name__", "")
+        if home.startswith("liquidrotor") and (
+            inspect.isclass(obj) or inspect.isroutine(obj) or inspect.ismodule(obj)
+        ):
+            out.append((name, inspect.getdoc(obj) or ""))
+    for line in (DOCS / "reference" / "api.rst").read_text().splitlines():
+        m = re.fullmatch(r"   ((?:\w+\.)+\w+)", line)  # dotted autosummary entries
+        if m:
+            obj = lr
+            for part in m[1].split("."):
+                obj = getattr(obj, part)
+            out.append((m[1], inspect.getdoc(obj) or ""))
+    return out
+
+
+def test_api_index_summaries_are_whole_first_paragraphs():
+    """autosummary's own rule ends a summary at the first ". " not after "e.g.", "i.e.",
+    "et al." or "vs.", so "eq. (8)" cut the index's summaries; the site installs the rule of
+    ``lrdocs_summary`` (the whole first paragraph) in its place."""
+    import lrdocs_summary
+
+    assert "lrdocs_summary.install()" in (DOCS / "_ext" / "lrdocs.py").read_text()
+    cut = []
+    for name, doc in _public_docstrings():
+        lines = doc.splitlines()
+        text = lrdocs_summary.summary(lines)
+        paragraph = " ".join(" ".join(doc.split("\n\n")[0].split()).split())
+        assert " ".join(text.split()) == paragraph.removesuffix("::") + (
+            "." if paragraph.endswith("::") else ""), name
+        if lrdocs_summary.ends_in_abbreviation(text) or not text:
+            cut.append(name)
+    assert cut == []
+    # the docstrings do cite equations in their first paragraphs (what the default rule cut)
+    firsts = [lrdocs_summary.summary(d.splitlines()) for _, d in _public_docstrings()]
+    assert sum(bool(re.search(r"\beqs?\. ", f)) for f in firsts) >= 5
+
+
+def test_the_summary_rule_keeps_abbreviations():
+    import lrdocs_summary
+
+    doc = ["", "Dimensionless short-bearing force, eqs. (6)-(8) with", "Gümbel's condition.", "",
+           "More text. Even more."]  # fmt: skip
+    assert lrdocs_summary.summary(doc) == (
+        "Dimensionless short-bearing force, eqs. (6)-(8) with Gümbel's condition.")
+    assert lrdocs_summary.ends_in_abbreviation("Short-bearing force in newtons, eq.")
+    assert not lrdocs_summary.ends_in_abbreviation("Short-bearing force in newtons, eq. (8).")
+    assert lrdocs_summary.summary(["Example::", "", "    code"]) == "Example."
+
+
+GREEK = ("alpha|beta|gamma|delta|eps|epsilon|zeta|eta|theta|kappa|lambda|mu|nu|xi|rho|sigma|tau|"
+         "phi|chi|psi|omega|Omega|Phi|Pi|Delta|Gamma")
+#: Text that is maths written in ASCII: subscripts (m_B), powers, sqrt(, Greek letters spelt
+#: out, primes (x'').
+ASCII_MATH = re.compile(rf"[A-Za-z]_[A-Za-z0-9{{]|\^|\bsqrt\(|\b(?:{GREEK})(?:_\w+)?\b|[A-Za-z]''")
+
+
+def _prose(text: str) -> list[tuple[int, str]]:
+    """The lines of a Markdown page outside fenced blocks, display and inline maths and
+    inline code (numbered as in the page)."""
+
+    def blank(m):
+        return "\n" * m[0].count("\n")
+
+    text = re.sub(r"^\s*(`{3,}|~{3,}|:{3,}).*?^\s*\1\s*$", blank, text, flags=re.M | re.S)
+    text = re.sub(r"\$\$.*?\$\$", blank, text, flags=re.S)
+    text = re.sub(r"\\begin\{(\w+\*?)\}.*?\\end\{\1\}", blank, text, flags=re.S)
+    text = re.sub(r"`[^`]*`", blank, text)
+    text = re.sub(r"\$[^$]+\$", blank, text)
+    return list(enumerate(text.splitlines(), 1))
+
+
+@pytest.mark.parametrize("page", ["model.md", "theory/equations.md"])
+def test_the_model_pages_write_equations_as_latex(page):
+    bad = [(n, line.strip()) for n, line in _prose((DOCS / page).read_text())
+           if ASCII_MATH.search(line)]  # fmt: skip
+    assert bad == []
+
+
+def test_the_ascii_math_check_finds_ascii_equations():
+    sample = ("Text $m_B$ and `x_B`.\n\n    m_B x_B'' + k_D (x_B - x_D) = F_Bx\n\n"
+              "H = 1 - eps cos(Phi)\n")
+    assert [n for n, line in _prose(sample) if ASCII_MATH.search(line)] == [3, 5]
+
+
+def test_long_display_equations_are_broken_or_scroll():
+    """Eq. (11a) with its tag is broken over two aligned lines, and display maths that is
+    still wider than the column scrolls inside its box instead of being clipped."""
+    eq = (DOCS / "theory" / "equations.md").read_text()
+    block = re.search(r"\$\$\n((?:(?!\$\$).)*?\\tag\{11a\})\n\$\$", eq, flags=re.S)[1]
+    assert "\\begin{aligned}" in block and block.count("\\\\") >= 1
+    css = (DOCS / "_static" / "lrdocs.css").read_text()
+    assert re.search(r"div\.math[^{]*\{[^}]*overflow-x:\s*auto", css)
+
+
+def test_code_lines_of_100_characters_fit_the_column_at_1280_px():
+    """At 1280 px (with a 15 px scroll bar) the stylesheet's side bars, paddings and code font
+    leave room for 100 characters of a monospace font (0.6 em each, as DejaVu Sans Mono and
+    Liberation Mono), and no tutorial has a longer line."""
+    css = (DOCS / "_static" / "lrdocs.css").read_text()
+    px = {k: float(v) for k, v in re.findall(r"--lr-([\w-]+):\s*([\d.]+)px;", css)}
+    room = (1280 - 15 - px["sidebar-primary-width"] - px["sidebar-secondary-width"]
+            - 3 * px["article-padding"] - 2 * px["code-padding"])  # fmt: skip
+    assert 100 * 0.6 * px["code-font-size"] <= room
+    for var in ("sidebar-primary-width", "sidebar-secondary-width", "article-padding",
+                "code-font-size", "code-padding"):  # fmt: skip
+        assert f"var(--lr-{var})" in css, var  # each is used, not only declared
+    media = css.split("@media (min-width: 1200px)")[1]
+    assert ".bd-sidebar-primary" in media and ".bd-sidebar-secondary" in media
+    longest = max(len(line) for p in EXAMPLES for line in p.read_text().splitlines())
+    assert longest <= 100

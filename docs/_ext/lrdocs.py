@@ -8,6 +8,9 @@ Directives (each renders reST from :mod:`lrdocs_tables` or :mod:`lrdocs_results`
 * ``.. lr-validation::`` - the tests, what each checks, from their docstrings;
 * ``.. lr-api-check::`` - fails the build when a name of ``liquidrotor.__all__`` has no entry
   in the API reference (``docs/reference/api.rst``).
+
+It also makes autosummary's index show each docstring's whole first paragraph
+(:mod:`lrdocs_summary`: the default rule cuts at the period of "eq.").
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import re
 from pathlib import Path
 
 import lrdocs_results as results
+import lrdocs_summary
 import lrdocs_tables as tables
 from docutils import nodes
 from docutils.parsers.rst import directives
@@ -295,6 +299,7 @@ class Cli(_RstDirective):
 
 
 def setup(app):
+    lrdocs_summary.install()
     app.connect("autodoc-process-docstring", fix_docstring)
     app.connect("autodoc-skip-member", skip_top_level_names)
     app.add_directive("lr-cli", Cli)

@@ -8,5 +8,5 @@
   (section 3.2);
 * :mod:`.quantities` - named scalar quantities of a rotor (onset, first bifurcation, ...);
 * :mod:`.liquid`, :mod:`.ring_fit` - linear whirl stability with the continuous liquid model,
-  and the ring fitted to it (issue 12).
+  and the ring fitted to it.
 """

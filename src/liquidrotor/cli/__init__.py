@@ -9,9 +9,9 @@ take units (``300Hz``, ``18000rpm``; plain numbers are in ``--speed-unit``). See
   ``coefficients``;
 * :mod:`.runup_commands` - ``runup``;
 * :mod:`.branch_commands` - ``bifurcation``, ``ns-curve``; :mod:`.hysteresis_commands` -
-  ``hysteresis`` (issue 13);
+  ``hysteresis``;
 * :mod:`.study_commands` - ``sweep``, ``reproduce``, ``bearing``, ``preset``;
-* :mod:`.liquid_commands` - ``liquid`` (the liquid from its physical data, issue 12).
+* :mod:`.liquid_commands` - ``liquid`` (the liquid from its physical data).
 
 A new command is a function decorated with ``@app.command()`` (``from .app import app``) in
 one of these modules or a new one imported below.

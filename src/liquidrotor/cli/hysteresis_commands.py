@@ -1,4 +1,4 @@
-"""``liquidrotor hysteresis``: run up and down through the oil-whirl onset (issue 13)."""
+"""``liquidrotor hysteresis``: run up and down through the oil-whirl onset."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``liquidrotor liquid``: the liquid from its physical data (issue 12), ring fitted and charted."""
+"""``liquidrotor liquid``: the liquid from its physical data, ring fitted and charted."""
 
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 
 * :mod:`.parameters` - :class:`Dimensional`, :class:`Dimensionless` (Table 1), variants;
 * :mod:`.ring` - the liquid reduced to a rigid ring (section 2.3, eqs. 9-10);
-* :mod:`.fill` - the liquid filling from its physical data (issue 12);
+* :mod:`.fill` - the liquid filling from its physical data;
 * :mod:`.continuum` - the continuous model of the filling: inviscid closed form, viscous
   collocation, the exact ring of the inviscid model;
 * :mod:`.matrices` - M, D, G, K0, K1 of eqs. (12)-(14), (16)-(18);

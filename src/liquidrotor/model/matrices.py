@@ -5,7 +5,7 @@ Coordinates x = [x_B, y_B, x_D, y_D, x_R, y_R] (empty rotor: the first four). Eq
     M x'' + (D + G) x' + (K + Z) x = f(t, x, x'),   K + Z = K0 + omega K1 + omega^2 K2,
 
 with the ring coupling blocks of :mod:`.ring` (K2: the speed-dependent ring spring k_R2 of
-issue 12's variant; zero in the paper's model).
+the variant fitted to the continuous liquid model; zero in the paper's model).
 """
 
 from __future__ import annotations

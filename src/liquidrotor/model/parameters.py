@@ -165,7 +165,7 @@ def _normalise_ring(obj, ring: tuple[str, ...], required: tuple[str, ...]) -> No
 
 
 def _ring_spring(p) -> None:
-    """k_R > 0, or k_R >= 0 with a speed-dependent spring k_R2 > 0 (issue 12's variant)."""
+    """k_R > 0, or k_R >= 0 with a speed-dependent spring k_R2 > 0 (the fitted variant)."""
     _nonnegative(p, "k_R2")
     if p.k_R2 > 0.0:
         _nonnegative(p, "k_R")
@@ -217,7 +217,7 @@ class Dimensional:
     xi, zeta : float
         Viscous and "gyroscopic" friction coefficients of eq. (9), N s/m^2.
     k_R2 : float, optional
-        Speed-dependent ring spring (variant, issue 12): the spring is k_R + k_R2 omega^2, kg
+        Speed-dependent ring spring (the fitted variant): the spring is k_R + k_R2 omega^2, kg
         (default 0: the paper's constant spring). The free-surface waves it stands for scale
         with the centrifugal field; :func:`liquidrotor.fit_ring` with ``variant="speed_squared"``
         fits it.
@@ -504,7 +504,7 @@ class Dimensional:
         return Dimensionless(**kw)
 
     def with_fill(self, fill, ring) -> Dimensional:
-        """The filled rotor from the liquid's physical data and a ring fitted to it (issue 12).
+        """The filled rotor from the liquid's physical data and a ring fitted to it.
 
         Parameters
         ----------

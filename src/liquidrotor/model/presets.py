@@ -21,7 +21,7 @@ Chosen (plausible)
 
 Calibrated (``liquidrotor.calibrate``, free e_D and d_a; targets: first bifurcation
 of the forced periodic solution at 5.38 for the empty and 3.97 for the
-equivalent-mass rotor, issue 5)
+equivalent-mass rotor)
     e_D = 1.75 um (rho = 0.175; balance quality about G 6.3 at 600 Hz) and d_a =
     0.25 % of critical damping of the disk on the shaft. They give 5.49 (empty) and
     3.90 (equivalent mass), both just past the rotor's resonance as in the paper;
@@ -98,7 +98,7 @@ def paper() -> Dimensional:
 
 #: Oil viscosity of the default rotor, Pa s.
 ETA_B = 0.01
-#: Imbalance offset of the disk, m (calibrated, issue 5).
+#: Imbalance offset of the disk, m (calibrated).
 E_D = 1.75e-6
 #: Damping ratio of the disk on the shaft, d_a = 2 DAMPING_RATIO sqrt(k_D m_D) (calibrated).
 DAMPING_RATIO = 0.0025

@@ -16,8 +16,9 @@ x = [x_B, y_B, x_D, y_D, x_R, y_R] its contributions are the blocks of eqs.
     K:  (k_R + d_zeta omega) [[ I, -I], [-I,  I]]
     Z:  d_xi omega [[ J, -J], [-J,  J]]   (circulatory, skew)
 
-Speed-dependent variant (issue 12): the spring k_R + k_R2 omega^2 adds omega^2 K2 to K + Z,
-K2 = k_R2 [[I, -I], [-I, I]]; with k_R2 = 0 (the default) it is the paper's model.
+Speed-dependent variant (fitted to the continuous liquid model): the spring k_R + k_R2 omega^2
+adds omega^2 K2 to K + Z, K2 = k_R2 [[I, -I], [-I, I]]; with k_R2 = 0 (the default) it is the
+paper's model.
 
 The ring spin obeys eq. (11b), J_R phi_R'' + xi L R_R^2 phi_R' = xi L R_R^2 omega,
 which does not couple back into the translations.
@@ -53,7 +54,7 @@ def ring_blocks(k_R: float, d_xi: float, d_zeta: float, k_R2: float = 0.0) -> di
     dict
         ``D`` (d_xi), ``G`` (d_zeta), ``K0`` (k_R), ``K1`` (the part of K + Z
         proportional to the rotor speed: d_zeta on the diagonal from k~, d_xi
-        skew from Z) and ``K2`` (k_R2, the speed-dependent spring of issue 12's variant), so
+        skew from Z) and ``K2`` (k_R2, the speed-dependent spring of the fitted variant), so
         that K + Z = K0 + omega K1 + omega^2 K2 (eqs. 14 and 18 with k_R -> k_R + k_R2 omega^2).
 
     Examples

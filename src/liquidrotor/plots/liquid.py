@@ -1,4 +1,4 @@
-"""Figures of the liquid filling (issue 12): continuum stability scans, stability charts."""
+"""Figures of the liquid filling: continuum stability scans, stability charts."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The liquid from its physical data as files: fit, charts, rotor file, report (issue 12).
+"""The liquid from its physical data as files: fit, charts, rotor file, report.
 
 :func:`liquid_outputs` is what ``liquidrotor liquid FILL.toml [ROTOR.toml] --out DIR`` writes;
 :func:`stability_chart` computes the stability charts of the study (speed against filling

@@ -1,4 +1,4 @@
-"""Reproduce the paper: eigenfrequencies, figs. 2-4 and a comparison report (issue 5).
+"""Reproduce the paper: eigenfrequencies, figs. 2-4 and a comparison report.
 
 :func:`reproduce` recomputes, for the empty, filled and equivalent-mass variants of a
 rotor (the built-in :func:`~liquidrotor.presets.paper` by default),
