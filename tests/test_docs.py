@@ -418,8 +418,14 @@ def test_long_display_equations_are_broken_or_scroll():
     """Eq. (11a) with its tag is broken over two aligned lines, and display maths that is
     still wider than the column scrolls inside its box instead of being clipped."""
     eq = (DOCS / "theory" / "equations.md").read_text()
-    block = re.search(r"\$\$\n((?:(?!\$\$).)*?\\tag\{11a\})\n\$\$", eq, flags=re.S)[1]
+    block = re.search(r"\\begin\{equation\*\}((?:(?!\\end\{equation).)*?\\tag\{11a\})", eq,
+                      flags=re.S)[1]  # fmt: skip
     assert "\\begin{aligned}" in block and block.count("\\\\") >= 1
+    # Sphinx wraps a $$ block that has line breaks in a split environment, where MathJax
+    # refuses \tag: tagged multi-line equations are amsmath environments, not $$ blocks
+    for page in ("model.md", "theory/equations.md"):
+        for dollar in re.findall(r"\$\$(.*?)\$\$", (DOCS / page).read_text(), flags=re.S):
+            assert not ("\\tag" in dollar and "\\\\" in dollar), (page, dollar)
     css = (DOCS / "_static" / "lrdocs.css").read_text()
     assert re.search(r"div\.math[^{]*\{[^}]*overflow-x:\s*auto", css)
 
