@@ -256,13 +256,16 @@ def _cli_help_texts() -> list[tuple[str, str]]:
 def _user_texts() -> list[tuple[str, str]]:
     pages = [(p.relative_to(ROOT).as_posix(), p.read_text()) for p in _doc_sources()
              if p.name not in DEVELOPER_NOTES]  # fmt: skip
+    validation = [(f"validation page: {r['file']}",
+                   "\n".join([r["doc"], *(d for _, d in r["tests"])]))
+                  for r in tables.validation_rows(ROOT / "tests")]  # fmt: skip
     return [*pages, ("README.md", (ROOT / "README.md").read_text()), *_rendered_docstrings(),
-            *_cli_help_texts()]  # fmt: skip
+            *_cli_help_texts(), *validation]  # fmt: skip
 
 
 def test_user_documentation_links_nothing_outside_the_repository():
-    """The paper is cited by its reference and its corrections are the docs' own text: no
-    ``../shared`` (a directory beside the checkout, part of neither the repository nor the
+    """The paper is cited by its reference and its corrections are the docs' own text, with
+    no path to the directory beside the checkout (part of neither the repository nor the
     site)."""
     texts = [*_user_texts(), ("docs/status.md", (DOCS / "status.md").read_text())]
     bad = [where for where, text in texts if re.search(r"\.\./shared|\bshared/paper\b", text)]

@@ -364,11 +364,25 @@ def _first_paragraph(doc: str | None) -> str:
     return " ".join(para.split())
 
 
+_ISSUES = r"issues? \d+(?:(?:,| and) \d+)*(?:, item \d+)?"
+_ISSUE_REF = re.compile(rf"\s*\({_ISSUES}\)|,\s*{_ISSUES}(?=\))", re.I)
+_ISSUE_LEAD = re.compile(rf"\b{_ISSUES}:\s*(\w)", re.I)
+
+
+def without_issue_references(text: str) -> str:
+    """``text`` without the tracker's issue references that test docstrings carry for the
+    developers ("(issue N)", ", issue N)", "(issue N, item M)", a leading "Issue N: "): the
+    site does not name them."""
+    text = _ISSUE_REF.sub("", text)
+    return _ISSUE_LEAD.sub(lambda m: m[1].upper(), text)
+
+
 def validation_rows(tests_dir: Path) -> list[dict]:
-    """One row per test file: what it checks (module docstring) and its tests with docstrings."""
+    """One row per test file: what it checks (module docstring) and its tests with docstrings
+    (issue references removed, :func:`without_issue_references`)."""
     rows = []
     for f in sorted(Path(tests_dir).glob("test_*.py")):
-        tree = ast.parse(f.read_text(encoding="utf-8"))
+        tree = ast.parse(without_issue_references(f.read_text(encoding="utf-8")))
         tests = []
         for node in tree.body:
             if isinstance(node, ast.FunctionDef) and node.name.startswith("test"):
