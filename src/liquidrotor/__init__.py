@@ -80,7 +80,7 @@ _SUBMODULES = frozenset(
 )  # fmt: skip
 
 __all__ = [
-    # engineering views and units (issue 14)
+    # engineering views and units
     "Q_",
     # the rest
     "VARIANTS",

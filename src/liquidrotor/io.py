@@ -619,7 +619,7 @@ def write_csv(path: str | os.PathLike, header: list[str], rows) -> Path:
     return path
 
 
-# ------------------------------------------------------------------ liquid fillings (issue 12)
+# ------------------------------------------------------------------ liquid fillings
 _FILL_TABLES = {"liquid": LiquidFill, "liquid_dimensionless": DimensionlessFill}
 
 

@@ -52,7 +52,7 @@ def _eom(q, qd, minv, Cm, K0, K1, K2, wk, wk2, fb, lscale, wb, bcode, bdata, fex
          jq, jqd, want_jac):  # fmt: skip
     """Accelerations M^-1 (f - C x' - (K0 + wk K1 + wk2 K2) x) and their Jacobian (compiled).
 
-    K2 is the speed-dependent ring spring of issue 12's variant (wk2 = omega^2; callers at
+    K2 is the speed-dependent ring spring of the fitted ring's variant (wk2 = omega^2; callers at
     constant speed fold it into K0 and pass wk2 = 0).
 
     The bearing force fb * f(x_B/l, y_B/l, x_B'/l, y_B'/l; wb) of the model (bcode, bdata)
