@@ -6,6 +6,7 @@ import numba as nb
 import numpy as np
 
 from liquidrotor.continuation import ForcedProblem
+from liquidrotor.continuation.flow import flow
 
 
 @nb.njit
@@ -194,3 +195,70 @@ def adler(mu=0.04, eps=0.0):
     """:func:`adler_rhs` in the parameter w (the oscillator's frequency)."""
     return ForcedProblem(adler_rhs, 2, lambda w: (mu, w, eps), "w", (0, 1, 0, 1), None,
                          lambda w: np.zeros(2))  # fmt: skip
+
+
+@nb.njit(cache=True)
+def chain_rhs(tau, z, args, dz, jac, want):
+    """N uncoupled oscillators in second-order form z = (x_1..x_N, x_1'..x_N'):
+
+        x_k'' + c_k x_k' + (d_k + e_k cos tau) x_k + b_k x_k^3 + g_k x_k^2 x_k' = F_k cos tau
+
+    with c_k = c0_k + c1_k lam and d_k = d0_k + d1_k lam (lam = args[0], the other entries of
+    ``args`` arrays of length N). Uncoupled, so the monodromy is block diagonal and each block's
+    multipliers are those of its own 2-state oscillator: the bifurcations of the 2N-state chain
+    are those of its blocks (a damped Mathieu block has its period doubling on the trivial orbit,
+    a block with c_k = -2 lam its Neimark-Sacker point at lam = 0 in closed form).
+    """
+    lam, c0, c1, d0, d1, e, b, g, F = args
+    N = c0.size
+    ct = math.cos(tau)
+    for k in range(N):
+        x = z[k]
+        v = z[N + k]
+        ck = c0[k] + c1[k] * lam
+        dk = d0[k] + d1[k] * lam + e[k] * ct
+        dz[k] = v
+        dz[N + k] = -ck * v - dk * x - b[k] * x * x * x - g[k] * x * x * v + F[k] * ct
+    if want:
+        for i in range(2 * N):
+            for j in range(2 * N):
+                jac[i, j] = 0.0
+        for k in range(N):
+            x = z[k]
+            v = z[N + k]
+            jac[k, N + k] = 1.0
+            stiff = d0[k] + d1[k] * lam + e[k] * ct
+            jac[N + k, k] = -stiff - 3.0 * b[k] * x * x - 2.0 * g[k] * x * v
+            jac[N + k, N + k] = -(c0[k] + c1[k] * lam) - g[k] * x * x
+    return 0
+
+
+@nb.njit(cache=True)
+def chain_flow(z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx, half):
+    """The RK4 flow specialised for :func:`chain_rhs` (cached across processes)."""
+    return flow(chain_rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx,
+                half)  # fmt: skip
+
+
+def chain_blocks(N, critical, c=0.1, F=0.05, beta=0.5):
+    """Arrays of :func:`chain_rhs` for N blocks: block 0 is ``critical`` (a dict of its
+    coefficients), blocks 1..N-1 are forced, damped Duffing oscillators (c, F, beta) with
+    d_k = 0.2 ... 0.3 + lam, away from resonances and tongues."""
+    names = ("c0", "c1", "d0", "d1", "e", "b", "g", "F")
+    cols = {k: np.zeros(N) for k in names}
+    cols["c0"][1:] = c
+    cols["d0"][1:] = np.linspace(0.2, 0.3, N - 1) if N > 1 else 0.0
+    cols["d1"][1:] = 1.0
+    cols["b"][1:] = beta
+    cols["F"][1:] = F
+    for k, v in critical.items():
+        cols[k][0] = v
+    return tuple(cols[k] for k in names)
+
+
+def chain(N=30, critical=None, **kw):
+    """The 2N-state chain of :func:`chain_rhs` as a ForcedProblem in lam."""
+    crit = critical or {"c0": 0.05, "d1": 1.0, "e": 0.3, "b": 1.0}
+    arrays = chain_blocks(N, crit)
+    return ForcedProblem(chain_rhs, 2 * N, lambda lam: (float(lam), *arrays), "lam",
+                         (0, N, 1, N + 1), flow=chain_flow, second_order=True, **kw)  # fmt: skip

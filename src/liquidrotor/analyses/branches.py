@@ -23,7 +23,15 @@ from ..continuation.switching import continue_period_doubled as _switch_pd
 from ..io import rotor_attrs
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless, check_field
 from ..units import omega_bar_range
-from .periodic import OUTSIDE, rotor_flow, rotor_problem, rotor_rhs, system_args, with_parameter
+from .periodic import (
+    OUTSIDE,
+    rotor_flow,
+    rotor_problem,
+    rotor_record,
+    rotor_rhs,
+    system_args,
+    with_parameter,
+)
 
 __all__ = ["continue_ns_curve", "continue_period_doubled", "continue_periodic", "rotor_problem2"]
 
@@ -110,7 +118,7 @@ def rotor_problem2(p: Dimensional | Dimensionless, second: str = "sigma") -> Two
 
     return TwoParameterProblem(
         rotor_rhs, rotor_problem(q).n, make, ("omega_bar", second), outside_message=OUTSIDE,
-        flow=rotor_flow, second_order=True,
+        flow=rotor_flow, second_order=True, record=rotor_record(None),
     )  # fmt: skip
 
 

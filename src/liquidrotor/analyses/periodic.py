@@ -28,6 +28,7 @@ __all__ = [
     "rotor_flow",
     "rotor_flow_radau",
     "rotor_problem",
+    "rotor_record",
     "rotor_rhs",
     "system_args",
     "with_parameter",
@@ -55,6 +56,34 @@ def rotor_flow(z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, mid
                 half)  # fmt: skip
 
 
+def rotor_record(omega_bar: float):
+    """What a point of the rotor's branch records: the speed and the orbit's amplitudes.
+
+    Parameters
+    ----------
+    omega_bar : float or None
+        The fixed speed of a branch in another parameter; None: the parameter is omega_bar.
+
+    Returns
+    -------
+    callable
+        ``record(lam, zs, peaks) -> dict`` for :class:`ForcedProblem`: ``omega_bar``,
+        ``max_eps`` (the journal's largest eccentricity over the orbit, the first peak of the
+        flow over the journal's coordinates) and ``max_disk`` (the disk's largest radius / C).
+
+    Examples
+    --------
+    >>> rotor_record(None)(2.0, np.zeros((1, 8)), np.array([0.3, 0.1]))
+    {'omega_bar': 2.0, 'max_eps': 0.3, 'max_disk': 0.1}
+    """
+
+    def record(lam, zs, peaks):
+        w = float(lam) if omega_bar is None else float(omega_bar)
+        return {"omega_bar": w, "max_eps": float(peaks[0]), "max_disk": float(peaks[1])}
+
+    return record
+
+
 def with_parameter(p: Dimensionless, name: str, value: float) -> Dimensionless:
     """A copy of p with one parameter changed (any Dimensionless field)."""
     check_field(p, name)
@@ -80,7 +109,7 @@ def rotor_problem(
             return equilibrium(q, lam).state
 
         return ForcedProblem(rotor_rhs, n, make, "omega_bar", (0, 1, 2, 3), None, guess, OUTSIDE,
-                             rotor_flow, True)  # fmt: skip
+                             rotor_flow, True, record=rotor_record(None))  # fmt: skip
     if omega_bar is None:
         raise ValueError(f"continuation in {parameter!r} needs a fixed omega_bar")
     w = float(omega_bar)
@@ -94,7 +123,7 @@ def rotor_problem(
 
     return ForcedProblem(
         rotor_rhs, n, make_p, parameter, (0, 1, 2, 3), lambda lam: w, guess_p, OUTSIDE,
-        rotor_flow, True,
+        rotor_flow, True, record=rotor_record(w),
     )  # fmt: skip
 
 

@@ -112,8 +112,8 @@ class PeriodicProblem(ContinuationProblem):
         M = monodromy_of(Ms)
         zs, lam = self.split(X)
         return BranchPoint(
-            lam, self.forced.omega(lam), zs.copy(), sorted_multipliers(M), M, float(meas[0]),
-            float(meas[1]), tangent.copy(), iterations, X.copy(), self.forced.period,
+            lam, zs.copy(), sorted_multipliers(M), M, tangent.copy(), iterations, X.copy(),
+            self.forced.period, self.forced.recorded(lam, zs, meas),
         )  # fmt: skip
 
     def describe(self, X) -> str:
@@ -185,12 +185,20 @@ class PeriodicProblem(ContinuationProblem):
         return jac
 
 
+def shooting_settings(forced: ForcedProblem, opts: ContinuationOptions) -> tuple[int, int | None]:
+    """(segments, nsteps) of a branch: the problem's, unless the (older) options set them."""
+    segments = forced.segments if opts.segments is None else int(opts.segments)
+    nsteps = forced.nsteps if opts.nsteps is None else int(opts.nsteps)
+    return segments, nsteps
+
+
 def start_vector(forced: ForcedProblem, lam0: float, start, opts: ContinuationOptions):
     """Solve the first orbit; (X0, shape, nsteps) with the branch's step count."""
-    orb = solve_periodic(forced, lam0, start, segments=opts.segments, nsteps=opts.nsteps,
+    segments, given = shooting_settings(forced, opts)
+    orb = solve_periodic(forced, lam0, start, segments=segments, nsteps=given,
                          tol=opts.newton_tol)  # fmt: skip
-    nsteps = opts.nsteps or math.ceil(1.25 * orb.nsteps)
-    nsteps = int(math.ceil(nsteps / opts.segments) * opts.segments)
+    nsteps = given or math.ceil(1.25 * orb.nsteps)
+    nsteps = int(math.ceil(nsteps / segments) * segments)
     return np.r_[orb.z0.ravel(), lam0], orb.z0.shape, nsteps
 
 
@@ -372,4 +380,5 @@ def bifurcation_of(problem: PeriodicProblem, loc: Located, criticality: bool = T
     return Bifurcation(
         c.label, pt.omega_bar, pt.param, pt.multipliers, pt.zs[0].copy(), loc.index, c.angle,
         normal_form=nf, period=pt.period, event=ev, max_eps=pt.max_eps, max_disk=pt.max_disk,
+        record=dict(getattr(pt, "record", {})),
     )  # fmt: skip

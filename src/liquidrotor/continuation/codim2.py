@@ -16,8 +16,9 @@ directional derivative D_v M (one forward difference per real direction: two for
 PD/LP); the parameter columns are forward differences. The corrector is the chord Newton.
 
 Along an NS curve the angle theta is tracked; events (marked at the first point past them) are
-the turns of the curve in either parameter, the strong resonances 1:3 and 1:4 (theta = 2 pi/3,
-pi/2); the curve ends at the 1:1 and 1:2 resonances where the pair becomes real.
+the turns of the curve in either parameter and the strong resonances the kind names
+(:attr:`.kinds.MultiplierKind.resonances`: 1:3 and 1:4, theta = 2 pi/3, pi/2, for NS); the
+curve ends at the 1:1 and 1:2 resonances where the pair becomes real.
 """
 
 from __future__ import annotations
@@ -79,6 +80,9 @@ class TwoParameterProblem:
         A cached compiled flow for ``rhs`` (see :class:`~.shooting.ForcedProblem`).
     second_order : bool
         z = (q, q') with dq/dtau = q'.
+    record : callable, optional
+        What a point of the one-parameter problems records (see
+        :class:`~.shooting.ForcedProblem`).
     """
 
     rhs: object
@@ -89,6 +93,7 @@ class TwoParameterProblem:
     outside_message: str = "the right-hand side left its domain"
     flow: object = None
     second_order: bool = False
+    record: object = None
 
     def at(self, l2: float) -> ForcedProblem:
         """The one-parameter problem in lambda_1 at fixed lambda_2.
@@ -106,7 +111,7 @@ class TwoParameterProblem:
         return ForcedProblem(
             self.rhs, self.n, lambda l1: self.make_args(l1, l2), self.names[0],
             self.measure_index, outside_message=self.outside_message, flow=self.flow,
-            second_order=self.second_order,
+            second_order=self.second_order, record=self.record,
         )  # fmt: skip
 
 
@@ -286,8 +291,7 @@ def continue_bifurcation_curve(
         option_kw["newton_tol"] = tol
     n = problem.n
     events = (Turn(n, problem.names[0]), Turn(n + 1, problem.names[1]))
-    if kind.name == "NS":
-        events += (Resonance(3), Resonance(4))
+    events += tuple(Resonance(k) for k in kind.resonances)
     opts = opts.replace(detect=events, **option_kw)
     aug = MinimallyAugmentedProblem(problem, kind, nsteps, box)
     l1 = bif.omega if problem.names[0] == "omega_bar" else bif.param

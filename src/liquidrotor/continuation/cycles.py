@@ -30,7 +30,7 @@ import scipy.linalg
 from .flow import generic_flow
 from .iterator import ContinuationProblem, Evaluation
 from .results import BranchPoint
-from .shooting import ShootingError, sorted_multipliers
+from .shooting import ShootingError, checked_record, default_record, sorted_multipliers
 
 __all__ = ["AutonomousProblem", "CycleProblem", "StepsTooLongError", "hopf_start"]
 
@@ -65,6 +65,29 @@ class AutonomousProblem:
     implicit: bool = False
     #: Steps per 2 pi of an implicit flow.
     steps_per_2pi: int = 64
+    #: What a point records, ``record(lam, zs, peaks) -> dict`` (as
+    #: :attr:`~.shooting.ForcedProblem.record`); default :func:`~.shooting.default_record`.
+    record: object = None
+
+    def recorded(self, lam: float, zs: np.ndarray, peaks) -> dict:
+        """What a point of the cycle at ``lam`` records (see :class:`~.shooting.ForcedProblem`).
+
+        Parameters
+        ----------
+        lam : float
+            The parameter's value (the default record's ``omega_bar``).
+        zs : numpy.ndarray
+            The state at the section, shape (1, n).
+        peaks : numpy.ndarray
+            The flow's two maxima over the cycle.
+
+        Returns
+        -------
+        dict
+        """
+        if self.record is None:
+            return default_record(lam, peaks)
+        return checked_record(self.record(float(lam), zs, np.asarray(peaks, dtype=float)))
 
     def __post_init__(self) -> None:
         if self.flow is None:
@@ -193,9 +216,8 @@ class CycleProblem(ContinuationProblem):
         M, meas = ev.data
         z0, T, lam = self.split(X)
         P = poincare_jacobian(M, self.auto.evaluate_rhs(lam, z0)[0])
-        return BranchPoint(lam, lam, z0[None, :].copy(), sorted_multipliers(P), P,
-                           float(meas[0]), float(meas[1]), tangent.copy(), iterations, X.copy(),
-                           T)  # fmt: skip
+        return BranchPoint(lam, z0[None, :].copy(), sorted_multipliers(P), P, tangent.copy(),
+                           iterations, X.copy(), T, self.auto.recorded(lam, z0[None, :], meas))
 
     def describe(self, X) -> str:
         return f"{self.parameter} = {float(X[self.n + 1]):.10g}"

@@ -72,11 +72,14 @@ class ContinuationOptions:
         Corrector tolerance (max |dX|), at most 1e-6.
     newton_max_iter : int
         Corrector iterations at most.
-    segments : int
-        Shooting segments (periodic orbits).
+    segments : int, optional
+        Shooting segments of a branch of periodic orbits. A shooting setting: set it on the
+        problem (:class:`~.shooting.ForcedProblem` ``segments``); given here (the older
+        place), it overrides the problem's (None: the problem's).
     nsteps : int, optional
-        RK4 steps per period (default from the Jacobian's spectral radius, raised along the
-        branch when the stiffness grows).
+        RK4 steps per period, likewise a setting of the problem (``ForcedProblem.nsteps``),
+        overridden when given here (None: the problem's, else from the Jacobian's spectral
+        radius, raised along the branch when the stiffness grows).
     locate_tol : float
         Tolerance in arclength of located events.
     detect : tuple of str or Event
@@ -112,7 +115,7 @@ class ContinuationOptions:
     max_points: int = 2000
     newton_tol: float = 1e-10
     newton_max_iter: int = 8
-    segments: int = 1
+    segments: int | None = None
     nsteps: int | None = None
     locate_tol: float = 1e-10
     detect: tuple = ("LP", "PD", "NS")
@@ -128,6 +131,8 @@ class ContinuationOptions:
                 f"need 0 < ds_min <= ds <= ds_max, got {self.ds_min}, {self.ds}, {self.ds_max}"
             )
         for name in ("max_points", "newton_max_iter", "segments"):
+            if name == "segments" and self.segments is None:
+                continue
             if int(getattr(self, name)) < (2 if name == "max_points" else 1):
                 raise ParameterError(f"{name} must be >= {2 if name == 'max_points' else 1}, "
                                      f"got {getattr(self, name)}")  # fmt: skip

@@ -9,15 +9,27 @@ the fixed point of a map (the periodic orbit's period map, Kuznetsov 2013, ch. 1
 codimension-two defining condition (for the minimally augmented curves of :mod:`.codim2`) and
 its normal form (criticality, :mod:`.normal_forms`).
 
-The built-in kinds (the point's ``monodromy`` M is the Jacobian of the period map):
+The built-in kinds (the point's ``monodromy`` M is the Jacobian of the period map, mu_i its
+multipliers, which every point carries):
 
-    LP (fold, multiplier +1):           psi = det(M - I)
-    PD (period doubling, -1):           psi = det(M + I)
-    NS (Neimark-Sacker, complex pair):  psi = det(M (.) M - I)   (bialternate product)
+    LP (fold, multiplier +1):           psi = sgn(det(M - I))           min_i |mu_i - 1|
+    PD (period doubling, -1):           psi = sgn(det(M + I))           min_i |mu_i + 1|
+    NS (Neimark-Sacker, complex pair):  psi = sgn(det(M (.) M - I))     min_{i<j} |mu_i mu_j - 1|
+
+The signs are those of the classical determinants (det(M - I) = prod (mu_i - 1), and the
+bialternate product M (.) M has the eigenvalues mu_i mu_j, i < j), so the zeros and sign changes
+are the same; the modulus is the distance of the critical multiplier (pair product) from its
+target instead of the product of all such distances. The test is continuous (its sign flips
+only where its modulus is zero), equal to +-(mu_c - 1) near a simple zero (linear in the
+arclength, so the regula falsi of the location converges as before), of order one elsewhere,
+and it costs O(n) (LP, PD) and O(n^2) (NS) operations on the multipliers, against O(n^3) for
+det(M - I) and O(n^6) for the n(n-1)/2-dimensional bialternate product (7.8 s per point at 80
+states). The product of n distances underflows for large n (det(M - I) ~ 2e-15 at 320 states),
+the minimum does not. See ``docs/decisions.md`` and ``bench/bench_test_functions.py``.
 
 psi_NS also vanishes at neutral saddles (a real pair with mu_1 mu_2 = 1); these are told apart
 by the multipliers at the zero and reported as "neutral_saddle", not as NS points. MATCONT's
-cycle test functions are the same and label such a zero "NS" (:attr:`Event.matcont`).
+cycle test functions have the same zeros and label such a zero "NS" (:attr:`Event.matcont`).
 
 A new kind is one subclass (see ``tests/test_continuation.py``, "the leading multiplier crosses
 a given radius"): pass it in ``ContinuationOptions(detect=(..., MyKind()))``.
@@ -58,7 +70,9 @@ __all__ = [
     "PeriodDoubling",
     "bialternate",
     "critical_pair",
+    "multipliers_of",
     "resolve",
+    "signed_distance",
     "unstable_count",
 ]
 
@@ -88,6 +102,72 @@ def bialternate(A: np.ndarray) -> np.ndarray:
     n = A.shape[0]
     p, q = np.tril_indices(n, -1)
     return A[np.ix_(p, p)] * A[np.ix_(q, q)] - A[np.ix_(p, q)] * A[np.ix_(q, p)]
+
+
+def multipliers_of(point) -> np.ndarray:
+    """The multipliers of a point: its ``multipliers``, else the eigenvalues of its monodromy.
+
+    Parameters
+    ----------
+    point : object
+        A point with ``multipliers`` or ``monodromy``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex multipliers (conjugate pairs exact for a real monodromy).
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> multipliers_of(SimpleNamespace(monodromy=np.diag([0.5, 2.0]))).real.tolist()
+    [0.5, 2.0]
+    """
+    mu = getattr(point, "multipliers", None)
+    if mu is None:
+        mu = np.linalg.eigvals(point.monodromy)
+    return np.asarray(mu, dtype=complex)
+
+
+def signed_distance(f: np.ndarray) -> float:
+    """sgn(prod f) min |f| for factors f that come in conjugate pairs (a real product).
+
+    The scaled test function of :mod:`.kinds`: the sign of the determinant whose factors are
+    ``f`` and the smallest factor's modulus. It is continuous wherever the factors are (the
+    sign flips only when a factor passes zero, where the minimum is zero) and cannot under- or
+    overflow.
+
+    Parameters
+    ----------
+    f : numpy.ndarray
+        Complex factors, e.g. mu_i - 1; complex ones in conjugate pairs.
+
+    Returns
+    -------
+    float
+        0.0 when a factor vanishes; 1.0 for no factors (an empty determinant).
+
+    Examples
+    --------
+    >>> mu = np.array([0.5, 0.9 + 0.3j, 0.9 - 0.3j])
+    >>> round(signed_distance(mu - 1.0), 12), float(np.sign(np.prod(mu - 1.0).real))
+    (-0.316227766017, -1.0)
+    """
+    f = np.asarray(f, dtype=complex).ravel()
+    if f.size == 0:
+        return 1.0
+    a = np.abs(f)
+    least = float(a.min())
+    if least == 0.0:
+        return 0.0
+    # the sign of the product from its phases (real factors count by their sign, a
+    # conjugate pair contributes |f|^2 > 0); a product of unit numbers cannot underflow
+    real = np.abs(f.imag) <= 1e-300
+    negative = int(np.count_nonzero(f.real[real] < 0.0))
+    cpx = f[~real]
+    phase = np.prod(cpx / a[~real]) if cpx.size else 1.0 + 0.0j
+    sign = (-1.0) ** negative * (1.0 if phase.real >= 0.0 else -1.0)
+    return sign * least
 
 
 def critical_pair(mu: np.ndarray) -> complex | None:
@@ -225,6 +305,8 @@ class MultiplierKind(Event):
 
     #: The normal-form coefficient's name ("a", "c", "d"), None when there is none.
     coefficient: str | None = None
+    #: Strong resonances 1:k marked along its codim-2 curve (NS: 1:3 and 1:4).
+    resonances: tuple[int, ...] = ()
 
     def condition(self, M: np.ndarray) -> Condition:
         """The codim-2 defining condition at M (minimally augmented system).
@@ -281,8 +363,7 @@ class Fold(MultiplierKind):
     coefficient = "a"
 
     def test(self, point) -> float:
-        M = point.monodromy
-        return float(np.linalg.det(M - np.eye(M.shape[0])))
+        return signed_distance(multipliers_of(point) - 1.0)
 
     def explains(self, label: str) -> int:
         return 1
@@ -304,8 +385,7 @@ class PeriodDoubling(MultiplierKind):
     coefficient = "c"
 
     def test(self, point) -> float:
-        M = point.monodromy
-        return float(np.linalg.det(M + np.eye(M.shape[0])))
+        return signed_distance(multipliers_of(point) + 1.0)
 
     def explains(self, label: str) -> int:
         return 1
@@ -325,10 +405,12 @@ class NeimarkSacker(MultiplierKind):
     matcont = "NS"
     marker = "o"
     coefficient = "d"
+    resonances = (3, 4)
 
     def test(self, point) -> float:
-        B = bialternate(point.monodromy)
-        return float(np.linalg.det(B - np.eye(B.shape[0])))
+        mu = multipliers_of(point)
+        i, j = np.triu_indices(mu.size, 1)
+        return signed_distance(mu[i] * mu[j] - 1.0)
 
     def classify(self, point) -> Classified:
         """NS (complex pair on the unit circle) or neutral saddle (real pair with product 1)."""

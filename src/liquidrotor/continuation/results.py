@@ -25,8 +25,6 @@ class BranchPoint:
     ----------
     param : float
         The continuation parameter's value.
-    omega_bar : float
-        Speed omega sqrt(C/g) of the orbit.
     zs : numpy.ndarray
         Shooting states, shape (segments, n); row 0 is the state at tau = 0 (clearance units).
     multipliers : numpy.ndarray
@@ -34,8 +32,6 @@ class BranchPoint:
         is left out).
     monodromy : numpy.ndarray
         Jacobian of the period (or Poincare) map.
-    max_eps, max_disk : float
-        Amplitude measures over the orbit (journal eccentricity, disk radius / C).
     tangent : numpy.ndarray
         Unit tangent of the branch in the continuation vector's space.
     newton_iterations : int
@@ -45,19 +41,36 @@ class BranchPoint:
         period).
     period : float
         Length of the orbit in tau (2 pi for the forced orbit).
+    record : dict
+        What the problem records at the point (its ``record`` hook, as BifurcationKit's
+        ``record_from_solution``): names to floats. ``omega_bar``, ``max_eps`` and
+        ``max_disk`` read it.
     """
 
     param: float
-    omega_bar: float
     zs: np.ndarray
     multipliers: np.ndarray
     monodromy: np.ndarray
-    max_eps: float
-    max_disk: float
     tangent: np.ndarray
     newton_iterations: int
     X: np.ndarray
     period: float = 2.0 * math.pi
+    record: dict = field(default_factory=dict, compare=False)
+
+    @property
+    def omega_bar(self) -> float:
+        """The recorded speed (``record["omega_bar"]``; the parameter when not recorded)."""
+        return float(self.record.get("omega_bar", self.param))
+
+    @property
+    def max_eps(self) -> float:
+        """The recorded ``max_eps`` (rotor: max journal eccentricity), NaN when not recorded."""
+        return float(self.record.get("max_eps", math.nan))
+
+    @property
+    def max_disk(self) -> float:
+        """The recorded ``max_disk`` (rotor: max disk radius / C), NaN when not recorded."""
+        return float(self.record.get("max_disk", math.nan))
 
     @property
     def stable(self) -> bool:
@@ -97,7 +110,9 @@ class Bifurcation:
     period : float
         Length of the orbit in tau.
     max_eps, max_disk : float
-        The amplitude measures of the orbit at the point.
+        The amplitude measures of the orbit at the point (from its record).
+    record : dict
+        What the problem records at the point (see :class:`BranchPoint`).
     event : Event
         The event object that located the point (its ``matcont`` label and ``marker``).
 
@@ -122,6 +137,7 @@ class Bifurcation:
     event: object = field(default=None, repr=False, compare=False)
     max_eps: float = math.nan
     max_disk: float = math.nan
+    record: dict = field(default_factory=dict, repr=False, compare=False)
 
     @property
     def frequency_ratio(self) -> float | None:

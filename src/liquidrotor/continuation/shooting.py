@@ -26,6 +26,7 @@ __all__ = [
     "ForcedProblem",
     "PeriodicOrbit",
     "ShootingError",
+    "default_record",
     "monodromy_of",
     "shooting_jacobian",
     "shooting_residual",
@@ -72,9 +73,10 @@ class ForcedProblem:
     parameter : str
         Name of lambda.
     measure_index : tuple of 4 int
-        State indices of the two amplitude measures (pairs for hypot).
+        State indices of the flow's two peaks over the orbit, max hypot(z[i0], z[i1]) and max
+        hypot(z[i2], z[i3]) (what :attr:`record` receives as ``peaks``).
     omega_of : callable
-        lambda -> omega_bar reported with each point.
+        lambda -> the speed reported by the default record (``omega_bar``).
     guess : callable, optional
         lambda -> initial state for the shooting.
     outside_message : str
@@ -86,6 +88,18 @@ class ForcedProblem:
         z = (q, q') with dq/dtau = q' (the variational product skips the kinematic rows).
     periods : int
         Forcing periods per orbit: 1, or 2 for the period-doubled orbit.
+    record : callable, optional
+        What a point records (as BifurcationKit's ``record_from_solution``):
+        ``record(lam, zs, peaks) -> dict`` of named floats, with ``zs`` the shooting states
+        (segments, n) and ``peaks`` the flow's two maxima (see ``measure_index``). Every
+        branch point and bifurcation carries it (``BranchPoint.record``); default
+        :func:`default_record`.
+    segments : int
+        Shooting segments of the branch (a shooting setting of the problem; 1: single
+        shooting).
+    nsteps : int, optional
+        RK4 steps per orbit of the branch (default from the Jacobian's spectral radius,
+        :meth:`choose_steps`, raised along the branch when the stiffness grows).
 
     Examples
     --------
@@ -110,12 +124,19 @@ class ForcedProblem:
     flow: object = None
     second_order: bool = False
     periods: int = 1
+    record: object = None
+    segments: int = 1
+    nsteps: int | None = None
 
     def __post_init__(self) -> None:
         if self.flow is None:
             object.__setattr__(self, "flow", generic_flow(self.rhs))
         if int(self.periods) < 1:
             raise ValueError(f"periods must be >= 1, got {self.periods!r}")
+        if int(self.segments) < 1:
+            raise ValueError(f"segments must be >= 1, got {self.segments!r}")
+        if self.nsteps is not None and not 1 <= int(self.nsteps) <= MAX_STEPS:
+            raise ValueError(f"nsteps must be in 1..{MAX_STEPS} or None, got {self.nsteps!r}")
         if self.second_order and self.n % 2:
             raise ValueError(f"a second-order system needs an even n, got {self.n}")
 
@@ -150,6 +171,40 @@ class ForcedProblem:
         (2, True)
         """
         return replace(self, periods=int(periods))
+
+    def recorded(self, lam: float, zs: np.ndarray, peaks) -> dict:
+        """What a point at ``lam`` records: :attr:`record`, else :func:`default_record`.
+
+        Parameters
+        ----------
+        lam : float
+            The parameter's value.
+        zs : numpy.ndarray
+            Shooting states, shape (segments, n).
+        peaks : numpy.ndarray
+            The flow's two maxima over the orbit (see ``measure_index``).
+
+        Returns
+        -------
+        dict
+            Names to floats.
+
+        Raises
+        ------
+        TypeError
+            If the record is not a mapping of names to numbers.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> from liquidrotor.analyses.periodic import rotor_problem
+        >>> prob = rotor_problem(presets.paper().variant("empty"))
+        >>> sorted(prob.recorded(2.0, np.zeros((1, 8)), np.zeros(2)))
+        ['max_disk', 'max_eps', 'omega_bar']
+        """
+        if self.record is None:
+            return default_record(self.omega(lam), peaks)
+        return checked_record(self.record(float(lam), zs, np.asarray(peaks, dtype=float)))
 
     def args(self, lam: float) -> tuple:
         """The right-hand side's ``args`` at parameter value ``lam`` (``make_args(lam)``).
@@ -245,6 +300,39 @@ class ForcedProblem:
                 "range higher)"
             )
         return n
+
+
+def default_record(omega_bar: float, peaks) -> dict:
+    """The record of a problem that defines none: its speed and the flow's two peaks under
+    the names of the paper's rotor (``omega_bar``, ``max_eps``, ``max_disk``), which the
+    branches' Datasets write.
+
+    Parameters
+    ----------
+    omega_bar : float
+        The speed (a model problem's parameter itself).
+    peaks : sequence of float
+        The flow's two maxima over the orbit.
+
+    Returns
+    -------
+    dict
+
+    Examples
+    --------
+    >>> default_record(2.0, [0.5, 0.1])
+    {'omega_bar': 2.0, 'max_eps': 0.5, 'max_disk': 0.1}
+    """
+    return {"omega_bar": float(omega_bar), "max_eps": float(peaks[0]),
+            "max_disk": float(peaks[1])}  # fmt: skip
+
+
+def checked_record(rec) -> dict:
+    """A record as a plain dict of str -> float (TypeError naming what is wrong)."""
+    try:
+        return {str(k): float(v) for k, v in dict(rec).items()}
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"a problem's record must map names to floats, got {rec!r}") from exc
 
 
 @dataclass(frozen=True)
