@@ -23,9 +23,7 @@ from __future__ import annotations
 
 import argparse
 import os
-import statistics
 import sys
-import time
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -37,20 +35,12 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import numpy as np  # noqa: E402
 
+from bench_continuation import median_time  # noqa: E402
 from chain import chain_problem  # noqa: E402
 from liquidrotor.continuation import LP, NS, PD, bialternate  # noqa: E402
 from liquidrotor.continuation.shooting import shooting_residual  # noqa: E402
 
 STATES = (8, 16, 32, 64, 128, 256, 320)
-
-
-def median_time(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times)
 
 
 def monodromy(n: int, nsteps: int = 256) -> np.ndarray:

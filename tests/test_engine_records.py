@@ -36,6 +36,9 @@ def test_a_point_records_what_the_problem_supplies():
         assert pt.record["amplitude"] == pytest.approx(abs(A), abs=1e-6)
         # the rotor's names are not recorded by this problem
         assert math.isnan(pt.max_eps) and pt.omega_bar == pt.param
+    ds = br.to_dataset()
+    np.testing.assert_array_equal(ds["record_x0"].values, [q.record["x0"] for q in br.points])
+    assert "record_amplitude" in ds and "max_eps_B" in ds
 
 
 def test_shooting_settings_belong_to_the_problem():

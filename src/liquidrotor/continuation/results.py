@@ -16,6 +16,9 @@ from .normal_forms import DEFINITIONS, NormalForm
 
 __all__ = ["Bifurcation", "Branch", "BranchPoint", "Codim2Curve", "CurvePoint"]
 
+#: Recorded names that the Dataset of a branch writes under columns of their own.
+_RECORDED = ("omega_bar", "max_eps", "max_disk")
+
 
 @dataclass(frozen=True)
 class BranchPoint:
@@ -262,7 +265,8 @@ class Branch:
         -------
         xarray.Dataset
             On ``point``: ``omega_bar``, ``stable``, ``max_eps_B``, ``max_disk`` (clearances),
-            ``period`` and the multipliers; the special points on ``special`` (``bif_kind``,
+            ``period`` and the multipliers, and ``record_<name>`` for every other name the
+            problem records; the special points on ``special`` (``bif_kind``,
             ``bif_omega_bar``, criticality, MATCONT's label); status, message and the rotor's
             parameters in the attributes.
 
@@ -294,6 +298,9 @@ class Branch:
             },
             coords={"param": ("point", self.param, {"long_name": self.parameter})},
         )
+        extra = sorted({k for q in self.points for k in q.record} - set(_RECORDED))
+        for k in extra:  # what the problem records beyond the columns above
+            ds[f"record_{k}"] = ("point", np.array([q.record.get(k, np.nan) for q in self.points]))
         if self.events:
             _special(ds, self.events)
         ds.attrs.update(
