@@ -16,6 +16,9 @@ from .normal_forms import DEFINITIONS, NormalForm
 
 __all__ = ["Bifurcation", "Branch", "BranchPoint", "Codim2Curve", "CurvePoint"]
 
+#: Recorded names that the Dataset of a branch writes under columns of their own.
+_RECORDED = ("omega_bar", "max_eps", "max_disk")
+
 
 @dataclass(frozen=True)
 class BranchPoint:
@@ -25,8 +28,6 @@ class BranchPoint:
     ----------
     param : float
         The continuation parameter's value.
-    omega_bar : float
-        Speed omega sqrt(C/g) of the orbit.
     zs : numpy.ndarray
         Shooting states, shape (segments, n); row 0 is the state at tau = 0 (clearance units).
     multipliers : numpy.ndarray
@@ -34,8 +35,6 @@ class BranchPoint:
         is left out).
     monodromy : numpy.ndarray
         Jacobian of the period (or Poincare) map.
-    max_eps, max_disk : float
-        Amplitude measures over the orbit (journal eccentricity, disk radius / C).
     tangent : numpy.ndarray
         Unit tangent of the branch in the continuation vector's space.
     newton_iterations : int
@@ -45,19 +44,36 @@ class BranchPoint:
         period).
     period : float
         Length of the orbit in tau (2 pi for the forced orbit).
+    record : dict
+        What the problem records at the point (its ``record`` hook, as BifurcationKit's
+        ``record_from_solution``): names to floats. ``omega_bar``, ``max_eps`` and
+        ``max_disk`` read it.
     """
 
     param: float
-    omega_bar: float
     zs: np.ndarray
     multipliers: np.ndarray
     monodromy: np.ndarray
-    max_eps: float
-    max_disk: float
     tangent: np.ndarray
     newton_iterations: int
     X: np.ndarray
     period: float = 2.0 * math.pi
+    record: dict = field(default_factory=dict, compare=False)
+
+    @property
+    def omega_bar(self) -> float:
+        """The recorded speed (``record["omega_bar"]``; the parameter when not recorded)."""
+        return float(self.record.get("omega_bar", self.param))
+
+    @property
+    def max_eps(self) -> float:
+        """The recorded ``max_eps`` (rotor: max journal eccentricity), NaN when not recorded."""
+        return float(self.record.get("max_eps", math.nan))
+
+    @property
+    def max_disk(self) -> float:
+        """The recorded ``max_disk`` (rotor: max disk radius / C), NaN when not recorded."""
+        return float(self.record.get("max_disk", math.nan))
 
     @property
     def stable(self) -> bool:
@@ -97,7 +113,9 @@ class Bifurcation:
     period : float
         Length of the orbit in tau.
     max_eps, max_disk : float
-        The amplitude measures of the orbit at the point.
+        The amplitude measures of the orbit at the point (from its record).
+    record : dict
+        What the problem records at the point (see :class:`BranchPoint`).
     event : Event
         The event object that located the point (its ``matcont`` label and ``marker``).
 
@@ -122,6 +140,7 @@ class Bifurcation:
     event: object = field(default=None, repr=False, compare=False)
     max_eps: float = math.nan
     max_disk: float = math.nan
+    record: dict = field(default_factory=dict, repr=False, compare=False)
 
     @property
     def frequency_ratio(self) -> float | None:
@@ -246,7 +265,8 @@ class Branch:
         -------
         xarray.Dataset
             On ``point``: ``omega_bar``, ``stable``, ``max_eps_B``, ``max_disk`` (clearances),
-            ``period`` and the multipliers; the special points on ``special`` (``bif_kind``,
+            ``period`` and the multipliers, and ``record_<name>`` for every other name the
+            problem records; the special points on ``special`` (``bif_kind``,
             ``bif_omega_bar``, criticality, MATCONT's label); status, message and the rotor's
             parameters in the attributes.
 
@@ -282,6 +302,9 @@ class Branch:
             },
             coords={"param": ("point", self.param, {"long_name": self.parameter})},
         )
+        extra = sorted({k for q in self.points for k in q.record} - set(_RECORDED))
+        for k in extra:  # what the problem records beyond the columns above
+            ds[f"record_{k}"] = ("point", np.array([q.record.get(k, np.nan) for q in self.points]))
         if self.events:
             _special(ds, self.events)
         ds.attrs.update(
