@@ -122,12 +122,12 @@ def test_bad_input_exits_2_on_stderr_before_any_output_folder(tmp_path, args, me
 
 
 def test_a_failed_computation_exits_1(tmp_path, monkeypatch):
-    from liquidrotor.cli import linear_commands
+    from liquidrotor.analyses import linear
 
     def broken(*a, **k):
         raise RuntimeError("eigenvalue solver [did] not converge")
 
-    monkeypatch.setattr(linear_commands, "balanced_stability", broken)
+    monkeypatch.setattr(linear, "balanced_stability", broken)  # the command imports it late
     res = run("linear", "-v", "empty", "--out", tmp_path)
     assert res.exit_code == 1
     assert "error: RuntimeError: eigenvalue solver [did] not converge" in res.stderr

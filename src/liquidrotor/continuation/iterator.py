@@ -130,10 +130,10 @@ class ContinuationOptions:
     def __post_init__(self) -> None:
         for name in ("ds", "ds_min", "ds_max", "newton_tol", "locate_tol"):  # real numbers only
             object.__setattr__(self, name, check_scalar(getattr(self, name), name))
-        for name in ("max_points", "newton_max_iter", "segments"):  # whole numbers only
-            object.__setattr__(self, name, check_scalar(getattr(self, name), name, integer=True))
-        if self.nsteps is not None:
-            object.__setattr__(self, "nsteps", check_scalar(self.nsteps, "nsteps", integer=True))
+        for name in ("max_points", "newton_max_iter", "segments", "nsteps"):  # whole numbers
+            if getattr(self, name) is not None:  # segments, nsteps: None = the problem's own
+                object.__setattr__(self, name, check_scalar(getattr(self, name), name,
+                                                            integer=True))  # fmt: skip
         if not (0 < self.ds_min <= self.ds <= self.ds_max and math.isfinite(self.ds_max)):
             raise ParameterError(
                 f"need 0 < ds_min <= ds <= ds_max, got {self.ds_min}, {self.ds}, {self.ds_max}"
@@ -144,7 +144,8 @@ class ContinuationOptions:
             if int(getattr(self, name)) < (2 if name == "max_points" else 1):
                 raise ParameterError(f"{name} must be >= {2 if name == 'max_points' else 1}, "
                                      f"got {getattr(self, name)}")  # fmt: skip
-        check_size("segments", self.segments, maximum=MAX_SEGMENTS)
+        if self.segments is not None:
+            check_size("segments", self.segments, maximum=MAX_SEGMENTS)
         if self.nsteps is not None and not 1 <= int(self.nsteps) <= MAX_STEPS:
             raise ParameterError(f"nsteps must be in 1..{MAX_STEPS} or None, got {self.nsteps}")
         if not (0 < self.newton_tol <= MAX_NEWTON_TOL and self.locate_tol > 0):
