@@ -236,37 +236,133 @@ def _children(pid: int) -> list[int]:
     return out
 
 
-@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc to list processes")
-def test_sigkill_of_the_parent_alone_leaves_no_worker_behind(tmp_path):
-    script = tmp_path / "parent.py"
-    script.write_text(textwrap.dedent(
-        """
-        import liquidrotor as lr
-        if __name__ == "__main__":
-            lr.runup_variants(lr.presets.paper(), ["empty", "filled"], jobs=2, t_end=600.0,
-                              fs_out=64.0, snapshots=())
-        """
-    ))  # fmt: skip
-    parent = subprocess.Popen([sys.executable, str(script)], cwd=tmp_path)
+#: Bound (s) of every wait on another process below: generous, for a machine loaded 4-14 on
+#: 2 cores (a spawned worker's ``import liquidrotor`` alone can take 10 s there).
+PATIENCE = 240.0
+
+
+def _wait_for(condition, what: str, bound: float = PATIENCE, proc=None):
+    """Poll ``condition()`` until it is true; fail naming ``what`` after ``bound`` seconds (or
+    at once when ``proc`` ended meanwhile)."""
+    deadline = time.monotonic() + bound
+    while True:
+        value = condition()
+        if value:
+            return value
+        if proc is not None and proc.poll() is not None:
+            pytest.fail(f"the process ended (code {proc.returncode}) before {what}")
+        if time.monotonic() > deadline:
+            pytest.fail(f"{what} did not happen within {bound:g} s")
+        time.sleep(0.1)
+
+
+def _alive(pid: int) -> bool:
     try:
-        deadline = time.time() + 60
-        workers: list[int] = []
-        while time.time() < deadline and len(workers) < 3:  # resource tracker + 2 workers
-            time.sleep(0.5)
-            workers = _children(parent.pid)
-        assert len(workers) >= 2, "the workers did not start"
-        time.sleep(2.0)  # let the workers reach their initializer
+        return "Z" not in Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+
+
+_PARENT = """
+import sys
+if __name__ == "__main__":
+    import liquidrotor as lr  # here, so that a spawned worker imports nothing heavy first
+
+    def report(name, t, f_hz, seen=set()):
+        if name not in seen:
+            seen.add(name)
+            print("RUNNING", name, flush=True)
+
+    lr.runup_variants(lr.presets.paper(), ["empty", "filled"], jobs=2, t_end=600.0,
+                      fs_out=64.0, snapshots=(), report=report)
+"""
+
+
+@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc to list processes")
+@pytest.mark.parametrize("when", ["starting", "running"])
+def test_sigkill_of_the_parent_alone_leaves_no_worker_behind(tmp_path, when):
+    """SIGKILL of the parent while its two workers start (spawned interpreters, before or while
+    they import anything: the guard is armed first and then looks whether the parent is still
+    there) or while both run: every worker ends."""
+    script = tmp_path / "parent.py"
+    script.write_text(_PARENT)
+    parent = subprocess.Popen([sys.executable, str(script)], cwd=tmp_path, text=True,
+                              stdout=subprocess.PIPE)  # fmt: skip
+    try:
+        # two workers and the resource tracker
+        workers = _wait_for(lambda: w if len(w := _children(parent.pid)) >= 3 else None,
+                            "the start of the workers", proc=parent)  # fmt: skip
+        if when == "running":
+            lines = {parent.stdout.readline().strip() for _ in range(2)}
+            assert lines == {"RUNNING empty", "RUNNING filled"}
         os.kill(parent.pid, signal.SIGKILL)
-        parent.wait(10)
-        deadline = time.time() + 10
-        while time.time() < deadline and any(Path(f"/proc/{w}").exists() for w in workers):
-            time.sleep(0.2)
-        alive = [w for w in workers if Path(f"/proc/{w}").exists()
-                 and "Z" not in Path(f"/proc/{w}/stat").read_text().split()[2]]  # fmt: skip
-        assert not alive, f"workers {alive} outlived their parent"
+        parent.wait(PATIENCE)
+        _wait_for(lambda: not any(_alive(w) for w in workers),
+                  f"the end of the workers {workers} after their parent's")  # fmt: skip
     finally:
         if parent.poll() is None:
             parent.kill()
+        for w in _children(parent.pid):
+            os.kill(w, signal.SIGKILL)
+
+
+def test_the_worker_guard_is_armed_before_any_heavy_import():
+    """The pool's initializer is the stdlib's runpy.run_path of a file that imports only the
+    standard library before the guard is armed (its own module docstring names the reason)."""
+    from liquidrotor.studies import parallel
+
+    code = textwrap.dedent(
+        f"""
+        import runpy, sys
+        runpy.run_path({str(parallel.WORKER_START)!r})
+        heavy = sorted(m for m in sys.modules if m.split(".")[0] in
+                       ("liquidrotor", "numpy", "numba", "xarray", "scipy", "matplotlib"))
+        print(heavy)
+        """
+    )  # fmt: skip
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=PATIENCE, check=True)  # fmt: skip
+    assert out.stdout.strip() == "[]"
+    init, args = parallel.worker_initializer(None, None)
+    assert init.__module__ == "runpy" and args[0] == str(parallel.WORKER_START)
+
+
+def test_ctrl_c_after_one_variant_finished_keeps_every_run_and_draws_the_figures(tmp_path):
+    """``liquidrotor runup -v empty -v filled`` and SIGINT to its process group once the empty
+    rotor's run is written while the filled one (slow near the wall from 940 Hz on) still
+    runs: exit 130, both files, the filled one interrupted with what it computed, and the
+    figures (the defect: a worker's KeyboardInterrupt broke the pool, exit 1, filled lost)."""
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-c", "from liquidrotor.cli import main; main()", "runup",
+           "-v", "empty", "-v", "filled", "--f0", "940", "--rate", "20", "--t-end", "3",
+           "--fs-out", "256", "--jobs", "2", "--out", str(out)]  # fmt: skip
+    log = (tmp_path / "log.txt").open("w")
+    proc = subprocess.Popen(cmd, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)  # fmt: skip
+    try:
+        _wait_for((out / "runup_empty.nc").exists, "runup_empty.nc", proc=proc)
+        os.killpg(proc.pid, signal.SIGINT)
+        code = proc.wait(PATIENCE)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+        log.close()
+    text = (tmp_path / "log.txt").read_text()
+    assert code == 130, text
+    assert "Traceback" not in text and "terminated abruptly" not in text, text
+    import xarray as xr
+
+    with xr.open_dataset(out / "runup_empty.nc") as ds:
+        assert ds.attrs["status"] == "completed" and ds.attrs["t_final"] == pytest.approx(3.0)
+    with xr.open_dataset(out / "runup_filled.nc") as ds:
+        assert ds.attrs["status"] == "interrupted", ds.attrs
+        assert 0.0 < ds.attrs["t_final"] < 3.0
+        assert float(ds["t"].max()) <= ds.attrs["t_final"] and np.isfinite(ds["x_D"]).all()
+        long_enough = ds.sizes["t"] >= 64
+    names = {p.name for p in out.iterdir()}
+    assert {"envelopes.png", "centreline.png", "spectrogram_empty.png"} <= names, names
+    assert ("spectrogram_filled.png" in names) == long_enough, names
+    assert not [n for n in names if n.endswith(".part")], names
 
 
 _HEAD = """import time

@@ -227,7 +227,10 @@ def run_variants(p, names, kw, jobs, o, runs, cached) -> bool:
             fail(exc)
         except (ValueError, RuntimeError) as exc:
             fail(exc, EXIT_FAILED)
-    return interrupted or any(ds.attrs.get("status") == "interrupted" for ds in runs.values())
+    # a variant stopped before it computed anything (Ctrl-C) has no run
+    stopped = len(runs) < len(names)
+    return interrupted or stopped or any(ds.attrs.get("status") == "interrupted"
+                                         for ds in runs.values())  # fmt: skip
 
 
 def runup_figures(runs: dict, o: Output, sc) -> None:
