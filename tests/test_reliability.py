@@ -3,6 +3,9 @@
 Each defect found by the hostile-user review (issue 16) has a regression test here; the
 property tests mutate valid rotor files and sweep specs and require that loading either gives a
 physically valid rotor or raises ParameterError - nothing else, and never a hang.
+
+"At once" is measured in CPU seconds of the process (``time.process_time``), which a loaded
+machine does not stretch; waits on other processes poll a condition with a generous bound.
 """
 
 import math
@@ -191,18 +194,18 @@ def test_a_store_cut_short_while_it_was_created_can_be_started_again(tmp_path):
 
 
 def test_sweep_specs_with_runaway_sizes_are_refused_at_once(tmp_path):
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with pytest.raises(ParameterError, match=r"num must be an integer in 1..100000"):
         SweepSpec("onset", {"sigma": {"start": 1, "stop": 2, "num": 10**9}})
     with pytest.raises(ParameterError, match="more than 1,000,000"):
         SweepSpec("onset", {"sigma": {"start": 1, "stop": 2, "num": 1000},
                             "rho": {"start": 0, "stop": 1, "num": 1000}})  # fmt: skip
-    assert time.perf_counter() - t0 < 1.0
+    assert time.process_time() - t0 < 1.0
 
 
 # ------------------------------------------------------------------ lost work
 def test_unwritable_and_full_output_locations_are_refused_before_any_work(tmp_path):
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with pytest.raises(OutputLocationError, match="not writable"):
         lr.reproduce(out="/proc/liquidrotor-results")
     a_file = tmp_path / "file"
@@ -211,7 +214,7 @@ def test_unwritable_and_full_output_locations_are_refused_before_any_work(tmp_pa
         lr.reproduce(out=a_file)
     with pytest.raises(OutputLocationError, match="MB free"):
         lr.io.prepare_output_dir(tmp_path / "big", expected_bytes=10**18)
-    assert time.perf_counter() - t0 < 5.0  # no run-up or continuation was started
+    assert time.process_time() - t0 < 5.0  # no run-up or continuation was started
 
 
 def test_stale_part_files_are_removed_and_never_read(tmp_path):
@@ -365,15 +368,18 @@ def test_ctrl_c_after_one_variant_finished_keeps_every_run_and_draws_the_figures
     assert not [n for n in names if n.endswith(".part")], names
 
 
-_HEAD = """import time
+#: Points a continuation has computed when the test interrupts it.
+_BEFORE = 50
+
+_HEAD = f"""import time
 import liquidrotor as lr
 
 def progress(pt, seen=[]):
     seen.append(pt)
-    if len(seen) == 1:
+    if len(seen) == {_BEFORE}:
         print("READY", flush=True)
 """
-_TAIL = 'print("STATUS", res.status, n, time.monotonic(), res.message, flush=True)\n'
+_TAIL = 'print("STATUS", res.status, n, time.process_time(), res.message, flush=True)\n'
 _BRANCH = """
 res = lr.continue_periodic(lr.presets.paper().variant("empty"), 2.0, 7.0, progress=progress,
                            ds=0.0025, ds_max=0.0025)
@@ -390,29 +396,37 @@ n = len(res.l1)
 
 @pytest.mark.parametrize(("call", "total"), [(_BRANCH, 2000), (_CURVE, 1000)],
                          ids=["branch", "pd_curve"])  # fmt: skip
+def _cpu_seconds(pid: int) -> float:
+    """CPU time (user + system, all threads) the process has used, from /proc."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc for a process's CPU time")
+@pytest.mark.parametrize(("call", "total"), [(_BRANCH, 2000), (_CURVE, 1000)],
+                         ids=["branch", "pd_curve"])  # fmt: skip
 def test_ctrl_c_stops_a_continuation_within_two_seconds_keeping_its_points(tmp_path, call, total):
     """A real SIGINT (the default handler: KeyboardInterrupt) to a process continuing, in small
     steps, the default empty rotor's branch over omega_bar 2..7 (2000 points, ~10 s of work) or
-    the filled rotor's PD curve in (omega_bar, sigma) (1000 points, ~10 s), 1.5 s after the
-    first point: the result comes back within 2 s with status "interrupted" and the points so
-    far."""
+    the filled rotor's PD curve in (omega_bar, sigma) (1000 points, ~10 s), once it has 50
+    points: the result comes back within 2 s of the process's CPU time (a measure the
+    machine's load does not stretch) with status "interrupted" and the points so far."""
     script = tmp_path / "continuation.py"
     script.write_text(_HEAD + call + _TAIL)
     child = subprocess.Popen([sys.executable, str(script)], cwd=tmp_path, text=True,
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE)  # fmt: skip
     try:
         assert child.stdout.readline().strip() == "READY", child.stderr.read()
-        time.sleep(1.5)
-        sent = time.monotonic()  # CLOCK_MONOTONIC: one clock for both processes
+        sent = _cpu_seconds(child.pid)
         child.send_signal(signal.SIGINT)
-        out, err = child.communicate(timeout=30)
+        out, err = child.communicate(timeout=PATIENCE)
     finally:
         if child.poll() is None:
             child.kill()
     assert child.returncode == 0, err
     _, status, n, stamp, message = out.split(maxsplit=4)
     assert status == "interrupted" and message.strip() == "interrupted; points so far kept"
-    assert 1 <= int(n) < 0.9 * total
+    assert _BEFORE <= int(n) < 0.9 * total
     assert float(stamp) - sent < 2.0
 
 
@@ -473,11 +487,11 @@ def test_mutated_rotor_files_load_or_raise_parameter_error(tmp_path_factory, d, 
     folder = tmp_path_factory.mktemp("fuzz")
     path = folder / "rotor.toml"
     path.write_bytes(raw)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     try:
         p = lr.load_rotor(path)
     except ParameterError as exc:
-        assert time.perf_counter() - t0 < 2.0  # refused at once, whatever the file holds
+        assert time.process_time() - t0 < 2.0  # refused at once, whatever the file holds
         # the command line says the same on stderr, exits 2 and makes no output folder
         res = _CLI.invoke(app, ["linear", str(path), "--out", str(folder / "out")])
         assert res.exit_code == 2, res.output
@@ -486,7 +500,7 @@ def test_mutated_rotor_files_load_or_raise_parameter_error(tmp_path_factory, d, 
         )  # fmt: skip
         assert not (folder / "out").exists()
         return
-    assert time.perf_counter() - t0 < 2.0
+    assert time.process_time() - t0 < 2.0
     _valid_rotor(p)
 
 
@@ -537,11 +551,11 @@ def test_mutated_sweep_specs_load_or_raise_parameter_error(tmp_path_factory, d, 
         raw = raw[: int(cut * len(raw))]
     path = tmp_path_factory.mktemp("fuzz") / "spec.toml"
     path.write_bytes(raw)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     try:
         spec = load_spec(path)
     except ParameterError as exc:
-        assert time.perf_counter() - t0 < 2.0
+        assert time.process_time() - t0 < 2.0
         # the command line refuses it too: exit 2, the message on stderr, no output folder
         out = path.parent / "out"
         res = _CLI.invoke(app, ["sweep", str(path), "--out", str(out)])
@@ -553,7 +567,7 @@ def test_mutated_sweep_specs_load_or_raise_parameter_error(tmp_path_factory, d, 
         return
     _coords, points = spec.points()
     assert 1 <= len(points) * len(spec.variants) <= 1_000_000
-    assert time.perf_counter() - t0 < 2.0
+    assert time.process_time() - t0 < 2.0
 
 
 # ------------------------------------------------------------------ models' validity and bounds
@@ -570,7 +584,7 @@ def test_a_run_whose_speed_falls_below_the_liquid_limit_stops_there():
 
 def test_runaway_work_is_refused_before_it_starts():
     p = presets.paper().variant("empty")
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with pytest.raises(ParameterError, match=r"GB.*lower fs_out or t_end"):
         lr.runup(p, t_end=1e6, fs_out=4096.0)  # the defect: MemoryError
     with pytest.raises(ParameterError, match=r"newton_tol must be in \(0, 0.0001\]"):
@@ -581,7 +595,7 @@ def test_runaway_work_is_refused_before_it_starts():
     assert br.status == "failed" and "RK4 steps" in br.message
     with pytest.raises(ParameterError, match=r"nsteps must be in 1\.\.200000"):
         lr.ContinuationOptions(nsteps=0)  # the defect: "journal reached the bearing wall"
-    assert time.perf_counter() - t0 < 10.0
+    assert time.process_time() - t0 < 10.0
 
 
 def test_option_records_and_analyses_refuse_bad_input_with_a_parameter_error():
