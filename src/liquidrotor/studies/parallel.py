@@ -8,6 +8,10 @@ A worker never outlives its parent: its first code (``_worker_start.py``, run by
 initializer before anything of this package is imported) makes the kernel send it SIGKILL
 when the parent dies (``prctl(PR_SET_PDEATHSIG)`` on Linux), ends it at once if the parent
 died before that, and starts a watchdog thread that ends it once the parent is gone anywhere.
+(A spawned process first imports the caller's main module, without its ``__main__`` block:
+what that module imports at its top comes before the guard, so a script should import
+``liquidrotor`` inside its ``if __name__ == "__main__":`` block; the guard still ends a
+worker whose parent died meanwhile.)
 
 Ctrl-C (SIGINT to the terminal's process group, the parent and every worker) stops the run
 and keeps every finished and partial run, whatever state each worker is in:
