@@ -239,9 +239,10 @@ def _children(pid: int) -> list[int]:
     return out
 
 
-#: Bound (s) of every wait on another process below: generous, for a machine loaded 4-14 on
-#: 2 cores (a spawned worker's ``import liquidrotor`` alone can take 10 s there).
-PATIENCE = 240.0
+#: Bound (s) of every wait on another process below: generous, for a machine loaded 4-18 on
+#: 2 cores, where a niced test process gets ~1 % of a core (``import liquidrotor`` in the
+#: parent then took over 240 s); only a failure waits this long.
+PATIENCE = 900.0
 
 
 def _wait_for(condition, what: str, bound: float = PATIENCE, proc=None):
