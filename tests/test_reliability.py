@@ -3,6 +3,9 @@
 Each defect found by the hostile-user review (issue 16) has a regression test here; the
 property tests mutate valid rotor files and sweep specs and require that loading either gives a
 physically valid rotor or raises ParameterError - nothing else, and never a hang.
+
+"At once" is measured in CPU seconds of the process (``time.process_time``), which a loaded
+machine does not stretch; waits on other processes poll a condition with a generous bound.
 """
 
 import math
@@ -191,18 +194,18 @@ def test_a_store_cut_short_while_it_was_created_can_be_started_again(tmp_path):
 
 
 def test_sweep_specs_with_runaway_sizes_are_refused_at_once(tmp_path):
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with pytest.raises(ParameterError, match=r"num must be an integer in 1..100000"):
         SweepSpec("onset", {"sigma": {"start": 1, "stop": 2, "num": 10**9}})
     with pytest.raises(ParameterError, match="more than 1,000,000"):
         SweepSpec("onset", {"sigma": {"start": 1, "stop": 2, "num": 1000},
                             "rho": {"start": 0, "stop": 1, "num": 1000}})  # fmt: skip
-    assert time.perf_counter() - t0 < 1.0
+    assert time.process_time() - t0 < 1.0
 
 
 # ------------------------------------------------------------------ lost work
 def test_unwritable_and_full_output_locations_are_refused_before_any_work(tmp_path):
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with pytest.raises(OutputLocationError, match="not writable"):
         lr.reproduce(out="/proc/liquidrotor-results")
     a_file = tmp_path / "file"
@@ -211,7 +214,7 @@ def test_unwritable_and_full_output_locations_are_refused_before_any_work(tmp_pa
         lr.reproduce(out=a_file)
     with pytest.raises(OutputLocationError, match="MB free"):
         lr.io.prepare_output_dir(tmp_path / "big", expected_bytes=10**18)
-    assert time.perf_counter() - t0 < 5.0  # no run-up or continuation was started
+    assert time.process_time() - t0 < 5.0  # no run-up or continuation was started
 
 
 def test_stale_part_files_are_removed_and_never_read(tmp_path):
@@ -236,48 +239,148 @@ def _children(pid: int) -> list[int]:
     return out
 
 
-@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc to list processes")
-def test_sigkill_of_the_parent_alone_leaves_no_worker_behind(tmp_path):
-    script = tmp_path / "parent.py"
-    script.write_text(textwrap.dedent(
-        """
-        import liquidrotor as lr
-        if __name__ == "__main__":
-            lr.runup_variants(lr.presets.paper(), ["empty", "filled"], jobs=2, t_end=600.0,
-                              fs_out=64.0, snapshots=())
-        """
-    ))  # fmt: skip
-    parent = subprocess.Popen([sys.executable, str(script)], cwd=tmp_path)
+#: Bound (s) of every wait on another process below: generous, for a machine loaded 4-18 on
+#: 2 cores, where a niced test process gets ~1 % of a core (``import liquidrotor`` in the
+#: parent then took over 240 s); only a failure waits this long.
+PATIENCE = 900.0
+
+
+def _wait_for(condition, what: str, bound: float = PATIENCE, proc=None):
+    """Poll ``condition()`` until it is true; fail naming ``what`` after ``bound`` seconds (or
+    at once when ``proc`` ended meanwhile)."""
+    deadline = time.monotonic() + bound
+    while True:
+        value = condition()
+        if value:
+            return value
+        if proc is not None and proc.poll() is not None:
+            pytest.fail(f"the process ended (code {proc.returncode}) before {what}")
+        if time.monotonic() > deadline:
+            pytest.fail(f"{what} did not happen within {bound:g} s")
+        time.sleep(0.1)
+
+
+def _alive(pid: int) -> bool:
     try:
-        deadline = time.time() + 60
-        workers: list[int] = []
-        while time.time() < deadline and len(workers) < 3:  # resource tracker + 2 workers
-            time.sleep(0.5)
-            workers = _children(parent.pid)
-        assert len(workers) >= 2, "the workers did not start"
-        time.sleep(2.0)  # let the workers reach their initializer
+        return "Z" not in Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+
+
+_PARENT = """
+import sys
+if __name__ == "__main__":
+    import liquidrotor as lr  # here, so that a spawned worker imports nothing heavy first
+
+    def report(name, t, f_hz, seen=set()):
+        if name not in seen:
+            seen.add(name)
+            print("RUNNING", name, flush=True)
+
+    lr.runup_variants(lr.presets.paper(), ["empty", "filled"], jobs=2, t_end=600.0,
+                      fs_out=64.0, snapshots=(), report=report)
+"""
+
+
+@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc to list processes")
+@pytest.mark.parametrize("when", ["starting", "running"])
+def test_sigkill_of_the_parent_alone_leaves_no_worker_behind(tmp_path, when):
+    """SIGKILL of the parent while its two workers start (spawned interpreters, before or while
+    they import anything: the guard is armed first and then looks whether the parent is still
+    there) or while both run: every worker ends."""
+    script = tmp_path / "parent.py"
+    script.write_text(_PARENT)
+    parent = subprocess.Popen([sys.executable, str(script)], cwd=tmp_path, text=True,
+                              stdout=subprocess.PIPE)  # fmt: skip
+    try:
+        # two workers and the resource tracker
+        workers = _wait_for(lambda: w if len(w := _children(parent.pid)) >= 3 else None,
+                            "the start of the workers", proc=parent)  # fmt: skip
+        if when == "running":
+            lines = {parent.stdout.readline().strip() for _ in range(2)}
+            assert lines == {"RUNNING empty", "RUNNING filled"}
         os.kill(parent.pid, signal.SIGKILL)
-        parent.wait(10)
-        deadline = time.time() + 10
-        while time.time() < deadline and any(Path(f"/proc/{w}").exists() for w in workers):
-            time.sleep(0.2)
-        alive = [w for w in workers if Path(f"/proc/{w}").exists()
-                 and "Z" not in Path(f"/proc/{w}/stat").read_text().split()[2]]  # fmt: skip
-        assert not alive, f"workers {alive} outlived their parent"
+        parent.wait(PATIENCE)
+        _wait_for(lambda: not any(_alive(w) for w in workers),
+                  f"the end of the workers {workers} after their parent's")  # fmt: skip
     finally:
         if parent.poll() is None:
             parent.kill()
+        for w in _children(parent.pid):
+            os.kill(w, signal.SIGKILL)
 
 
-_HEAD = """import time
+def test_the_worker_guard_is_armed_before_any_heavy_import():
+    """The pool's initializer is the stdlib's runpy.run_path of a file that imports only the
+    standard library before the guard is armed (its own module docstring names the reason)."""
+    from liquidrotor.studies import parallel
+
+    code = textwrap.dedent(
+        f"""
+        import runpy, sys
+        runpy.run_path({str(parallel.WORKER_START)!r})
+        heavy = sorted(m for m in sys.modules if m.split(".")[0] in
+                       ("liquidrotor", "numpy", "numba", "xarray", "scipy", "matplotlib"))
+        print(heavy)
+        """
+    )  # fmt: skip
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=PATIENCE, check=True)  # fmt: skip
+    assert out.stdout.strip() == "[]"
+    init, args = parallel.worker_initializer(None, None)
+    assert init.__module__ == "runpy" and args[0] == str(parallel.WORKER_START)
+
+
+def test_ctrl_c_after_one_variant_finished_keeps_every_run_and_draws_the_figures(tmp_path):
+    """``liquidrotor runup -v empty -v filled`` and SIGINT to its process group once the empty
+    rotor's run is written while the filled one (slow near the wall from 940 Hz on) still
+    runs: exit 130, both files, the filled one interrupted with what it computed, and the
+    figures (the defect: a worker's KeyboardInterrupt broke the pool, exit 1, filled lost)."""
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-c", "from liquidrotor.cli import main; main()", "runup",
+           "-v", "empty", "-v", "filled", "--f0", "940", "--rate", "20", "--t-end", "3",
+           "--fs-out", "256", "--jobs", "2", "--out", str(out)]  # fmt: skip
+    log = (tmp_path / "log.txt").open("w")
+    proc = subprocess.Popen(cmd, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)  # fmt: skip
+    try:
+        _wait_for((out / "runup_empty.nc").exists, "runup_empty.nc", proc=proc)
+        os.killpg(proc.pid, signal.SIGINT)
+        code = proc.wait(PATIENCE)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+        log.close()
+    text = (tmp_path / "log.txt").read_text()
+    assert code == 130, text
+    assert "Traceback" not in text and "terminated abruptly" not in text, text
+    import xarray as xr
+
+    with xr.open_dataset(out / "runup_empty.nc") as ds:
+        assert ds.attrs["status"] == "completed" and ds.attrs["t_final"] == pytest.approx(3.0)
+    with xr.open_dataset(out / "runup_filled.nc") as ds:
+        assert ds.attrs["status"] == "interrupted", ds.attrs
+        assert 0.0 < ds.attrs["t_final"] < 3.0
+        assert float(ds["t"].max()) <= ds.attrs["t_final"] and np.isfinite(ds["x_D"]).all()
+        long_enough = ds.sizes["t"] >= 64
+    names = {p.name for p in out.iterdir()}
+    assert {"envelopes.png", "centreline.png", "spectrogram_empty.png"} <= names, names
+    assert ("spectrogram_filled.png" in names) == long_enough, names
+    assert not [n for n in names if n.endswith(".part")], names
+
+
+#: Points a continuation has computed when the test interrupts it.
+_BEFORE = 50
+
+_HEAD = f"""import time
 import liquidrotor as lr
 
 def progress(pt, seen=[]):
     seen.append(pt)
-    if len(seen) == 1:
+    if len(seen) == {_BEFORE}:
         print("READY", flush=True)
 """
-_TAIL = 'print("STATUS", res.status, n, time.monotonic(), res.message, flush=True)\n'
+_TAIL = 'print("STATUS", res.status, n, time.process_time(), res.message, flush=True)\n'
 _BRANCH = """
 res = lr.continue_periodic(lr.presets.paper().variant("empty"), 2.0, 7.0, progress=progress,
                            ds=0.0025, ds_max=0.0025)
@@ -294,29 +397,37 @@ n = len(res.l1)
 
 @pytest.mark.parametrize(("call", "total"), [(_BRANCH, 2000), (_CURVE, 1000)],
                          ids=["branch", "pd_curve"])  # fmt: skip
+def _cpu_seconds(pid: int) -> float:
+    """CPU time (user + system, all threads) the process has used, from /proc."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc for a process's CPU time")
+@pytest.mark.parametrize(("call", "total"), [(_BRANCH, 2000), (_CURVE, 1000)],
+                         ids=["branch", "pd_curve"])  # fmt: skip
 def test_ctrl_c_stops_a_continuation_within_two_seconds_keeping_its_points(tmp_path, call, total):
     """A real SIGINT (the default handler: KeyboardInterrupt) to a process continuing, in small
     steps, the default empty rotor's branch over omega_bar 2..7 (2000 points, ~10 s of work) or
-    the filled rotor's PD curve in (omega_bar, sigma) (1000 points, ~10 s), 1.5 s after the
-    first point: the result comes back within 2 s with status "interrupted" and the points so
-    far."""
+    the filled rotor's PD curve in (omega_bar, sigma) (1000 points, ~10 s), once it has 50
+    points: the result comes back within 2 s of the process's CPU time (a measure the
+    machine's load does not stretch) with status "interrupted" and the points so far."""
     script = tmp_path / "continuation.py"
     script.write_text(_HEAD + call + _TAIL)
     child = subprocess.Popen([sys.executable, str(script)], cwd=tmp_path, text=True,
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE)  # fmt: skip
     try:
         assert child.stdout.readline().strip() == "READY", child.stderr.read()
-        time.sleep(1.5)
-        sent = time.monotonic()  # CLOCK_MONOTONIC: one clock for both processes
+        sent = _cpu_seconds(child.pid)
         child.send_signal(signal.SIGINT)
-        out, err = child.communicate(timeout=30)
+        out, err = child.communicate(timeout=PATIENCE)
     finally:
         if child.poll() is None:
             child.kill()
     assert child.returncode == 0, err
     _, status, n, stamp, message = out.split(maxsplit=4)
     assert status == "interrupted" and message.strip() == "interrupted; points so far kept"
-    assert 1 <= int(n) < 0.9 * total
+    assert _BEFORE <= int(n) < 0.9 * total
     assert float(stamp) - sent < 2.0
 
 
@@ -377,11 +488,11 @@ def test_mutated_rotor_files_load_or_raise_parameter_error(tmp_path_factory, d, 
     folder = tmp_path_factory.mktemp("fuzz")
     path = folder / "rotor.toml"
     path.write_bytes(raw)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     try:
         p = lr.load_rotor(path)
     except ParameterError as exc:
-        assert time.perf_counter() - t0 < 2.0  # refused at once, whatever the file holds
+        assert time.process_time() - t0 < 2.0  # refused at once, whatever the file holds
         # the command line says the same on stderr, exits 2 and makes no output folder
         res = _CLI.invoke(app, ["linear", str(path), "--out", str(folder / "out")])
         assert res.exit_code == 2, res.output
@@ -390,7 +501,7 @@ def test_mutated_rotor_files_load_or_raise_parameter_error(tmp_path_factory, d, 
         )  # fmt: skip
         assert not (folder / "out").exists()
         return
-    assert time.perf_counter() - t0 < 2.0
+    assert time.process_time() - t0 < 2.0
     _valid_rotor(p)
 
 
@@ -441,11 +552,11 @@ def test_mutated_sweep_specs_load_or_raise_parameter_error(tmp_path_factory, d, 
         raw = raw[: int(cut * len(raw))]
     path = tmp_path_factory.mktemp("fuzz") / "spec.toml"
     path.write_bytes(raw)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     try:
         spec = load_spec(path)
     except ParameterError as exc:
-        assert time.perf_counter() - t0 < 2.0
+        assert time.process_time() - t0 < 2.0
         # the command line refuses it too: exit 2, the message on stderr, no output folder
         out = path.parent / "out"
         res = _CLI.invoke(app, ["sweep", str(path), "--out", str(out)])
@@ -457,7 +568,7 @@ def test_mutated_sweep_specs_load_or_raise_parameter_error(tmp_path_factory, d, 
         return
     _coords, points = spec.points()
     assert 1 <= len(points) * len(spec.variants) <= 1_000_000
-    assert time.perf_counter() - t0 < 2.0
+    assert time.process_time() - t0 < 2.0
 
 
 # ------------------------------------------------------------------ models' validity and bounds
@@ -474,7 +585,7 @@ def test_a_run_whose_speed_falls_below_the_liquid_limit_stops_there():
 
 def test_runaway_work_is_refused_before_it_starts():
     p = presets.paper().variant("empty")
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with pytest.raises(ParameterError, match=r"GB.*lower fs_out or t_end"):
         lr.runup(p, t_end=1e6, fs_out=4096.0)  # the defect: MemoryError
     with pytest.raises(ParameterError, match=r"newton_tol must be in \(0, 0.0001\]"):
@@ -485,7 +596,7 @@ def test_runaway_work_is_refused_before_it_starts():
     assert br.status == "failed" and "RK4 steps" in br.message
     with pytest.raises(ParameterError, match=r"nsteps must be in 1\.\.200000"):
         lr.ContinuationOptions(nsteps=0)  # the defect: "journal reached the bearing wall"
-    assert time.perf_counter() - t0 < 10.0
+    assert time.process_time() - t0 < 10.0
 
 
 def test_option_records_and_analyses_refuse_bad_input_with_a_parameter_error():
