@@ -9,7 +9,8 @@
 * :mod:`.kernels` - compiled right-hand sides and analytic Jacobians;
 * :mod:`.systems` - the first-order systems as Python objects;
 * :mod:`.profiles` - prescribed speed profiles phi_D(t) (eq. 19);
-* :mod:`.presets` - the built-in default rotor.
+* :mod:`.presets` - the built-in default rotor;
+* :mod:`.paper_structure` - the paper's rotor as a planar structure of elements.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ _WHERE = {
         ".parameters",
     ),
     "SpeedProfile": ".profiles",
+    "structure_of": ".paper_structure",
     **dict.fromkeys(("ConstantSpeedSystem", "DimensionalSystem"), ".systems"),
 }
 
@@ -40,6 +42,7 @@ __all__ = [
     "SpeedProfile",
     "as_dimensionless",
     "matrices",
+    "structure_of",
 ]
 
 

@@ -3,17 +3,19 @@
 A :class:`Structure` is built from elements: Timoshenko :class:`ShaftElement` s between named
 :class:`Node` s (hollow, stepped, conical; layers on one span add up), rigid :class:`Disk` s
 and :class:`PointMass` es, linear :class:`BearingElement` stations (constant or tables against
-speed) and :class:`Support` s (pedestals). It assembles mass, damping, gyroscopic and stiffness
-matrices with named degrees of freedom; :func:`modes` gives the damped modes at a speed and
-:func:`campbell` the Campbell diagram with mode tracking. Nonlinear film bearings
-(:class:`FilmBearingStation`, any bearing model with its own geometry) enter the statics
-(:func:`equilibrium`, one Newton problem on all dofs) and are linearised at that equilibrium
-for the linear views (:func:`linearised`, :func:`stability_margin`, :func:`unbalance_response`,
-:func:`critical_speed_map`); :func:`draw` draws the rotor. Units are SI, speeds rad/s (or pint
-quantities). The axes are the package's: x down, y horizontal, spin from x towards y.
+speed) and :class:`Support` s (pedestals); lumped :class:`Spring` s, :class:`Damper` s and
+liquid :class:`RingFilling` s build planar models such as the paper's Laval rotor. It
+assembles mass, damping, gyroscopic and stiffness matrices with named degrees of freedom;
+:func:`modes` gives the damped modes at a speed and :func:`campbell` the Campbell diagram with
+mode tracking. Nonlinear film bearings (:class:`FilmBearingStation`, any bearing model with
+its own geometry) enter the statics (:func:`equilibrium`, one Newton problem on all dofs) and
+are linearised at that equilibrium for the linear views (:func:`linearised`,
+:func:`stability_margin`, :func:`unbalance_response`, :func:`critical_speed_map`);
+:func:`draw` draws the rotor. Units are SI, speeds rad/s (or pint quantities). The axes are
+the package's: x down, y horizontal, spin from x towards y.
 """
 
-from .assembly import NODE_DOFS, SUPPORT_DOFS, Matrices, Node, Structure
+from .assembly import NODE_DOFS, PLANAR_DOFS, SUPPORT_DOFS, Matrices, Node, Structure
 from .campbell import CampbellDiagram, campbell
 from .critical_map import CriticalSpeedMap, critical_speed_map
 from .drawing import draw
@@ -22,6 +24,7 @@ from .linearise import linearised
 from .masses import Disk, PointMass
 from .material import STEEL, Material
 from .modes import Modes, modes
+from .planar import Damper, RingFilling, Spring
 from .reduction import ReducedModel, ReductionReport, reduce_structure
 from .shaft import SHEAR_COEFFICIENTS, ShaftElement, shear_coefficient
 from .stability import StabilityMargin, stability_margin
@@ -33,12 +36,14 @@ __all__ = [
     "COEFFICIENTS",
     "GRAVITY",
     "NODE_DOFS",
+    "PLANAR_DOFS",
     "SHEAR_COEFFICIENTS",
     "STEEL",
     "SUPPORT_DOFS",
     "BearingElement",
     "CampbellDiagram",
     "CriticalSpeedMap",
+    "Damper",
     "Disk",
     "FilmBearingStation",
     "Imbalance",
@@ -49,7 +54,9 @@ __all__ = [
     "PointMass",
     "ReducedModel",
     "ReductionReport",
+    "RingFilling",
     "ShaftElement",
+    "Spring",
     "StabilityMargin",
     "StaticEquilibrium",
     "Structure",

@@ -9,9 +9,18 @@ equations of motion
 
 q the degrees of freedom named by :attr:`Structure.dofs` (``"n3.x"``, ``"n3.theta_y"``,
 ``"pedestal.y"``): four per shaft node (x, y, theta_x, theta_y, in the axes of
-:mod:`liquidrotor.structure.shaft`) in the order of the nodes' positions, then two per support.
-M (consistent mass of the shaft, disks, point masses, supports) and G (gyroscopic, per rad/s
-of spin) do not depend on the speed; K and C carry the bearings' coefficients at the speed.
+:mod:`liquidrotor.structure.shaft`) in the order of the nodes' positions, then two per support,
+then two per liquid ring (``"ring_disk.x"``). M (consistent mass of the shaft, disks, point
+masses, supports, rings) and G (gyroscopic, per rad/s of spin) do not depend on the speed; K
+and C carry the bearings' coefficients and the rings' speed-dependent terms at the speed.
+
+Planar structures (``planar=True``) have two dofs per node, x and y, and no shaft elements:
+lumped models such as the paper's Laval rotor (journal and disk point masses joined by a
+massless :class:`~liquidrotor.structure.Spring`, a :class:`~liquidrotor.structure.Damper`,
+a :class:`~liquidrotor.structure.RingFilling`). A mode of the whole structure rather than a
+dof set per node: a node of a beam model needs its rotations (the beam couples them), and a
+planar model has none anywhere, so one flag keeps every node's layout (and every view that
+walks the nodes) uniform. Node positions of a planar structure only order the nodes.
 
 Dense or sparse: the structure assembles dense arrays (:meth:`Structure.matrices`) or
 ``scipy.sparse`` CSR matrices (``sparse=True``); both are built from the same element blocks.
@@ -34,14 +43,17 @@ from ..errors import ParameterError
 from ._checks import name, number
 from .film import FilmBearingStation
 from .masses import Disk, PointMass
+from .planar import Damper, RingFilling, Spring
 from .shaft import ShaftElement
 from .stations import BearingElement, Support
 
-__all__ = ["NODE_DOFS", "SUPPORT_DOFS", "Matrices", "Node", "Structure"]
+__all__ = ["NODE_DOFS", "PLANAR_DOFS", "SUPPORT_DOFS", "Matrices", "Node", "Structure"]
 
 #: Degrees of freedom of a shaft node and of a support node, in their order.
 NODE_DOFS = ("x", "y", "theta_x", "theta_y")
 SUPPORT_DOFS = ("x", "y")
+#: Degrees of freedom of a node of a planar structure (and of a liquid ring).
+PLANAR_DOFS = ("x", "y")
 
 
 @dataclass(frozen=True)
@@ -83,11 +95,11 @@ class Matrices(NamedTuple):
     M : numpy.ndarray or scipy.sparse.csr_matrix
         Mass, kg (kg m^2 on rotations).
     C : numpy.ndarray or scipy.sparse.csr_matrix
-        Damping of the bearings and supports, N s/m.
+        Damping of the bearings, supports, springs, dampers and rings, N s/m.
     G : numpy.ndarray or scipy.sparse.csr_matrix
         Gyroscopic matrix per rad/s of spin (skew-symmetric), kg m^2.
     K : numpy.ndarray or scipy.sparse.csr_matrix
-        Stiffness of the shaft, bearings and supports, N/m.
+        Stiffness of the shaft, bearings, supports, springs and rings, N/m.
     """
 
     M: np.ndarray
@@ -140,6 +152,14 @@ class Structure:
         :meth:`matrices`: :func:`~liquidrotor.structure.equilibrium` solves the statics with
         them, and the linear views linearise them at that equilibrium
         (:func:`~liquidrotor.structure.linearised`).
+    springs : sequence of Spring, optional
+        Massless lateral springs between nodes.
+    dampers : sequence of Damper, optional
+        Lateral dampers from nodes to the ground.
+    rings : sequence of RingFilling, optional
+        Liquid rings on nodes (each adds its own two translations).
+    planar : bool, optional
+        Nodes with x and y only, no shaft elements (a lumped model: module docstring).
 
     Raises
     ------
@@ -147,7 +167,8 @@ class Structure:
         Naming the element by its list and index (``bearings[1]``) and what is wrong: an
         unknown node (with the closest name), a duplicate node, a zero-length element, a
         disk, mass or bearing at a node that no shaft element reaches, a support that no
-        bearing links.
+        bearing links; for a planar structure a shaft element or a disk with rotary inertia,
+        a node that no spring, mass or bearing uses.
 
     Examples
     --------
@@ -167,6 +188,10 @@ class Structure:
     supports: tuple[Support, ...] = ()
     point_masses: tuple[PointMass, ...] = ()
     films: tuple[FilmBearingStation, ...] = ()
+    springs: tuple[Spring, ...] = ()
+    dampers: tuple[Damper, ...] = ()
+    rings: tuple[RingFilling, ...] = ()
+    planar: bool = False
 
     def __post_init__(self) -> None:
         nodes = self.nodes
@@ -181,10 +206,19 @@ class Structure:
         put(self, "supports", _tuple("supports", self.supports, Support))
         put(self, "point_masses", _tuple("point_masses", self.point_masses, PointMass))
         put(self, "films", _tuple("films", self.films, FilmBearingStation))
+        put(self, "springs", _tuple("springs", self.springs, Spring))
+        put(self, "dampers", _tuple("dampers", self.dampers, Damper))
+        put(self, "rings", _tuple("rings", self.rings, RingFilling))
+        if not isinstance(self.planar, bool):
+            raise ParameterError(f"Structure: planar must be True or False, got {self.planar!r}")
         self._validate()
 
     def _validate(self) -> None:
-        if not self.shaft:
+        if self.planar and self.shaft:
+            raise ParameterError("Structure: shaft[0]: a planar structure has no shaft "
+                                 "elements (its nodes have no rotations; join them with "
+                                 "Spring)")  # fmt: skip
+        if not self.planar and not self.shaft:
             raise ParameterError("Structure: shaft must have at least one ShaftElement")
         z = {}
         for i, nd in enumerate(self.nodes):
@@ -210,16 +244,34 @@ class Structure:
                 raise ParameterError(f"Structure: supports[{i}]: the name {s.name!r} is "
                                      "already a node")  # fmt: skip
             sup[s.name] = s
+        taken = set(z) | set(sup)
+        for i, r in enumerate(self.rings):
+            if r.name in taken:
+                raise ParameterError(f"Structure: rings[{i}] (RingFilling at node {r.node!r}): "
+                                     f"its name {r.name!r} is already a node or a ring")
+            taken.add(r.name)
+        used = set(reached)
+        for i, sp in enumerate(self.springs):
+            where = f"Structure: springs[{i}] ({sp.tag})"
+            for nd in sp.nodes:
+                if nd not in z and nd not in sup:
+                    raise _unknown(where, nd, list(z) + list(sup))
+            used.update(sp.nodes)
         linked = set()
         for group, items in (("disks", self.disks), ("point_masses", self.point_masses),
-                             ("bearings", self.bearings), ("films", self.films)):  # fmt: skip
+                             ("bearings", self.bearings), ("films", self.films),
+                             ("dampers", self.dampers), ("rings", self.rings)):  # fmt: skip
             for i, e in enumerate(items):
                 where = f"Structure: {group}[{i}] ({type(e).__name__} at node {e.node!r})"
                 if e.node not in z:
                     raise _unknown(where, e.node, list(z) + list(sup))
-                if e.node not in reached:
+                if not self.planar and e.node not in reached:
                     raise ParameterError(f"{where}: node {e.node!r} is reached by no shaft "
                                          "element")  # fmt: skip
+                if self.planar and isinstance(e, Disk) and (e.Id or e.Ip):
+                    raise ParameterError(f"{where}: a planar structure has no rotations: Id and "
+                                         f"Ip must be 0 (got {e.Id:g}, {e.Ip:g} kg m^2)")
+                used.add(e.node)
                 link = getattr(e, "link", None)
                 if link is not None:
                     if link not in sup:
@@ -228,9 +280,12 @@ class Structure:
                         raise ParameterError(f"{where}: link {link!r} is no support{hint}")
                     linked.add(link)
         for i, nd in enumerate(self.nodes):
-            if nd.name not in reached:
+            if not self.planar and nd.name not in reached:
                 raise ParameterError(f"Structure: nodes[{i}]: node {nd.name!r} is reached by "
                                      "no shaft element")  # fmt: skip
+            if self.planar and nd.name not in used:
+                raise ParameterError(f"Structure: nodes[{i}]: node {nd.name!r} carries no "
+                                     "element (no spring, mass or bearing)")  # fmt: skip
         for i, s in enumerate(self.supports):
             if s.name not in linked:
                 raise ParameterError(f"Structure: supports[{i}]: support {s.name!r} carries "
@@ -251,8 +306,10 @@ class Structure:
     @cached_property
     def dofs(self) -> tuple[str, ...]:
         """Names of the degrees of freedom, ``"<node>.<dof>"``, in the matrices' order."""
-        out = [f"{n}.{d}" for n in self.node_order for d in NODE_DOFS]
+        per_node = PLANAR_DOFS if self.planar else NODE_DOFS
+        out = [f"{n}.{d}" for n in self.node_order for d in per_node]
         out += [f"{s.name}.{d}" for s in self.supports for d in SUPPORT_DOFS]
+        out += [f"{r.name}.{d}" for r in self.rings for d in PLANAR_DOFS]
         return tuple(out)
 
     @cached_property
@@ -290,13 +347,14 @@ class Structure:
 
     def _node_dofs(self, node: str) -> np.ndarray:
         i = self._index[f"{node}.x"]
-        return np.arange(i, i + (4 if node in self.positions else 2))
+        return np.arange(i, i + (4 if node in self.positions and not self.planar else 2))
 
     @cached_property
     def mass(self) -> float:
-        """Total mass in x, kg: shaft elements, disks, point masses (supports excluded)."""
+        """Total mass in x, kg: shaft elements, disks, point masses, rings (supports excluded)."""
         z = self.positions
         m = sum(e.mass(z[e.right] - z[e.left]) for e in self.shaft)
+        m += sum(r.m for r in self.rings)
         return float(m + sum(d.m for d in self.disks) + sum(p.m for p in self.point_masses))
 
     # ---------------------------------------------------------------- assembly
@@ -311,6 +369,9 @@ class Structure:
             out += [("M", idx, M), ("K", idx, K), ("G", idx, G)]
         for d in self.disks:
             idx = self._node_dofs(d.node)
+            if self.planar:
+                out.append(("M", idx, np.diag([d.m, d.m])))
+                continue
             G = np.zeros((4, 4))
             G[2, 3], G[3, 2] = d.Ip, -d.Ip
             out += [("M", idx, np.diag([d.m, d.m, d.Id, d.Id])), ("G", idx, G)]
@@ -320,6 +381,14 @@ class Structure:
             idx = self._node_dofs(s.name)
             out += [("M", idx, np.diag([s.m, s.m_y])), ("K", idx, np.diag([s.kxx, s.kyy])),
                     ("C", idx, np.diag([s.cxx, s.cyy]))]  # fmt: skip
+        for sp in self.springs:
+            idx = np.concatenate([self._node_dofs(sp.left)[:2], self._node_dofs(sp.right)[:2]])
+            K, C = sp.blocks()
+            out += [("K", idx, K), ("C", idx, C)]
+        for dm in self.dampers:
+            out.append(("C", self._node_dofs(dm.node)[:2], dm.block()))
+        for r in self.rings:
+            out.append(("M", self._node_dofs(r.name), np.diag([r.m, r.m])))
         return tuple(out)
 
     def _blocks(self, speed: float):
@@ -332,6 +401,10 @@ class Structure:
                 idx = np.concatenate([idx, self._node_dofs(b.link)])
                 K = np.block([[K, -K], [-K, K]])
                 C = np.block([[C, -C], [-C, C]])
+            out += [("K", idx, K), ("C", idx, C)]
+        for r in self.rings:
+            C, K = r.blocks(speed)
+            idx = np.concatenate([self._node_dofs(r.node)[:2], self._node_dofs(r.name)])
             out += [("K", idx, K), ("C", idx, C)]
         return out
 
