@@ -28,9 +28,12 @@ from liquidrotor.structure import (
     ShaftElement,
     Spring,
     Structure,
+    campbell,
     equilibrium,
     linearised,
+    modes,
     stability_margin,
+    unbalance_response,
 )
 from liquidrotor.structure.modes import _first_order
 
@@ -124,6 +127,54 @@ def test_balanced_onset_through_the_structure(paper):
     assert math.isclose(sm.onset * r.time_scale, ref.omega, rel_tol=1e-6)
     assert math.isclose(sm.whirl_ratio, ref.whirl_ratio, rel_tol=1e-6)
     assert "oil whirl" in sm.message
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_campbell_diagram_through_the_structure(paper, variant):
+    """Every oscillating mode: damped frequency, log dec and whirl equal the paper's Campbell."""
+    r = paper.variant(variant)
+    s = structure_of(r)
+    wb = np.linspace(0.5, 8.0, 6)
+    ref = lr.campbell(r, wb)
+    for i, w in enumerate(wb):
+        m = modes(s, r.rad_s(w), g=r.g)
+        k = np.argsort(ref.frequency[i])[: len(m)]  # NaN (unused slots) sort last
+        assert np.isfinite(ref.frequency[i]).sum() == len(m)
+        f = m.omega_d * r.time_scale  # sqrt(g/C), as the paper's
+        np.testing.assert_allclose(f, ref.frequency[i][k], rtol=1e-10, atol=0.0)
+        np.testing.assert_allclose(m.log_dec, ref.log_dec[i][k], rtol=0,
+                                   atol=1e-8 * np.abs(ref.log_dec[i][k]).max())  # fmt: skip
+        assert list(m.whirl) == ref.whirl[i][k].tolist()
+    # the tracked diagram's modes are the paper's modes at every speed (tracking by shape
+    # may follow other members where a real pair turns into a mode: the empty rotor at 8)
+    n = int(np.isfinite(ref.frequency).sum(axis=1).min())
+    cd = campbell(s, [r.rad_s(w) for w in wb], n_modes=n, g=r.g)
+    got = cd.frequency * 2 * np.pi * r.time_scale
+    for i in range(wb.size):
+        err = [np.nanmin(np.abs(ref.frequency[i] - f)) / f for f in got[i]]
+        assert max(err) < 1e-10
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_linear_unbalance_response_through_the_structure(paper, variant):
+    r = paper.variant(variant)
+    wb = np.array([1.0, 3.0, 4.4, 6.0])
+    ref = lr.unbalance_response(r, wb)  # complex 1x amplitudes in clearances
+    u = unbalance_response(structure_of(r), [r.rad_s(w) for w in wb], g=r.g)
+    np.testing.assert_allclose(u.Q / r.C, ref.X, rtol=0, atol=1e-12 * np.abs(ref.X).max())
+
+
+def test_what_cannot_take_a_planar_structure_says_so(paper):
+    from liquidrotor.structure import draw, reduce_structure
+    from liquidrotor.structure.ross import structure_to_ross
+    from liquidrotor.structure.toml_form import structure_to_dict
+
+    s = structure_of(paper)
+    for fn, where in ((structure_to_dict, "rotor file"), (structure_to_ross, "ROSS"),
+                      (lambda x: reduce_structure(x, ["journal"]), "reduce_structure"),
+                      (draw, "draw")):  # fmt: skip
+        with pytest.raises(ParameterError, match=rf"{where}: springs\[0\] \(Spring 'shaft'\)"):
+            fn(s)
 
 
 def test_imbalance_and_half_rotor(paper):

@@ -291,6 +291,18 @@ class Structure:
                 raise ParameterError(f"Structure: supports[{i}]: support {s.name!r} carries "
                                      "no bearing (set a bearing's link)")  # fmt: skip
 
+    def _refuse_lumped(self, where: str) -> None:
+        """ParameterError naming the first lumped element (or planar layout) ``where`` lacks."""
+        for group in ("springs", "dampers", "rings"):
+            items = getattr(self, group)
+            if items:
+                e = items[0]
+                label = getattr(e, "tag", None) or e.name
+                raise ParameterError(f"{where}: {group}[0] ({type(e).__name__} {label!r}) "
+                                     "cannot be mapped yet (lumped elements of planar models)")
+        if self.planar:
+            raise ParameterError(f"{where}: a planar structure (no rotations) cannot be mapped")
+
     # ------------------------------------------------------------------ layout
     @cached_property
     def node_order(self) -> tuple[str, ...]:

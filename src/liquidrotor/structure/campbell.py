@@ -129,7 +129,7 @@ def _mac(P: np.ndarray, Q: np.ndarray, M) -> np.ndarray:
 
 
 def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto",
-             gravity: str = "across") -> CampbellDiagram:  # fmt: skip
+             gravity: str = "across", g: float | None = None) -> CampbellDiagram:  # fmt: skip
     """The Campbell diagram: the lowest modes tracked by shape over a range of speeds.
 
     Parameters
@@ -145,6 +145,8 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
     gravity : {"across", "along", "off"}, optional
         For film stations: the gravity of the equilibrium, re-solved at every speed (each
         from the last), at which they are linearised.
+    g : float, optional
+        Gravity of those equilibria, m/s^2 (default standard gravity, 9.80665).
 
     Returns
     -------
@@ -188,8 +190,10 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
         lin = structure
         if structure.films:
             from .linearise import linearised
+            from .statics import G_STANDARD
 
-            lin, static = linearised(structure, speed, gravity, static=static)
+            lin, static = linearised(structure, speed, gravity, G_STANDARD if g is None else g,
+                                     static=static)  # fmt: skip
         m: Modes = solve(lin, speed, min(structure.n_dof, n_track + n_modes), method)
         cand = m.shapes
         if shapes is None:

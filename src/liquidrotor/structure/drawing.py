@@ -30,6 +30,11 @@ def draw(structure: Structure, title: str | None = None):
     -------
     matplotlib.figure.Figure
 
+    Raises
+    ------
+    ParameterError
+        For a planar structure or lumped elements (springs, dampers, rings): not drawn yet.
+
     Examples
     --------
     >>> from liquidrotor.structure import Structure, ShaftElement, Disk, BearingElement, draw
@@ -44,6 +49,7 @@ def draw(structure: Structure, title: str | None = None):
 
     from ..plots.style import subplots
 
+    structure._refuse_lumped("draw")
     z = structure.positions
     length = max(z.values()) - min(z.values())
     rmax = max(max(e.d_out, e.d_out_right) for e in structure.shaft) / 2.0

@@ -350,7 +350,8 @@ def solve(structure: Structure, speed: float, n_modes: int | None = None,
 
 
 def modes(structure: Structure, speed=0.0, n_modes: int | None = None,
-          method: str = "auto", gravity: str = "across") -> Modes:  # fmt: skip
+          method: str = "auto", gravity: str = "across", g: float | None = None,
+          ) -> Modes:  # fmt: skip
     """Damped modes of a structure at a speed, by ascending damped natural frequency.
 
     Parameters
@@ -368,6 +369,8 @@ def modes(structure: Structure, speed=0.0, n_modes: int | None = None,
     gravity : {"across", "along", "off"}, optional
         For a structure with film stations: the gravity of the static equilibrium at which
         they are linearised (:func:`~liquidrotor.structure.linearised`).
+    g : float, optional
+        Gravity of that equilibrium, m/s^2 (default standard gravity, 9.80665).
 
     Returns
     -------
@@ -409,8 +412,10 @@ def modes(structure: Structure, speed=0.0, n_modes: int | None = None,
         raise ParameterError("modes: speed must be one speed (use campbell for several)")
     if structure.films:  # linearise the films at the equilibrium of this speed
         from .linearise import linearised
+        from .statics import G_STANDARD
 
-        structure, static = linearised(structure, float(w), gravity)
+        structure, static = linearised(structure, float(w), gravity,
+                                       G_STANDARD if g is None else g)  # fmt: skip
         m = solve(structure, float(w), n_modes, method)
         return dataclasses.replace(m, message=m.message + "; films linearised at the "
                                    "equilibrium: " + static.message)  # fmt: skip

@@ -505,6 +505,7 @@ def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_spe
     if not isinstance(structure, Structure):
         raise ParameterError(f"reduce_structure: structure must be a Structure, "
                              f"got {type(structure).__name__}")  # fmt: skip
+    structure._refuse_lumped("reduce_structure")
     if method not in _METHODS:
         raise ParameterError(f"reduce_structure: method must be one of {_METHODS}, "
                              f"got {method!r}")  # fmt: skip

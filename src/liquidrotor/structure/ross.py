@@ -514,6 +514,7 @@ def structure_to_ross(structure: Structure) -> dict:
     >>> t["kxx"], t["kyy"], t["kyx"]  # kxx_ROSS = kyy_ours, kyx_ROSS = -kxy_ours
     (2000000.0, 1000000.0, -500000.0)
     """
+    structure._refuse_lumped("ROSS")
     order = {n: i for i, n in enumerate(structure.node_order)}
     z = structure.positions
     out: dict = {"ross_version": ROSS_VERSION, "parameters": {}}

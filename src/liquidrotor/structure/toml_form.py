@@ -428,6 +428,7 @@ def structure_to_dict(structure: Structure) -> dict:
     """
     if not isinstance(structure, Structure):
         raise ParameterError(f"expected a Structure, got {type(structure).__name__}")
+    structure._refuse_lumped("the rotor file")
     mats: dict[str, Material] = {}
     for i, e in enumerate(structure.shaft):
         m = e.material
