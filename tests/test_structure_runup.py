@@ -16,11 +16,14 @@ from scipy.integrate import solve_ivp
 
 import liquidrotor as lr
 from liquidrotor.analyses.runup import RunupOptions
+from liquidrotor.analyses.structure_integrator import StructureRunupParams
 from liquidrotor.analyses.structure_runup import RunupModel, _setup
 from liquidrotor.errors import ParameterError
 from liquidrotor.integrate import problem as pb
+from liquidrotor.integrate.driver import engine_for
 from liquidrotor.model.profiles import SpeedProfile
 from liquidrotor.structure import (
+    STEEL,
     Disk,
     FilmBearingStation,
     Imbalance,
@@ -200,3 +203,65 @@ def test_rigid_station_and_bad_imbalance_are_refused():
         lr.runup(s, t_end=0.01, f0=20.0, rate=0.0, imbalances=[Imbalance("C", 1e-4)])
     with pytest.raises(ParameterError, match="state0"):
         lr.runup(s, t_end=0.01, f0=20.0, rate=0.0, state0=[0.0] * 3)
+
+
+def _friswell_shaft_rotor(n=20):
+    """Friswell et al.'s 1.5 m, 50 mm steel shaft (Example 5.9.1) in n elements with their
+    0.35 m disk at mid-span on their short bearings at the ends (each carries half the weight)."""
+    nodes = {f"n{i}": 1.5 * i / n for i in range(n + 1)}
+    shaft = [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.05) for i in range(n)]
+    return Structure(nodes, shaft, disks=[Disk.from_geometry(f"n{n // 2}", STEEL, 0.07, 0.05,
+                                                             0.35)],
+                     films=[FilmBearingStation("n0", **FRISWELL),
+                            FilmBearingStation(f"n{n}", **FRISWELL)])  # fmt: skip
+
+
+def test_reduced_runup_agrees_with_the_unreduced_one():
+    """A Craig-Bampton run-up (cut-off 3 x the top speed, the journals and the disk in the
+    boundary with their translations) against the unreduced 168-state run over a span.
+
+    Tolerance: each run keeps its local error to rtol |q| + atol with atol = rtol C
+    (1e-10 m at rtol 1e-6), which accumulates over the span (10x allowed); the truncation of
+    the fixed-interface modes changes the response by about the relative eigenvalue error of
+    the retained range (the reduction's own report, ``reduction_max_error``, with the films
+    linearised at the start) times the response: |reduced - full| <= 10 (rtol C +
+    max_error max|q|).
+    """
+    s = _friswell_shaft_rotor(20)
+    kw = dict(t_end=0.05, f0=50.0, rate=1000.0, rtol=1e-6, fs_out=4000.0,
+              imbalances=[Imbalance("n10", 2e-4)])  # fmt: skip
+    full = lr.runup(s, **kw)
+    eng = engine_for(StructureRunupParams)
+    n_sig = len(eng.signatures)
+    red = lr.runup(s, reduction=dict(boundary="translations"), **kw)
+    # one compiled engine for both: the records have the same types and layouts
+    assert len(eng.signatures) == n_sig
+    for ds in (full, red):
+        assert ds.attrs["status"] == "completed", ds.attrs["message"]
+    assert full.attrs["reduction"] == "none" and full.attrs["states_reduced"] == 168
+    assert red.attrs["reduction"] == "craig-bampton"
+    top = 2 * math.pi * 100.0
+    assert red.attrs["cutoff"] == pytest.approx(3 * top)
+    # the pinned-pinned half-span modes at 133 and 280 Hz lie below the 300 Hz cut-off
+    assert red.attrs["n_modes"] == 4 and red.attrs["states_reduced"] == 2 * (6 + 4)
+    err = red.attrs["reduction_max_error"]
+    assert 0.0 < err < 1e-3, red.attrs["reduction_report"]
+    np.testing.assert_array_equal(red.t.values, full.t.values)
+    for name in ("x", "y", "disk_x", "disk_y"):
+        a, b = full[name].values, red[name].values
+        tol = 10 * (1e-6 * FRISWELL["C"] + err * np.abs(a).max())
+        assert np.max(np.abs(b - a)) <= tol, name
+        assert np.max(np.abs(b - a)) <= 1e-3 * np.ptp(a), name  # and small against the motion
+    # (the per-revolution envelopes are sampled at each run's own steps: not compared)
+
+
+def test_reduction_must_keep_the_stations_physical():
+    s = _friswell_shaft_rotor(4)
+    red = lr.structure.reduce_structure(s, ["n2"], n_modes=2)  # the films are not boundary
+    with pytest.raises(ParameterError, match="station 'film@n0': node 'n0' is not a boundary"):
+        RunupModel.from_reduced(red)
+    with pytest.raises(ParameterError, match="not both"):
+        lr.runup(s, t_end=0.01, f0=20.0, rate=0.0, model=RunupModel.from_structure(s),
+                 reduction={})  # fmt: skip
+    with pytest.raises(ParameterError, match="unknown keyword 'modes'"):
+        lr.runup(s, t_end=0.01, f0=20.0, rate=0.0, reduction={"modes": 3})

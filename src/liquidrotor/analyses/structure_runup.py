@@ -28,6 +28,7 @@ revolution the max and min of every station's eps and every disk's radius. The s
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import time
@@ -42,7 +43,16 @@ from ..bearings.codes import CLOSED_FORM, ClosedFormCode, KernelCode
 from ..bearings.dispatch import kernel_data
 from ..errors import ParameterError, replace_options
 from ..model.profiles import SpeedProfile
-from ..structure import FilmBearingStation, Imbalance, Structure, equilibrium, gravity_load
+from ..structure import (
+    FilmBearingStation,
+    Imbalance,
+    ReducedModel,
+    Structure,
+    equilibrium,
+    gravity_load,
+    reduce_structure,
+)
+from ..structure.linearise import linearised
 from ..structure.statics import G_STANDARD
 from .runup import FILM_VALIDITY_FRACTION, RunupOptions, _speed_profile
 from .runup_integrator import STATUS_NAMES
@@ -73,6 +83,12 @@ class RunupModel:
         Names of the n coordinates.
     q0 : numpy.ndarray, optional
         The static equilibrium at the start speed (default: solved on the model).
+    T : numpy.ndarray, optional
+        The basis to the structure's dofs (q = T q_model) of a reduced model: it scales the
+        absolute tolerance of the modal coordinates (``"modeK"``) to the largest physical
+        translation a unit of each moves.
+    info : mapping, optional
+        What the result's attributes say about the model (a reduction's summary).
 
     Raises
     ------
@@ -101,6 +117,8 @@ class RunupModel:
     node_dofs: Mapping[str, tuple[int, int]]
     dofs: tuple[str, ...]
     q0: np.ndarray | None = field(default=None)
+    T: np.ndarray | None = field(default=None, repr=False)
+    info: Mapping[str, object] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         n = np.asarray(self.M).shape[0]
@@ -133,6 +151,13 @@ class RunupModel:
             if q.size != n or not np.all(np.isfinite(q)):
                 raise ParameterError(f"RunupModel: q0 must be {n} finite numbers")
             object.__setattr__(self, "q0", q)
+        if self.T is not None:
+            T = np.array(self.T, dtype=float)
+            if T.ndim != 2 or T.shape[1] != n or not np.all(np.isfinite(T)):
+                raise ParameterError(f"RunupModel: T must be a finite matrix of {n} columns, "
+                                     f"got shape {T.shape}")  # fmt: skip
+            object.__setattr__(self, "T", T)
+        object.__setattr__(self, "info", dict(self.info))
 
     @property
     def n(self) -> int:
@@ -173,6 +198,88 @@ class RunupModel:
                 nodes[node] = (i, i + 1)
         return cls(m.M, m.C, m.G, m.K, gravity_load(structure, gravity, g), structure.films,
                    nodes, structure.dofs)  # fmt: skip
+
+    @classmethod
+    def from_reduced(cls, reduced: ReducedModel, structure: Structure | None = None,
+                     speed: float = 0.0, gravity: str = "across", g: float = G_STANDARD,
+                     ) -> RunupModel:  # fmt: skip
+        """The run-up model of a reduction: its matrices, stations on its boundary coordinates.
+
+        M, C, G, K are the reduced ones (G projected once with the basis, which does not depend
+        on the speed; linear bearings at ``speed`` on their boundary rows), the gravity load is
+        T^T f_g, and every station's journal (and support) reads the physical x, y of its
+        boundary node. The reduction's eigenvalues against the full model's, with the films
+        linearised at the equilibrium at ``speed``, are summarised in :attr:`info`.
+
+        Parameters
+        ----------
+        reduced : ReducedModel
+            A :func:`~liquidrotor.structure.reduce_structure` of the structure whose boundary
+            holds every film station's node and support (and the disks to observe).
+        structure : Structure, optional
+            The reduced structure (default ``reduced.structure``; another one is refused).
+        speed : float, optional
+            Speed (rad/s) of the linear bearings and of the eigenvalue report.
+        gravity : {"across", "along", "off"}, optional
+            The gravity load (:func:`~liquidrotor.structure.gravity_load`).
+        g : float, optional
+            Gravity, m/s^2.
+
+        Returns
+        -------
+        RunupModel
+
+        Raises
+        ------
+        ParameterError
+            For another structure than the reduced one, or a film station's node or support
+            that is not a boundary node with its x and y kept.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> from liquidrotor.structure import Structure, ShaftElement, FilmBearingStation
+        >>> from liquidrotor.structure import reduce_structure
+        >>> b = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
+        >>> nodes = {f"n{i}": 0.1 * i for i in range(7)}
+        >>> s = Structure(nodes, [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.06)
+        ...                       for i in range(6)],
+        ...               films=[FilmBearingStation("n0", **b), FilmBearingStation("n6", **b)])
+        >>> red = reduce_structure(s, ["n0", "n6"], n_modes=4)
+        >>> m = RunupModel.from_reduced(red, speed=200.0)
+        >>> m.n, m.node_dofs["n6"], m.info["states_full"]
+        (12, (4, 5), 56)
+        """
+        if not isinstance(reduced, ReducedModel):
+            raise ParameterError(f"RunupModel.from_reduced: reduced must be a ReducedModel, "
+                                 f"got {type(reduced).__name__}")  # fmt: skip
+        s = reduced.structure
+        if structure is not None and structure is not s:
+            raise ParameterError("RunupModel.from_reduced: structure is not the structure the "
+                                 "model was reduced from")  # fmt: skip
+        w = float(speed)
+        m = reduced.matrices(w)
+        bset = set(reduced.boundary)
+        nodes = {nd: (reduced.index(f"{nd}.x"), reduced.index(f"{nd}.y"))
+                 for nd in reduced.nodes if f"{nd}.x" in bset and f"{nd}.y" in bset}
+        for st in s.films:
+            for nd in (st.node, st.link):
+                if nd is not None and nd not in nodes:
+                    raise ParameterError(f"RunupModel.from_reduced: station {st.tag!r}: node "
+                                         f"{nd!r} is not a boundary node of the reduction "
+                                         "(name it in reduce_structure(nodes=...))")
+        f_r = reduced.force(gravity_load(s, gravity, g))
+        info = {"reduction": reduced.method, "states_full": reduced.states[0],
+                "states_reduced": reduced.states[1], "n_modes": reduced.n_modes,
+                "boundary_nodes": ", ".join(reduced.nodes), "cutoff": reduced.cutoff,
+                "cutoff_units": "rad/s"}  # fmt: skip
+        if reduced.method != "none" and s.films and w > 0.0:
+            lin, _ = linearised(s, w, gravity, g)
+            rep = dataclasses.replace(reduced, structure=lin).report(w)
+            info.update({"reduction_report": rep.message,
+                         "reduction_max_error": rep.max_error})  # fmt: skip
+        return cls(m.M, m.C, m.G, m.K, f_r, s.films, nodes, reduced.dofs, T=reduced.T,
+                   info=info)  # fmt: skip
 
 
 def _model_equilibrium(model: RunupModel, omega: float) -> np.ndarray:
@@ -246,6 +353,7 @@ def runup_structure(
     gravity: str = "across",
     g: float = G_STANDARD,
     model: RunupModel | None = None,
+    reduction: ReducedModel | Mapping[str, object] | None = None,
     **option_kw,
 ) -> xr.Dataset:
     """Simulate a run-up of a finite-element rotor with nonlinear film stations.
@@ -282,6 +390,13 @@ def runup_structure(
     model : RunupModel, optional
         The equations on other coordinates (e.g. a reduced model); default
         :meth:`RunupModel.from_structure`.
+    reduction : ReducedModel or mapping, optional
+        Run on a Craig-Bampton reduction (:meth:`RunupModel.from_reduced`): a
+        :class:`~liquidrotor.structure.ReducedModel` of ``structure``, or the keywords of
+        :func:`~liquidrotor.structure.reduce_structure` (``top_speed``, ``cutoff``, ``factor``,
+        ``n_modes``, ``nodes``, ``boundary``; default ``top_speed`` the run's top speed, so the
+        cut-off is 3 x it). The film stations, their supports, the disks and the imbalances'
+        nodes are always boundary nodes, so their displacements stay physical.
     **option_kw
         Fields of :class:`~liquidrotor.analyses.runup.RunupOptions`.
 
@@ -291,12 +406,17 @@ def runup_structure(
         On ``t`` x ``station``: ``x``, ``y`` (m), ``eps``, ``h_min`` (m); on ``t`` x ``disk``:
         ``disk_x``, ``disk_y`` (m); ``f`` (Hz) and ``phi`` (rad) on ``t``; per ``revolution``:
         ``eps_max``, ``eps_min`` (x ``station``), ``disk_max``, ``disk_min`` (m, x ``disk``),
-        ``rev_t``, ``rev_f``. ``attrs["status"]`` and ``attrs["message"]`` say how it ended.
+        ``rev_t``, ``rev_f``. ``attrs["status"]`` and ``attrs["message"]`` say how it ended;
+        ``attrs["reduction"]`` is ``"none"`` or the reduction's method, with (reduced) the
+        state counts ``states_full`` and ``states_reduced``, ``n_modes``, ``cutoff`` (rad/s)
+        and the eigenvalue comparison at the start speed (``reduction_report``,
+        ``reduction_max_error``).
 
     Raises
     ------
     ParameterError
-        For a bad time, profile, speed, option, imbalance node or state0, a rigid station (a
+        For a bad time, profile, speed, option, imbalance node, state0 or reduction, both
+        ``model`` and ``reduction``, a rigid station (a
         model without a film: use a stiff BearingElement), a linear bearing whose
         coefficients change with speed, or no film station.
     BearingContactError
@@ -327,14 +447,21 @@ def runup_structure(
         raise ParameterError("the run-up must start at a speed > 0 (a film carries no static "
                              "load at rest)")  # fmt: skip
     omega_max = float(np.max(prof.omega(np.linspace(0.0, t_end, 4001))))
+    if model is not None and reduction is not None:
+        raise ParameterError("runup: give a model or a reduction, not both")
     if model is None:
-        model = RunupModel.from_structure(structure, omega0, gravity, g)
-        K1 = structure.matrices(omega_max)
-        if not (np.allclose(K1.K, model.K, rtol=1e-12, atol=0.0)
-                and np.allclose(K1.C, model.C, rtol=1e-12, atol=0.0)):  # fmt: skip
+        K0, K1 = structure.matrices(omega0), structure.matrices(omega_max)
+        if not (np.allclose(K1.K, K0.K, rtol=1e-12, atol=0.0)
+                and np.allclose(K1.C, K0.C, rtol=1e-12, atol=0.0)):  # fmt: skip
             raise ParameterError("runup: a linear bearing's coefficients change with speed; "
                                  "run-ups take constant BearingElement coefficients (model the "
                                  "bearing as a FilmBearingStation)")  # fmt: skip
+    if model is None and reduction is not None:
+        red = _reduction(structure, reduction, omega_max, imbalances)
+        model = RunupModel.from_reduced(red, structure, omega0, gravity, g)
+        start = None
+    elif model is None:
+        model = RunupModel.from_structure(structure, omega0, gravity, g)
         start = None if state0 is not None else equilibrium(structure, omega0, gravity, g).q
     elif not isinstance(model, RunupModel):
         raise ParameterError(f"model must be a RunupModel, got {type(model).__name__}")
@@ -359,7 +486,35 @@ def runup_structure(
     ds = _dataset(setup, obs, float(run.clock[0]), y, status, run.stats, wall)
     ds.attrs["start"] = "equilibrium" if state0 is None else "state0"
     ds.attrs["variant"] = label or "structure"
+    ds.attrs.update({"reduction": "none", "states_full": 2 * structure.n_dof,
+                     "states_reduced": 2 * model.n, **model.info})  # fmt: skip
     return ds
+
+
+def _reduction(structure: Structure, reduction, omega_max: float, imbalances) -> ReducedModel:
+    """The ReducedModel a run-up's ``reduction`` asks for, stations and disks in its boundary."""
+    if isinstance(reduction, ReducedModel):
+        if reduction.structure is not structure:
+            raise ParameterError("runup: reduction is a ReducedModel of another structure")
+        return reduction
+    if not isinstance(reduction, Mapping):
+        raise ParameterError(f"runup: reduction must be a ReducedModel or a mapping of "
+                             f"reduce_structure's keywords, got {type(reduction).__name__}")
+    kw = dict(reduction)
+    allowed = ("nodes", "top_speed", "cutoff", "factor", "n_modes", "boundary", "method")
+    for k in kw:
+        if k not in allowed:
+            raise ParameterError(f"runup: reduction: unknown keyword {k!r} (one of {allowed})")
+    given = kw.pop("nodes", ())
+    given = (given,) if isinstance(given, str) else tuple(given)
+    want = [*given]
+    for st in structure.films:
+        want += [st.node] + ([st.link] if st.link is not None else [])
+    want += [d.node for d in structure.disks]
+    want += [im.node for im in imbalances if isinstance(im, Imbalance)]
+    if not any(kw.get(k) is not None for k in ("top_speed", "cutoff", "n_modes")):
+        kw["top_speed"] = omega_max
+    return reduce_structure(structure, tuple(dict.fromkeys(want)), **kw)
 
 
 def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup:
@@ -424,6 +579,11 @@ def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup
         length = max(z) - min(z)
         scale = np.array([c_min / length if d.split(".")[-1].startswith("theta") else c_min
                           for d in model.dofs])  # fmt: skip
+        if model.T is not None:  # a modal coordinate: per the largest translation it moves
+            tr = [i for i, d in enumerate(structure.dofs) if d.split(".")[-1] in ("x", "y")]
+            big = np.abs(model.T[tr]).max(axis=0)
+            modal = np.array([d.startswith("mode") for d in model.dofs]) & (big > 0.0)
+            scale[modal] = c_min / big[modal]
         atol = opts.rtol * np.concatenate([scale, scale * max(omega_max, 1.0)])
     else:
         atol = np.broadcast_to(np.asarray(opts.atol, dtype=float), (2 * n,)).copy()
