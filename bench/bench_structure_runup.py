@@ -14,7 +14,7 @@ reduction keeps 4, 8, 16 or 32 fixed-interface modes. Prints, in one run (median
 2. against scipy ``solve_ivp(method="LSODA")`` on the same reduced model (8 modes), with the
    same compiled right-hand side and Jacobian called back from Python: both against a tight
    reference (scipy Radau at rtol 1e-10 on that right-hand side), LSODA at the loosest rtol of
-   1e-6 .. 1e-10 that reaches the compiled run's accuracy (max journal error over the
+   1e-4 .. 1e-10 that reaches the compiled run's accuracy (max journal error over the
    clearance), and the ratio of the costs; target >= 20x.
 
 Run:  python bench/bench_structure_runup.py [--repeats 3] [--t-end 0.5] [--modes 4 8 16 32]
@@ -152,7 +152,7 @@ def lsoda(s: Structure, args) -> None:
           f"{ds.attrs['rhs_evaluations']} rhs, {us_ours:.0f} us/rev")
     print("| LSODA rtol | error / C | rhs / Jacobians | us/rev (median) | ratio to compiled |")
     print("|---|---|---|---|---|")
-    for k in range(6, 11):
+    for k in range(4, 11):
         r = 10.0**-k
         walls = []
         for _ in range(args.repeats):

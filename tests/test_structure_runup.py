@@ -265,3 +265,25 @@ def test_reduction_must_keep_the_stations_physical():
                  reduction={})  # fmt: skip
     with pytest.raises(ParameterError, match="unknown keyword 'modes'"):
         lr.runup(s, t_end=0.01, f0=20.0, rate=0.0, reduction={"modes": 3})
+
+
+def test_station_views_draw_one_line_per_station_with_speeds_in_hz():
+    from liquidrotor.plots import plot_station_envelopes, plot_station_orbit
+
+    s = _whirl_rotor()
+    ds = lr.runup(s, t_end=0.1, f0=25.0, rate=100.0, imbalances=[Imbalance("A", 2e-5)])
+    ax = plot_station_envelopes(ds).axes[0]
+    assert [ln.get_label().split()[0] for ln in ax.lines] == ["film@A", "film@B"]
+    assert "[Hz]" in ax.get_xlabel()
+    assert len(plot_station_envelopes(ds, stations="film@B").axes[0].lines) == 1
+    ax = plot_station_orbit(ds, "film@A", revs=2).axes[0]
+    assert "Hz" in ax.get_title() and ax.get_xlabel() == "y [µm]"
+    # the orbit drawn is the last two revolutions of the journal, in µm
+    line = next(ln for ln in ax.lines if ln.get_label().startswith("journal"))
+    phi = ds["phi"].values
+    keep = phi >= phi[-1] - 4 * math.pi
+    np.testing.assert_allclose(line.get_xdata(), 1e6 * ds["y"].sel(station="film@A")[keep])
+    with pytest.raises(ParameterError, match="neither a station"):
+        plot_station_orbit(ds, "film@C")
+    with pytest.raises(ParameterError, match="not a station"):
+        plot_station_envelopes(ds, stations=["film@A", "C"])

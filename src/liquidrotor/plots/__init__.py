@@ -15,6 +15,7 @@ from .liquid import plot_liquid_stability, plot_stability_chart
 from .nonlinear import plot_hysteresis, plot_torus_section
 from .runup import plot_envelopes, plot_orbits, plot_spectrogram
 from .runup_views import plot_centreline, plot_full_spectrum, plot_time_traces, plot_waterfall
+from .structure_runup import plot_station_envelopes, plot_station_orbit
 from .style import FORMATS, MARKERS, VARIANT_STYLE, save_figure
 from .sweeps import plot_sweep_map
 from .unbalance import plot_bode, plot_polar
@@ -39,6 +40,8 @@ __all__ = [
     "plot_polar",
     "plot_spectrogram",
     "plot_stability_chart",
+    "plot_station_envelopes",
+    "plot_station_orbit",
     "plot_sweep_map",
     "plot_time_traces",
     "plot_torus_section",
