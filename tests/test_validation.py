@@ -1,4 +1,4 @@
-"""Validation at the edges (issue 24, items 2, 3, 4, 9, 12): unit text, fills, [contact]
+"""Validation at the edges: unit text, fills, [contact]
 tables, extreme speeds and the scalar options of the API.
 
 Each family has a property test: an input either loads (and a cheap call runs) or raises

@@ -30,6 +30,7 @@ import shutil
 import tempfile
 import tomllib
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import tomli_w
 
@@ -39,9 +40,9 @@ from .errors import OutputLocationError, OutputWriteError, ParameterError, check
 from .files import PART, atomic_write, process_alive, remove_stale_temporaries
 from .model.fill import DimensionlessFill, LiquidFill
 from .model.parameters import Dimensional, Dimensionless, numeric_fields
-from .structure import Structure
-from .structure.ross import ross_rotor_to_dict, structure_from_ross, structure_to_ross
-from .structure.toml_form import is_structure_dict, structure_from_dict, structure_to_dict
+
+if TYPE_CHECKING:  # the structure package (scipy) is imported when a structure is read
+    from .structure import Structure
 
 __all__ = [
     "fill_from_dict",
@@ -252,6 +253,15 @@ def read_toml(path: str | os.PathLike, what: str = "file") -> dict:
         raise ParameterError(f"{path}: not valid TOML: nested too deeply") from None
 
 
+def _is_structure_dict(data) -> bool:
+    """Whether a file's tables describe a structure (the structure package loads only then)."""
+    if isinstance(data, dict) and ("dimensional" in data or "dimensionless" in data):
+        return False
+    from .structure.toml_form import is_structure_dict
+
+    return is_structure_dict(data)
+
+
 def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless | Structure:
     """Read a rotor from a TOML file.
 
@@ -280,7 +290,9 @@ def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless | Structu
     True
     """
     data = read_toml(path, "rotor file")
-    if is_structure_dict(data):
+    if _is_structure_dict(data):
+        from .structure.toml_form import structure_from_dict
+
         return structure_from_dict(data, source=str(path))
     return rotor_from_dict(data, source=str(path))
 
@@ -413,8 +425,12 @@ def save_rotor(
     >>> load_rotor(f) == presets.paper()
     True
     """
-    if isinstance(rotor, Structure):
-        return _write_toml(structure_to_dict(rotor), path, description)
+    if not isinstance(rotor, Dimensional | Dimensionless):
+        from .structure import Structure
+        from .structure.toml_form import structure_to_dict
+
+        if isinstance(rotor, Structure):
+            return _write_toml(structure_to_dict(rotor), path, description)
     units = getattr(type(rotor), "SI_UNITS", None)
     if units is None:  # Dimensionless: Table 1's groups, numbers without units
         units = dict.fromkeys(rotor_to_dict(rotor)["dimensionless"], "dimensionless")
@@ -464,6 +480,8 @@ def read_ross(path_or_rotor, interpolation: str = "pchip") -> Structure:
     >>> s is None or (len(s.node_order), len(s.bearings)) == (56, 14)
     True
     """
+    from .structure.ross import ross_rotor_to_dict, structure_from_ross
+
     if isinstance(path_or_rotor, str | os.PathLike):
         return structure_from_ross(read_toml(path_or_rotor, "ROSS rotor file"),
                                    str(path_or_rotor), interpolation)  # fmt: skip
@@ -505,6 +523,9 @@ def write_ross(structure: Structure, path: str | os.PathLike) -> Path:
     >>> read_ross(f).bearings[1].kxx
     1000000.0
     """
+    from .structure import Structure
+    from .structure.ross import structure_to_ross
+
     if not isinstance(structure, Structure):
         raise ParameterError(f"write_ross: expected a Structure, got {type(structure).__name__}")
     return _write_toml(structure_to_ross(structure), path, "")

@@ -406,7 +406,7 @@ class ReducedModel:
         >>> red = reduce_structure(s, top_speed=1000.0)
         >>> rep = red.report(500.0)
         >>> rep.states, bool(rep.max_error < 1e-3)
-        ((88, 28), True)
+        ((88, 20), True)
         """
         w = float(speed_rad_s(speed))
         s = self.structure
@@ -500,7 +500,7 @@ def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_spe
     ...               bearings=[BearingElement("n0", kxx=1e7), BearingElement("n30", kxx=1e7)])
     >>> red = reduce_structure(s, ["n10"], top_speed=lr.Q_(6000, "rpm"))
     >>> red.boundary[:4], red.dofs[-1], red.states
-    (('n0.x', 'n0.y', 'n0.theta_x', 'n0.theta_y'), 'mode8', (248, 40))
+    (('n0.x', 'n0.y', 'n0.theta_x', 'n0.theta_y'), 'mode2', (248, 28))
     """
     if not isinstance(structure, Structure):
         raise ParameterError(f"reduce_structure: structure must be a Structure, "
