@@ -315,7 +315,7 @@ def _empty_rotor(tmp_path) -> str:
         ({"parameters": {"sigma": [1.0, 0.0, 2.0]}}, r"sigma must be > 0"),
         ({"options": {"omega_min": 5.0, "omega_max": 2.0}}, r"omega_max = 2.0 must be > omega_min"),
         ({"options": {"omega_min": -1.0}}, r"options.omega_min must be a finite number > 0"),
-        ({"options": {"n": 2147483647}}, r"options.n .* 2..100,000"),
+        ({"options": {"n": 2147483647}}, r"option n must be <= 100000|options.n .* 2..100,000"),
         ({"analysis": "first_bifurcation", "options": {"kind": "XX"}}, r"options.kind"),
         ({"analysis": "runup_onset", "parameters": {"mass_ratio": [0.5]},
           "options": {"t_end": 1e29}}, r"t_end = 1e\+29.*GB"),

@@ -83,9 +83,11 @@ def centreline(ds: xr.Dataset, station: str = "B", revs: float = 10.0) -> xr.Dat
     edges = np.unique(np.r_[edges, phi.size])
     # whole windows only: a run that stops mid-window (at the wall, whirling) would otherwise
     # end in the mean of a fraction of an orbit, a point far off the locus
-    full = 0.95 * 2 * math.pi * revs
-    rows = [(a, b) for a, b in itertools.pairwise(edges)
-            if b - a >= 2 and phi[b - 1] - phi[a] >= full]  # fmt: skip
+    # (only the last window can be cut: the others end where the next one starts, however
+    # coarsely the series is sampled)
+    rows = [(a, b) for a, b in itertools.pairwise(edges) if b - a >= 2]
+    if rows and phi[-1] - phi[rows[-1][0]] < 0.95 * 2 * math.pi * revs:
+        rows.pop()
     if not rows:
         raise ParameterError("the run-up is too short for a centreline window")
     # Hann-weighted means: the whirl averages out although windows end between samples

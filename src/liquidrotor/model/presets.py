@@ -70,10 +70,11 @@ def paper() -> Dimensional:
     m_D = 1.0
     m_B = 0.1
     m_R = PAPER_FACTS["mass_ratio"] * m_D
-    # products of decimal facts, kept at the digits of their definition (4.52^2 m_D g / C is
-    # 20042222.4 N/m, not the binary product's 20042222.399999995)
-    k_D = _decimal(PAPER_FACTS["omega_fixed_empty"] ** 2 * m_D * G / C)
-    k_R = _decimal(PAPER_FACTS["ring_stiffness_group"] * m_R * G / C)
+    # the binary products of the paper's decimal facts, to the last bit (4.52^2 m_D g / C is
+    # 20042222.399999995 N/m, not 20042222.4): every stored result of this rotor (run-up
+    # steps, references) depends on these exact values
+    k_D = PAPER_FACTS["omega_fixed_empty"] ** 2 * m_D * G / C
+    k_R = PAPER_FACTS["ring_stiffness_group"] * m_R * G / C
     R_R = 0.05
     L = 2.0 * math.pi * R_R
     xi = 2.0 * 0.05 * math.sqrt(k_R * m_R) / L
@@ -89,18 +90,13 @@ def paper() -> Dimensional:
         eta_B=ETA_B,
         m_R=m_R,
         R_R=R_R,
-        J_R=_decimal(m_R * R_R**2),
+        J_R=m_R * R_R**2,
         k_R=k_R,
         xi=xi,
         zeta=0.5 * xi,
         R_F=0.04,
         g=G,
     )
-
-
-def _decimal(x: float) -> float:
-    """A product of decimal numbers without the binary rounding noise (15 digits)."""
-    return float(f"{x:.15g}")
 
 
 #: Oil viscosity of the default rotor, Pa s.
