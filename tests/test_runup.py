@@ -101,7 +101,7 @@ def test_contact_stops_cleanly_and_is_reported():
 
 def test_bad_input_is_refused():
     p = presets.paper()
-    with pytest.raises(ValueError, match="t_end must be (a finite time )?> 0"):
+    with pytest.raises(ValueError, match=r"t_end must be (a finite time )?> 0"):
         lr.runup(p, t_end=-1.0)
     with pytest.raises(ValueError, match="f0 must be >= 0"):
         lr.runup(p, t_end=1.0, f0=-5.0)
