@@ -164,3 +164,23 @@ def test_a_full_disk_is_refused_before_computing_as_a_process(tmp_path):
     assert r.returncode == 2, r.stderr
     assert "free" in r.stderr and "--out" in r.stderr, r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_a_planted_symlink_and_a_user_s_part_file_survive_a_real_command(tmp_path):
+    """A real `liquidrotor linear` into a folder holding a symlink at its figure's name and a
+    user's `.notes.part`: the link is replaced by the figure (its target untouched), the
+    user's file is kept, and no temporary file is left."""
+    out = tmp_path / "d"
+    out.mkdir()
+    victim = tmp_path / "victim.txt"
+    victim.write_text("the user's file")
+    (out / "balanced_stability.png").symlink_to(victim)
+    (out / ".notes.part").write_text("x\n")
+    r = subprocess.run([*CLI, "linear", "-v", "empty", "--n", "10", "--out", str(out)],
+                       capture_output=True, text=True, timeout=900)  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    assert victim.read_text() == "the user's file"
+    fig = out / "balanced_stability.png"
+    assert not fig.is_symlink() and fig.read_bytes()[:4] == b"\x89PNG"
+    assert (out / ".notes.part").read_text() == "x\n"
+    assert not [p for p in out.iterdir() if ".lrtmp." in p.name]
