@@ -303,27 +303,7 @@ def structure_from_ross(data: dict, source: str = "ROSS file",
     (('n0', 'n1'), 2000000.0, 1000000.0)
     """
     groups = _tables(source, data)
-    mats = _Materials()
-    spans: dict[int, float] = {}
-    shaft = []
-    for where, t in groups["ShaftElement"]:
-        n, L, kw = _shaft(where, t, mats)
-        if L <= 0.0:
-            raise ParameterError(f"{where}: L must be > 0 m, got {L:g} m")
-        if n in spans and abs(spans[n] - L) > 1e-9 * L:
-            raise ParameterError(f"{where}: a layer at n = {n} of length {L:g} m, another one "
-                                 f"there is {spans[n]:g} m long")  # fmt: skip
-        spans.setdefault(n, L)
-        shaft.append(_build(where, lambda n=n, kw=kw: ShaftElement(_node(n), _node(n + 1), **kw)))
-    last = max(spans)
-    gaps = sorted(set(range(last + 1)) - set(spans))
-    if gaps:
-        raise ParameterError(f"{source}: no ShaftElement starts at node(s) {gaps}: the shaft "
-                             "must run without gaps from node 0")  # fmt: skip
-    z = [0.0]
-    for n in range(last + 1):
-        z.append(z[-1] + spans[n])
-    nodes = {_node(n): zn for n, zn in enumerate(z)}
+    shaft, nodes, last = _shaft_and_nodes(source, groups)
 
     disks = []
     for where, t in groups["DiskElement"]:
@@ -364,26 +344,7 @@ def structure_from_ross(data: dict, source: str = "ROSS file",
         tag = t.get("tag")
         bearings.append((where, n, link, coeff, freq, None if tag is None else str(tag)))
 
-    supports = []
-    for p in sorted({b[2] for b in bearings if b[2] is not None}):
-        ms = masses.pop(p, [])
-        if not ms:
-            raise ParameterError(f"{source}: the bearings linked to node {p} need a PointMass "
-                                 "there (a massless pedestal cannot be mapped)")  # fmt: skip
-        k = {"kxx": 0.0, "kyy": 0.0, "cxx": 0.0, "cyy": 0.0}
-        for where, coeff, freq in ground.pop(p, []):
-            if freq is not None or any(isinstance(v, list) for v in coeff.values()):
-                raise ParameterError(f"{where}: a pedestal's support must have constant "
-                                     "coefficients (no table)")  # fmt: skip
-            if any(coeff[c] != 0.0 for c in ("kxy", "kyx", "cxy", "cyx")):
-                raise ParameterError(f"{where}: a pedestal's support with cross-coupling "
-                                     "cannot be mapped")  # fmt: skip
-            for c in k:
-                k[c] += coeff[c]
-        m = sum(x[1] for x in ms)
-        m_y = sum(x[2] for x in ms)
-        supports.append(_build(ms[0][0], lambda p=p, m=m, m_y=m_y, k=k: Support(
-            _node(p), m=m, m_y=m_y, **k)))
+    supports = _supports(source, bearings, masses, ground)
     for n, items in ground.items():
         raise ParameterError(f"{items[0][0]}: a bearing at node {n}, which no shaft element "
                              "reaches and no bearing links")  # fmt: skip
@@ -404,6 +365,58 @@ def structure_from_ross(data: dict, source: str = "ROSS file",
         return Structure(nodes, shaft, disks, stations, supports, points)
     except ParameterError as exc:
         raise ParameterError(f"{source}: {exc}") from None
+
+
+def _shaft_and_nodes(source: str, groups: dict) -> tuple[list, dict, int]:
+    """The shaft elements (layers at one ``n`` share its span), node positions, last ``n``."""
+    mats = _Materials()
+    spans: dict[int, float] = {}
+    shaft = []
+    for where, t in groups["ShaftElement"]:
+        n, L, kw = _shaft(where, t, mats)
+        if L <= 0.0:
+            raise ParameterError(f"{where}: L must be > 0 m, got {L:g} m")
+        if n in spans and abs(spans[n] - L) > 1e-9 * L:
+            raise ParameterError(f"{where}: a layer at n = {n} of length {L:g} m, another one "
+                                 f"there is {spans[n]:g} m long")  # fmt: skip
+        spans.setdefault(n, L)
+        shaft.append(_build(where, lambda n=n, kw=kw: ShaftElement(_node(n), _node(n + 1), **kw)))
+    last = max(spans)
+    gaps = sorted(set(range(last + 1)) - set(spans))
+    if gaps:
+        raise ParameterError(f"{source}: no ShaftElement starts at node(s) {gaps}: the shaft "
+                             "must run without gaps from node 0")  # fmt: skip
+    z = [0.0]
+    for n in range(last + 1):
+        z.append(z[-1] + spans[n])
+    nodes = {_node(n): zn for n, zn in enumerate(z)}
+    return shaft, nodes, last
+
+
+def _supports(source: str, bearings: list, masses: dict, ground: dict) -> list:
+    """Pedestals: each linked node's point masses and its constant bearings to the ground
+    (``masses`` and ``ground`` lose the entries used)."""
+    supports = []
+    for p in sorted({b[2] for b in bearings if b[2] is not None}):
+        ms = masses.pop(p, [])
+        if not ms:
+            raise ParameterError(f"{source}: the bearings linked to node {p} need a PointMass "
+                                 "there (a massless pedestal cannot be mapped)")  # fmt: skip
+        k = {"kxx": 0.0, "kyy": 0.0, "cxx": 0.0, "cyy": 0.0}
+        for where, coeff, freq in ground.pop(p, []):
+            if freq is not None or any(isinstance(v, list) for v in coeff.values()):
+                raise ParameterError(f"{where}: a pedestal's support must have constant "
+                                     "coefficients (no table)")  # fmt: skip
+            if any(coeff[c] != 0.0 for c in ("kxy", "kyx", "cxy", "cyx")):
+                raise ParameterError(f"{where}: a pedestal's support with cross-coupling "
+                                     "cannot be mapped")  # fmt: skip
+            for c in k:
+                k[c] += coeff[c]
+        m = sum(x[1] for x in ms)
+        m_y = sum(x[2] for x in ms)
+        supports.append(_build(ms[0][0], lambda p=p, m=m, m_y=m_y, k=k: Support(
+            _node(p), m=m, m_y=m_y, **k)))
+    return supports
 
 
 def _plain(v):
