@@ -449,6 +449,42 @@ def _boundary_nodes(structure: Structure, nodes) -> tuple[str, ...]:
     return tuple(nd for nd in known if nd in want)
 
 
+def _basis(Ks, Ms, i, b, wc, n_modes, bnodes):
+    """Static constraint modes Psi = -K_ii^-1 K_ib and the fixed-interface modes (w^2, Phi)
+    below the cut-off ``wc`` (or the lowest ``n_modes``, the next one's frequency then being
+    the cut-off): returns (Psi, w2, Phi, wc)."""
+    Kii, Mii = Ks[np.ix_(i, i)], Ms[np.ix_(i, i)]
+    with threadpool_limits(1, "blas"):
+        try:
+            cho = scipy.linalg.cho_factor(Kii, check_finite=False)
+            # a free rigid-body motion leaves a pivot at round-off instead of failing
+            pivots = np.diag(cho[0]) ** 2 / np.maximum(np.diag(Kii), 1e-300)
+            if pivots.size and pivots.min() < 1e-10:
+                raise np.linalg.LinAlgError
+        except np.linalg.LinAlgError:
+            raise ParameterError(
+                f"reduce_structure: the boundary nodes {list(bnodes)} do not hold the shaft "
+                "(with them fixed a rigid-body motion is left free: K_ii is singular); name "
+                "more nodes, or keep the rotations (boundary='all')") from None
+        Psi = -scipy.linalg.cho_solve(cho, Ks[np.ix_(i, b)], check_finite=False)
+        try:
+            if i.size == 0:
+                w2, Phi = np.zeros(0), np.zeros((i.size, 0))
+            elif wc is not None:
+                w2, Phi = scipy.linalg.eigh(Kii, Mii, subset_by_value=(-np.inf, wc * wc),
+                                            check_finite=False)  # fmt: skip
+            else:  # one more: its frequency is the cut-off
+                top = min(n_modes, i.size - 1)
+                w2, Phi = scipy.linalg.eigh(Kii, Mii, subset_by_index=(0, top),
+                                            check_finite=False)  # fmt: skip
+                wc = float(np.sqrt(max(w2[-1], 0.0))) if n_modes < i.size else np.inf
+                w2, Phi = w2[:n_modes], Phi[:, :n_modes]
+        except np.linalg.LinAlgError:
+            raise ParameterError("reduce_structure: the interior mass matrix M_ii is not "
+                                 "positive definite (a dof without mass)") from None  # fmt: skip
+    return Psi, w2, Phi, wc
+
+
 def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_speed=None,
                      cutoff=None, factor: float = 3.0, n_modes: int | None = None,
                      boundary: str = "all", method: str = "craig-bampton",
@@ -542,35 +578,7 @@ def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_spe
     if n_modes is not None and n_modes > i.size:
         raise ParameterError(f"reduce_structure: n_modes must be <= {i.size} (the interior "
                              f"dofs), got {n_modes}")  # fmt: skip
-    Kii, Mii = Ks[np.ix_(i, i)], Ms[np.ix_(i, i)]
-    with threadpool_limits(1, "blas"):
-        try:
-            cho = scipy.linalg.cho_factor(Kii, check_finite=False)
-            # a free rigid-body motion leaves a pivot at round-off instead of failing
-            pivots = np.diag(cho[0]) ** 2 / np.maximum(np.diag(Kii), 1e-300)
-            if pivots.size and pivots.min() < 1e-10:
-                raise np.linalg.LinAlgError
-        except np.linalg.LinAlgError:
-            raise ParameterError(
-                f"reduce_structure: the boundary nodes {list(bnodes)} do not hold the shaft "
-                "(with them fixed a rigid-body motion is left free: K_ii is singular); name "
-                "more nodes, or keep the rotations (boundary='all')") from None
-        Psi = -scipy.linalg.cho_solve(cho, Ks[np.ix_(i, b)], check_finite=False)
-        try:
-            if i.size == 0:
-                w2, Phi = np.zeros(0), np.zeros((i.size, 0))
-            elif wc is not None:
-                w2, Phi = scipy.linalg.eigh(Kii, Mii, subset_by_value=(-np.inf, wc * wc),
-                                            check_finite=False)  # fmt: skip
-            else:  # one more: its frequency is the cut-off
-                top = min(n_modes, i.size - 1)
-                w2, Phi = scipy.linalg.eigh(Kii, Mii, subset_by_index=(0, top),
-                                            check_finite=False)  # fmt: skip
-                wc = float(np.sqrt(max(w2[-1], 0.0))) if n_modes < i.size else np.inf
-                w2, Phi = w2[:n_modes], Phi[:, :n_modes]
-        except np.linalg.LinAlgError:
-            raise ParameterError("reduce_structure: the interior mass matrix M_ii is not "
-                                 "positive definite (a dof without mass)") from None  # fmt: skip
+    Psi, w2, Phi, wc = _basis(Ks, Ms, i, b, wc, n_modes, bnodes)
     omega = np.sqrt(np.maximum(w2, 0.0))
     if wc is None:  # no interior dofs
         wc = np.inf
