@@ -447,6 +447,23 @@ def runup_structure(
         raise ParameterError("the run-up must start at a speed > 0 (a film carries no static "
                              "load at rest)")  # fmt: skip
     omega_max = float(np.max(prof.omega(np.linspace(0.0, t_end, 4001))))
+    model, start = _model_and_start(structure, model, reduction, state0, omega0, omega_max,
+                                    imbalances, gravity, g)  # fmt: skip
+    setup = _setup(structure, model, prof, opts, t_end, omega_max, imbalances)
+    y0 = _initial_state(setup, model, start, state0, omega0)
+    obs, run, status, wall, y = _run(setup, opts, y0, omega_max, progress)
+    ds = _dataset(setup, obs, float(run.clock[0]), y, status, run.stats, wall)
+    ds.attrs["start"] = "equilibrium" if state0 is None else "state0"
+    ds.attrs["variant"] = label or "structure"
+    ds.attrs.update({"reduction": "none", "states_full": 2 * structure.n_dof,
+                     "states_reduced": 2 * model.n, **model.info})  # fmt: skip
+    return ds
+
+
+def _model_and_start(structure, model, reduction, state0, omega0, omega_max, imbalances,
+                     gravity, g):
+    """The run-up model (given, of the structure, or of its reduction) and its start (the
+    equilibrium at the start speed, or None to find it on the model)."""
     if model is not None and reduction is not None:
         raise ParameterError("runup: give a model or a reduction, not both")
     if model is None:
@@ -467,28 +484,31 @@ def runup_structure(
         raise ParameterError(f"model must be a RunupModel, got {type(model).__name__}")
     else:
         start = model.q0
-    setup = _setup(structure, model, prof, opts, t_end, omega_max, imbalances)
+    return model, start
+
+
+def _initial_state(setup, model, start, state0, omega0) -> np.ndarray:
+    """The first state: ``state0`` checked, or the static equilibrium at rest velocities."""
     n = model.n
     if state0 is None:
         q = start if start is not None else _model_equilibrium(model, omega0)
-        y0 = np.concatenate([q, np.zeros(n)])
-    else:
-        y0 = _given_state(setup, state0)
+        return np.concatenate([q, np.zeros(n)])
+    return _given_state(setup, state0)
+
+
+def _run(setup, opts, y0, omega_max, progress):
+    """Integrate on the compiled engine: (observers, run, status, wall time, final state);
+    a collapse with a film under the validity limit is the film limit."""
     obs = _observers(setup)
     tab = ig.method_named(opts.method).tableau()
     method = ig.Method(tab, ig.controller(opts.controller, tab.expo, h_max=np.inf),
                        ig.Tolerances(opts.rtol, setup.atol))  # fmt: skip
-    run = ig.new_run(y0, min(1e-6, 0.01 / max(omega_max, 1.0)), n, method)
+    run = ig.new_run(y0, min(1e-6, 0.01 / max(omega_max, 1.0)), y0.size // 2, method)
     status, wall = _integrate(setup, method, run, obs, progress)
     y = np.array(run.y)
     if status == "step_size_collapse" and _films(setup, y)[2].min() < FILM_VALIDITY_FRACTION:
         status = "film_limit"
-    ds = _dataset(setup, obs, float(run.clock[0]), y, status, run.stats, wall)
-    ds.attrs["start"] = "equilibrium" if state0 is None else "state0"
-    ds.attrs["variant"] = label or "structure"
-    ds.attrs.update({"reduction": "none", "states_full": 2 * structure.n_dof,
-                     "states_reduced": 2 * model.n, **model.info})  # fmt: skip
-    return ds
+    return obs, run, status, wall, y
 
 
 def _reduction(structure: Structure, reduction, omega_max: float, imbalances) -> ReducedModel:
