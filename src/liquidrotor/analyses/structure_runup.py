@@ -383,13 +383,10 @@ def runup_structure(
         equilibrium at the start speed, at rest).
     imbalances : sequence of Imbalance, optional
         Imbalances at nodes (m e and phase, :class:`~liquidrotor.structure.Imbalance`).
-    gravity : {"across", "along", "off"}, optional
-        Gravity across the axis (+x), along it, or off.
-    g : float, optional
-        Gravity, m/s^2.
+    gravity, g : {"across", "along", "off"} and float, optional
+        Gravity across the axis (+x), along it, or off; its value, m/s^2.
     model : RunupModel, optional
-        The equations on other coordinates (e.g. a reduced model); default
-        :meth:`RunupModel.from_structure`.
+        Other coordinates (e.g. a reduced model); default :meth:`RunupModel.from_structure`.
     reduction : ReducedModel or mapping, optional
         Run on a Craig-Bampton reduction (:meth:`RunupModel.from_reduced`): a
         :class:`~liquidrotor.structure.ReducedModel` of ``structure``, or the keywords of
