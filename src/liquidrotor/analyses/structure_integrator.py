@@ -90,27 +90,47 @@ def _wrap_family(family, c):
 
 
 @nb.njit(cache=True, inline="always")
-def _journal(p, k, y, off):
-    """Journal coordinate pair (x, y) of station k from y[off + dof] (positions or velocities)."""
-    jx = p.jdof[k, 0]
-    jy = p.jdof[k, 1]
-    a = y[off + jx]
-    b = y[off + jy]
-    sx = p.sdof[k, 0]
-    if sx >= 0:
-        a -= y[off + sx]
-        b -= y[off + p.sdof[k, 1]]
+def _pair(jdof, sdof, k, y, off):
+    """Journal coordinate pair (x, y) of station k from y[off + dof] (positions or velocities),
+    minus the support's. Takes the index arrays, not the record: an inlined function that
+    receives the whole record copies it, with a reference-count update per array, at every
+    call (about 1 us: the former per-row helpers cost 90 % of a right-hand side)."""
+    a = y[off + jdof[k, 0]]
+    b = y[off + jdof[k, 1]]
+    if sdof[k, 0] >= 0:
+        a -= y[off + sdof[k, 0]]
+        b -= y[off + sdof[k, 1]]
     return a, b
 
 
 @nb.njit(cache=True, inline="always")
-def _column(p, k, axis, i):
-    """Row i of M^-1 B_k for the journal's axis (0: x, 1: y): M^-1 at journal minus support."""
-    v = p.minv[i, p.jdof[k, axis]]
-    s = p.sdof[k, axis]
-    if s >= 0:
-        v -= p.minv[i, s]
-    return v
+def _spread(minv, jdof, sdof, k, fx, fy, out, off, sign):
+    """out[off + i] += sign (M^-1 B_k)[i] (fx, fy) for all i: the station's force (or a
+    Jacobian column) through M^-1 at the journal's dofs minus the support's."""
+    n = minv.shape[0]
+    jx = jdof[k, 0]
+    jy = jdof[k, 1]
+    sx = sdof[k, 0]
+    sy = sdof[k, 1]
+    for i in range(n):
+        v = minv[i, jx] * fx + minv[i, jy] * fy
+        if sx >= 0:
+            v -= minv[i, sx] * fx + minv[i, sy] * fy
+        out[off + i] += sign * v
+
+
+@nb.njit(cache=True, inline="always")
+def _spread_column(minv, jdof, sdof, k, fx, fy, J, n, col, sign):
+    """J[n + i, col] += sign (M^-1 B_k)[i] (fx, fy) for all i (a film Jacobian column)."""
+    jx = jdof[k, 0]
+    jy = jdof[k, 1]
+    sx = sdof[k, 0]
+    sy = sdof[k, 1]
+    for i in range(n):
+        v = minv[i, jx] * fx + minv[i, jy] * fy
+        if sx >= 0:
+            v -= minv[i, sx] * fx + minv[i, sy] * fy
+        J[n + i, col] += sign * v
 
 
 @nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
@@ -120,7 +140,7 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
     phi, om, al, je = _profile(t, p.breaks, p.coefs)
     ns = p.codes.size
     for k in range(ns):
-        X, Y = _journal(p, k, z, 0)
+        X, Y = _pair(p.jdof, p.sdof, k, z, 0)
         c = p.clear[k]
         if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
             return 1
@@ -160,39 +180,29 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
             gy = me * (3.0 * om * al * sn + (om * om * om - je) * cs)
             for i in range(n):
                 dT[n + i] += p.minv[i, ix] * gx + p.minv[i, iy] * gy
+    minv, jdof, sdof = p.minv, p.jdof, p.sdof
     for k in range(ns):
         c = p.clear[k]
-        X, Y = _journal(p, k, z, 0)
-        U, V = _journal(p, k, z, n)
+        X, Y = _pair(jdof, sdof, k, z, 0)
+        U, V = _pair(jdof, sdof, k, z, n)
         r = bearing_eval(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c, U / c, V / c,
                          om, want_jac)  # fmt: skip
         s = p.fscale[k]
-        fx = s * r[0]
-        fy = s * r[1]
-        for i in range(n):
-            f[n + i] += _column(p, k, 0, i) * fx + _column(p, k, 1, i) * fy
+        _spread(minv, jdof, sdof, k, s * r[0], s * r[1], f, n, 1.0)
         if want_dt:
-            gx = s * r[10] * al
-            gy = s * r[11] * al
-            for i in range(n):
-                dT[n + i] += _column(p, k, 0, i) * gx + _column(p, k, 1, i) * gy
+            _spread(minv, jdof, sdof, k, s * r[10] * al, s * r[11] * al, dT, n, 1.0)
         if want_jac:
             g = s / c
             # dF/d(journal x, y, x', y'); the support's columns take the opposite sign
             for a in range(4):
-                dfx = g * r[2 + a]
-                dfy = g * r[6 + a]
                 off = n if a >= 2 else 0
                 axis = a % 2
-                cols = (p.jdof[k, axis], p.sdof[k, axis])
-                for m in range(2):
-                    col = cols[m]
-                    if col < 0:
-                        continue
-                    sg = 1.0 if m == 0 else -1.0
-                    for i in range(n):
-                        J[n + i, off + col] += sg * (_column(p, k, 0, i) * dfx
-                                                     + _column(p, k, 1, i) * dfy)  # fmt: skip
+                dfx = g * r[2 + a]
+                dfy = g * r[6 + a]
+                _spread_column(minv, jdof, sdof, k, dfx, dfy, J, n, off + jdof[k, axis], 1.0)
+                if sdof[k, axis] >= 0:
+                    _spread_column(minv, jdof, sdof, k, dfx, dfy, J, n, off + sdof[k, axis],
+                                   -1.0)  # fmt: skip
     return 0
 
 
@@ -227,7 +237,7 @@ def structure_outside(p, y):
     """Any journal outside its model's domain (not inlined: loops through an inlined overload
     upset numba's SSA reconstruction)."""
     for k in range(p.codes.size):
-        X, Y = _journal(p, k, y, 0)
+        X, Y = _pair(p.jdof, p.sdof, k, y, 0)
         c = p.clear[k]
         if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
             return True
@@ -266,7 +276,7 @@ def structure_measures(p, y, out):
     """eps of every station, then the radius (m) of every observed disk."""
     ns = p.codes.size
     for k in range(ns):
-        X, Y = _journal(p, k, y, 0)
+        X, Y = _pair(p.jdof, p.sdof, k, y, 0)
         out[k] = math.sqrt(X * X + Y * Y) / p.clear[k]
     for d in range(p.ddof.shape[0]):
         a = y[p.ddof[d, 0]]
@@ -279,7 +289,7 @@ def structure_event(p, y):
     """max_k eps_k / eps_stop_k: the run stops where it reaches 1."""
     v = 0.0
     for k in range(p.codes.size):
-        X, Y = _journal(p, k, y, 0)
+        X, Y = _pair(p.jdof, p.sdof, k, y, 0)
         e = math.sqrt(X * X + Y * Y) / (p.clear[k] * p.eps_stop[k])
         if e > v:
             v = e
