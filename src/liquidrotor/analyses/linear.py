@@ -382,6 +382,12 @@ def balanced_stability(
     >>> st.omega is not None
     True
     """
+    from ..structure import Structure
+
+    if isinstance(p, Structure):  # a general rotor: its Hopf onset (speeds rad/s or quantities)
+        from .structure_stability import structure_balanced_stability
+
+        return structure_balanced_stability(p, omega_min, omega_max, n)
     q = as_dimensionless(p)
     lo = _check_speed("omega_min", omega_min, p)
     hi = _check_speed("omega_max", omega_max, p)
