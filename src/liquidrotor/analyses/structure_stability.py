@@ -426,11 +426,20 @@ class StructureStability:
         return None if self.onset is None else self.onset / (2.0 * math.pi)
 
     @property
+    def onset_rpm(self) -> float | None:
+        """The onset speed in rpm (None without an onset)."""
+        return None if self.onset is None else 60.0 * self.onset_hz
+
+    @property
     def onset_speed(self):
-        """The onset speed as a pint quantity in Hz (``.to("rpm")``), or None."""
+        """The onset speed as a pint quantity in rad/s (``.to("rpm")``), or None.
+
+        pint takes 1 Hz as 1 rad/s (a revolution is 2 pi rad, a cycle is not): read Hz from
+        :attr:`onset_hz`.
+        """
         from ..units import Q_
 
-        return None if self.onset is None else Q_(self.onset_hz, "Hz")
+        return None if self.onset is None else Q_(self.onset, "rad/s")
 
     @property
     def criticality(self) -> str | None:
@@ -469,7 +478,7 @@ class StructureStability:
                  "gravity": self.gravity}  # fmt: skip
         if self.onset is not None:
             attrs.update(onset_speed=self.onset, onset_speed_units="rad/s",
-                         onset_speed_hz=self.onset_hz, onset_speed_rpm=60.0 * self.onset_hz)
+                         onset_speed_hz=self.onset_hz, onset_speed_rpm=self.onset_rpm)
         for key in ("whirl_ratio", "whirl_frequency", "mode", "whirl", "station"):
             if getattr(self, key) is not None:
                 attrs[key] = getattr(self, key)
@@ -710,9 +719,9 @@ def structure_balanced_stability(structure: Structure, omega_min, omega_max, n: 
     Returns
     -------
     StructureStability
-        The branch, the onset (``onset`` rad/s, ``onset_hz``, ``onset_speed`` as a quantity),
-        whirl frequency and ratio, the mode and station, the Hopf point with its first
-        Lyapunov coefficient, status and message; ``to_dataset()``, ``plot()``.
+        The branch, the onset (``onset`` rad/s, ``onset_hz``, ``onset_rpm``, ``onset_speed``
+        as a quantity), whirl frequency and ratio, the mode and station, the Hopf point with
+        its first Lyapunov coefficient, status and message; ``to_dataset()``, ``plot()``.
 
     Raises
     ------
