@@ -26,6 +26,7 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 from scipy.optimize import brentq
@@ -35,12 +36,16 @@ from ..errors import ParameterError
 from ..limits import check_scan, check_size
 from ..model.continuum import LiquidBlocks, LiquidModel, liquid_model
 from ..model.fill import DimensionlessFill, LiquidFill
+from ..model.paper_structure import structure_of
 from ..model.parameters import Dimensional, Dimensionless
 from ..model.ring import ring_liquid_blocks
-from .linear import bearing_coefficients
+from ..structure import PointMass, linearised
+from ..structure import Structure as GeneralStructure
+from ..structure.statics import G_STANDARD
 
 __all__ = [
     "ContinuumStability",
+    "LiquidSystem",
     "RingLiquid",
     "Structure",
     "continuum_stability",
@@ -51,47 +56,166 @@ __all__ = [
 UNITS = ("Hz", "rpm", "omega_bar")
 
 
-@dataclass(frozen=True)
-class Structure:
-    """The empty rotor's linear structure (Table 1 groups) and its bearing linearisation.
+class _Linear(NamedTuple):
+    """The linear structure at one speed in the system's units, ready for the liquids.
 
-    ``load`` is the liquid's mass in the empty rotor's units (m_F / (m_B + m_D)): the bearing
-    carries the weight of the filled rotor, so the film is linearised at the static
-    equilibrium of the rotor of mass m_B + m_D + m_F (and rescaled to the empty rotor's
-    units, K and D times (1 + load)).
+    ``M``, ``C`` (damping with the gyroscopic Omega G) and ``K`` on the free dofs (pinned
+    journals removed), complex on the pairs z = x + i y when the structure is isotropic
+    (``complex_``), else real; ``taps`` are the rows of each filling's node (one complex row,
+    or the x and y rows), ``probe`` those of the node whose whirl direction is reported.
     """
 
-    q: Dimensionless
-    rigid: bool
-    load: float = 0.0
+    M: np.ndarray
+    C: np.ndarray
+    K: np.ndarray
+    taps: tuple
+    probe: tuple
+    complex_: bool
+
+
+@dataclass(frozen=True, eq=False)
+class LiquidSystem:
+    """A rotor's structure with its liquid fillings, linearised per speed (module docstring).
+
+    Parameters
+    ----------
+    structure : liquidrotor.structure.Structure
+        The rotor (its film stations are linearised at the static equilibrium at each speed,
+        :func:`liquidrotor.structure.linearised`; rigid stations pin their journal).
+    nodes : tuple of str
+        The nodes that carry a liquid model, in the order of the models given to
+        :func:`eigenvalues`.
+    loads : tuple of float
+        The liquid mass already in the structure's M at each of them (system units): the
+        coupling adds only the rest of the liquid's rigid mass.
+    mass, time : float
+        Units of the system: M / mass, C time / mass, K time^2 / mass, speeds and eigenvalues
+        in 1 / time (1 and 1: SI; the paper's rotor: Table 1's m and sqrt(C/g)).
+    gravity : {"across", "along", "off"}
+        The equilibrium's gravity.
+    g : float
+        Gravity, m/s^2.
+    paper : bool
+        The paper's rotor (speeds omega_bar in messages).
+    """
+
+    structure: GeneralStructure
+    nodes: tuple[str, ...] = ()
+    loads: tuple[float, ...] = ()
+    mass: float = 1.0
+    time: float = 1.0
+    gravity: str = "across"
+    g: float = G_STANDARD
+    paper: bool = False
 
     @classmethod
-    def of(cls, rotor: Dimensional | Dimensionless, load: float = 0.0) -> Structure:
-        q = rotor.variant("empty").to_dimensionless()
-        return cls(q, not q.bearing.has_film, float(load))
+    def of(cls, rotor: Dimensional | Dimensionless, load: float = 0.0) -> LiquidSystem:
+        """The paper's (half) rotor without its ring, the liquid's mass ``load`` (in the empty
+        rotor's mass m_B + m_D) on the disk, in Table 1's units of the empty rotor: the film
+        is linearised at the static equilibrium of the filled rotor's weight."""
+        p = _si_rotor(rotor)
+        m = p.m_B + p.m_D
+        s = structure_of(p)
+        s = dataclasses.replace(s, point_masses=(*s.point_masses,
+                                                 PointMass("disk", float(load) * m)))
+        return cls(s, ("disk",), (float(load),), m, math.sqrt(p.C / p.g), "across", p.g, True)
+
+    @property
+    def rigid(self) -> bool:
+        """No film to linearise: every station pins its journal (or there is none)."""
+        return all(st.pinned for st in self.structure.films)
 
     @cached_property
-    def loaded(self) -> Dimensionless:
-        """The rotor with the liquid's mass on the disk, in its own Table 1 groups."""
-        q, s = self.q, 1.0 / (1.0 + self.load)
-        return dataclasses.replace(
-            q, m_B=q.m_B * s, m_D=1.0 - q.m_B * s, k_D=q.k_D * s, d_a=q.d_a * s,
-            sigma=q.sigma * s, m_e=None, bearing=q.bearing.rescaled(s),
-        )  # fmt: skip
-
-    @cached_property
-    def _bearing_cache(self) -> dict:
+    def _cache(self) -> dict:
         return {}
 
-    def bearing(self, w: float) -> tuple[np.ndarray, np.ndarray]:
-        """(K_bar, D_bar / omega_bar) of the journal film at omega_bar = w (empty rotor's units;
-        cached per speed: scans, edge searches and fits revisit the same speeds)."""
-        cache = self._bearing_cache
-        if w not in cache:
-            bc = bearing_coefficients(self.loaded, w)
-            f = 1.0 + self.load
-            cache[w] = (bc.K_bar * f, bc.D_bar * f / w)
-        return cache[w]
+    def linear(self, w: float) -> _Linear:
+        """The linear structure at speed ``w`` (1 / time; cached per speed: scans, edge
+        searches and fits revisit the same speeds)."""
+        if w not in self._cache:
+            self._cache[w] = self._linear(float(w))
+        return self._cache[w]
+
+    def _linear(self, w: float) -> _Linear:
+        s, om = self.structure, w / self.time
+        pins = [st for st in s.films if st.pinned]
+        if pins and len(pins) < len(s.films):
+            raise ParameterError(
+                f"station {pins[0].tag!r} pins its journal ({pins[0].model.model} bearing) "
+                "beside film stations: give it as a stiff BearingElement")  # fmt: skip
+        if any(st.link is not None for st in pins):
+            raise ParameterError("a rigid station on a support cannot pin its journal: give "
+                                 "it as a stiff BearingElement")  # fmt: skip
+        lin = dataclasses.replace(s, films=()) if pins else linearised(s, om, self.gravity,
+                                                                        self.g)[0]
+        mat = lin.matrices(om)
+        clamped = {s.dof_index(f"{st.node}.{a}") for st in pins for a in "xy"}
+        keep = [i for i in range(s.n_dof) if i not in clamped]
+        sub = lambda X: X[np.ix_(keep, keep)]  # noqa: E731
+        M = sub(mat.M) / self.mass
+        C = sub(mat.C + om * mat.G) * self.time / self.mass
+        K = sub(mat.K) * self.time**2 / self.mass
+        row = {s.dofs[i]: r for r, i in enumerate(keep)}
+        pairs = _pairs([s.dofs[i] for i in keep])
+        probe_node = (self.nodes or tuple(d.node for d in s.disks) or (s.node_order[0],))[0]
+        if pairs is not None and all(_isotropic(X, *pairs) for X in (M, C, K)):
+            px, py = pairs
+            cx = lambda X: X[np.ix_(px, px)] + 1j * X[np.ix_(py, px)]  # noqa: E731
+            at = {i: k for k, i in enumerate(px)}
+            taps = tuple((at[row[f"{nd}.x"]],) for nd in self.nodes)
+            probe = (at[row[f"{probe_node}.x"]],)
+            return _Linear(cx(M), cx(C), cx(K), taps, probe, True)
+        taps = tuple((row[f"{nd}.x"], row[f"{nd}.y"]) for nd in self.nodes)
+        probe = (row[f"{probe_node}.x"], row[f"{probe_node}.y"])
+        return _Linear(M, C, K, taps, probe, False)
+
+
+#: The name the paper's analyses and fits use for the coupled system.
+Structure = LiquidSystem
+
+
+def _si_rotor(rotor) -> Dimensional:
+    """The empty variant of a paper rotor in SI units; a Dimensionless one as the Dimensional
+    rotor of mass 1 kg, clearance 1 m and gravity 1 m/s^2, whose SI numbers are its Table 1
+    groups (R_B = 1000 C, B_B from the bearing's B/R, eta_B from sigma)."""
+    if isinstance(rotor, Dimensional):
+        return rotor.variant("empty")
+    if not isinstance(rotor, Dimensionless):
+        raise ParameterError(f"expected a Dimensional or Dimensionless rotor or a Structure, "
+                             f"got {type(rotor).__name__}")  # fmt: skip
+    q = rotor.variant("empty")
+    b = q.bearing
+    if b.dimensional_parameters:  # Table 1's units are the SI numbers at m = C = g = 1
+        b = dataclasses.replace(b, units="SI")
+    R = 1000.0
+    B = R * (getattr(b, "B_over_R", None) or 0.5)
+    return Dimensional(m_B=q.m_B, m_D=q.m_D, k_D=q.k_D, d_a=q.d_a, e_D=q.rho, R_B=R, B_B=B,
+                       C=1.0, eta_B=2.0 * q.sigma / (R * B**3), g=1.0, m_e=q.m_e,
+                       bearing=b)  # fmt: skip
+
+
+def _pairs(dofs: list[str]) -> tuple[list[int], list[int]] | None:
+    """Rows of the x-like and y-like dof of every pair ((x, y), (theta_x, theta_y)), or None
+    when a dof has no partner."""
+    at = {d: i for i, d in enumerate(dofs)}
+    px, py = [], []
+    for d, i in at.items():
+        base, _, ax = d.rpartition(".")
+        if ax in ("x", "theta_x"):
+            j = at.get(f"{base}.{ax[:-1]}y")
+            if j is None:
+                return None
+            px.append(i)
+            py.append(j)
+    return (px, py) if 2 * len(px) == len(dofs) else None
+
+
+def _isotropic(X: np.ndarray, px: list[int], py: list[int]) -> bool:
+    """X acts on the pairs as a complex matrix (blocks [[A, -B], [B, A]])."""
+    tol = 1e-12 * max(np.abs(X).max(), 1e-300)
+    a, b = np.ix_(px, px), np.ix_(py, py)
+    return (np.abs(X[a] - X[b]).max() <= tol
+            and np.abs(X[np.ix_(px, py)] + X[np.ix_(py, px)]).max() <= tol)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -120,63 +244,66 @@ class RingLiquid(LiquidModel):
         )
 
 
-def _assemble(st: Structure, lb: LiquidBlocks, w: float) -> tuple[np.ndarray, np.ndarray]:
-    """(E, A) of the coupled system at omega_bar = w (complex on rigid supports, else real)."""
-    q = st.q
-    nd = 1 if st.rigid else 2
-    nl = lb.E.shape[0]
-    n = 2 * nd + nl
-    E = np.zeros((n, n), dtype=complex)
-    A = np.zeros((n, n), dtype=complex)
-    for i in range(nd):
-        E[i, i] = 1.0
-        A[i, nd + i] = 1.0
-    jd, vd = nd - 1, 2 * nd - 1  # disk position and velocity
-    L = slice(2 * nd, n)
-    if not st.rigid:
-        E[2, 2] = q.m_B
-        A[2, 0], A[2, 1] = -q.k_D, q.k_D
-        A[vd, 0] = q.k_D
-    E[vd, vd] = q.m_D + lb.mass
-    A[vd, jd] = -q.k_D
-    A[vd, vd] = -q.d_a
-    E[vd, L] = lb.f_E
-    A[vd, L] = lb.f_A
-    E[L, L] = lb.E
-    E[L, vd] = lb.e_v
-    A[L, L] = lb.A
-    if st.rigid:
-        return E, A
-    Er = np.block([[E.real, -E.imag], [E.imag, E.real]])
-    Ar = np.block([[A.real, -A.imag], [A.imag, A.real]])
-    K, D = st.bearing(w)
-    rows = [2, n + 2]  # journal velocity rows (x, y)
-    Ar[np.ix_(rows, [0, n])] -= K
-    Ar[np.ix_(rows, [2, n + 2])] -= D
-    return Er, Ar
+def _realified(Z: np.ndarray) -> np.ndarray:
+    """A complex matrix acting on (Re, Im) parts: [[Re, -Im], [Im, Re]]."""
+    return np.block([[Z.real, -Z.imag], [Z.imag, Z.real]])
 
 
-def _disk_index(st: Structure, n_complex: int) -> tuple[int, int | None]:
-    i = 0 if st.rigid else 1
-    return i, (None if st.rigid else n_complex + i)
+def _assemble(lin: _Linear, blocks: list[LiquidBlocks], loads) -> tuple[np.ndarray, np.ndarray]:
+    """(E, A) of the structure's first-order system [q, q'] with every liquid's states.
 
-
-def eigenvalues(st: Structure, model: LiquidModel, w: float, vectors: bool = False):
-    """All eigenvalues (units sqrt(g/C)), sorted by descending real part, at omega_bar = w.
-
-    With ``vectors``, also the signed whirl ratio of the least stable mode (forward > 0).
+    The liquid k's states y obey E_k y' + e_v v' = A_k y on the velocity v of its node, which
+    receives F = -(mass - load) v' - f_E y' + f_A y (the load is already in M). On a real
+    (anisotropic) structure the complex blocks act on (Re y, Im y) and (v_x, v_y).
     """
-    E, A = _assemble(st, model.blocks(w), w)
+    n = lin.M.shape[0]
+    cplx = lin.complex_
+    emb = (lambda Z: Z) if cplx else _realified
+    sizes = [(1 if cplx else 2) * lb.E.shape[0] for lb in blocks]
+    N = 2 * n + sum(sizes)
+    E = np.zeros((N, N), dtype=complex if cplx else float)
+    A = np.zeros_like(E)
+    E[:n, :n] = np.eye(n)
+    A[:n, n:2 * n] = np.eye(n)
+    E[n:2 * n, n:2 * n] = lin.M
+    A[n:2 * n, :n] = -lin.K
+    A[n:2 * n, n:2 * n] = -lin.C
+    o = 2 * n
+    for lb, tap, size, load in zip(blocks, lin.taps, sizes, loads, strict=True):
+        L, v = slice(o, o + size), n + np.array(tap)
+        E[L, L] = emb(lb.E)
+        A[L, L] = emb(lb.A)
+        E[L, v] = emb(lb.e_v[:, None])
+        E[v, L] += emb(lb.f_E[None, :])
+        A[v, L] += emb(lb.f_A[None, :])
+        E[v, v] += lb.mass - load
+        o += size
+    return E, A
+
+
+def _models(model) -> tuple[LiquidModel, ...]:
+    return (model,) if isinstance(model, LiquidModel) else tuple(model)
+
+
+def eigenvalues(st: LiquidSystem, model, w: float, vectors: bool = False):
+    """All eigenvalues (units 1 / ``st.time``), sorted by descending real part, at speed w.
+
+    ``model`` is one LiquidModel, or one per node of ``st`` (in the system's units). With
+    ``vectors``, also the signed whirl ratio of the least stable mode (forward > 0).
+    """
+    models = _models(model)
+    lin = st.linear(w)
+    E, A = _assemble(lin, [m.blocks(w) for m in models], st.loads)
     M = np.linalg.solve(E, A)
-    lam = np.linalg.eigvals(M)
+    lam = np.linalg.eigvals(M).astype(complex)
     lam = lam[np.argsort(-lam.real, kind="stable")]
-    if model.name == "viscous":
+    if any(m.name == "viscous" for m in models):
         for i in range(min(REFINED, lam.size)):
             lam[i] = _refine(E, A, lam[i])
         lam = lam[np.argsort(-lam.real, kind="stable")]
     if not vectors:
         return lam
-    return lam, _whirl_ratio(st, M, lam, w)
+    return lam, _whirl_ratio(lin, M, lam, w)
 
 
 REFINED = 4  # least stable eigenvalues of the viscous model refined on the equilibrated pencil
@@ -222,9 +349,9 @@ def _refine(E: np.ndarray, A: np.ndarray, lam: complex, steps: int = 6) -> compl
     return mu if ok else lam
 
 
-def _whirl_ratio(st: Structure, M: np.ndarray, lam: np.ndarray, w: float) -> float:
+def _whirl_ratio(lin: _Linear, M: np.ndarray, lam: np.ndarray, w: float) -> float:
     top = lam[0]
-    if st.rigid:
+    if lin.complex_:
         return float(top.imag / w)
     # real system: pick the member with Im > 0 and read the direction off its eigenvector
     if top.imag < 0.0 and lam.size > 1 and abs(lam[1] - np.conj(top)) < 1e-8 * abs(top):
@@ -233,9 +360,7 @@ def _whirl_ratio(st: Structure, M: np.ndarray, lam: np.ndarray, w: float) -> flo
     n = M.shape[0]
     shift = lam0 + 1e-10 * max(1.0, abs(lam0))
     x = np.linalg.solve(M - shift * np.eye(n), np.ones(n))
-    nc = n // 2
-    i, j = _disk_index(st, nc)
-    X, Y = x[i], x[j]
+    X, Y = x[lin.probe[0]], x[lin.probe[1]]
     forward = abs(X + 1j * Y) >= abs(X - 1j * Y)
     return float((1.0 if forward else -1.0) * lam0.imag / w)
 
@@ -379,12 +504,7 @@ class ContinuumStability:
 def _grid(rotor, f_min, f_max, n, unit) -> tuple[np.ndarray, np.ndarray]:
     if unit not in UNITS:
         raise ParameterError(f"unit must be one of {UNITS}, got {unit!r}")
-    for name, v in (("f_min", f_min), ("f_max", f_max)):
-        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0.0):
-            raise ParameterError(f"{name} must be a finite number > 0, got {v!r}")
-    if not f_max > f_min:
-        raise ParameterError(f"f_max = {f_max!r} must be > f_min = {f_min!r}")
-    speed = np.linspace(f_min, f_max, check_scan("n", n))
+    speed = _speeds(f_min, f_max, n)
     if unit == "omega_bar":
         return speed, speed
     if not isinstance(rotor, Dimensional):
@@ -393,7 +513,18 @@ def _grid(rotor, f_min, f_max, n, unit) -> tuple[np.ndarray, np.ndarray]:
     return speed, np.array([rotor.omega_bar(f) for f in hz])
 
 
+def _speeds(f_min, f_max, n) -> np.ndarray:
+    for name, v in (("f_min", f_min), ("f_max", f_max)):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0.0):
+            raise ParameterError(f"{name} must be a finite number > 0, got {v!r}")
+    if not f_max > f_min:
+        raise ParameterError(f"f_max = {f_max!r} must be > f_min = {f_min!r}")
+    return np.linspace(f_min, f_max, check_scan("n", n))
+
+
 def _to_unit(rotor, w: float, unit: str) -> float:
+    if rotor is None:  # a structure: w in rad/s
+        return w / RAD_S[unit]
     if unit == "omega_bar":
         return w
     hz = rotor.hz(w)
@@ -455,54 +586,66 @@ def _edge(st, model, a, b, min_growth) -> float:
     return brentq(f, a, b, xtol=1e-9 * b, rtol=1e-12)
 
 
-def _check_resolution(st, fill, model, grid) -> tuple[str, str, float | None]:
+def _check_resolution(st, models, grid) -> tuple[str, str, float | None]:
     """Status, message and the estimated relative error of the least stable eigenvalue at the
-    highest speed (N against 1.5 N + 1; None for the closed-form models)."""
-    if model.name != "viscous":
+    highest speed (each viscous liquid's N against 1.5 N + 1; None without a viscous one)."""
+    models = _models(models)
+    viscous = [m for m in models if m.name == "viscous"]
+    if not viscous:
         return "ok", "", None
     w = grid[-1]
-    ref = liquid_model(fill, "viscous", n=int(1.5 * model.n) + 1)
-    a = eigenvalues(st, model, w)[0]
-    b = eigenvalues(st, ref, w)[0]
+    refs = tuple(liquid_model(m.fill, "viscous", n=int(1.5 * m.n) + 1) if m.name == "viscous"
+                 else m for m in models)  # fmt: skip
+    n, n_ref = max(m.n for m in viscous), max(m.n for m in refs if m.name == "viscous")
+    a = eigenvalues(st, models, w)[0]
+    b = eigenvalues(st, refs, w)[0]
     err = abs(a.real - b.real) / max(abs(b), 1e-12)
+    where = f"omega_bar = {w:.4g}" if st.paper else f"{w:.4g} rad/s"
     if err > 1e-3:
         return "unresolved", (
-            f"viscous collocation with N = {model.n} not converged at omega_bar = {w:.4g}: the "
+            f"viscous collocation with N = {n} not converged at {where}: the "
             f"largest growth rate changes by {err:.2e} of the eigenvalue's modulus with "
-            f"N = {ref.n} (Stokes layers thinner than the collocation resolves)"
+            f"N = {n_ref} (Stokes layers thinner than the collocation resolves)"
         ), err
-    return "ok", (f"collocation N = {model.n}; largest growth rate converged to {err:.1e} "
-                  f"(against N = {ref.n})"), err  # fmt: skip
+    return "ok", (f"collocation N = {n}; largest growth rate converged to {err:.1e} "
+                  f"(against N = {n_ref})"), err  # fmt: skip
 
 
 def continuum_stability(
-    rotor: Dimensional | Dimensionless,
-    fill: LiquidFill | DimensionlessFill,
-    f_min: float,
-    f_max: float,
+    rotor: Dimensional | Dimensionless | GeneralStructure,
+    fill: LiquidFill | DimensionlessFill | None = None,
+    f_min: float | None = None,
+    f_max: float | None = None,
     n: int = 200,
     *,
     unit: str = "Hz",
     model: str = "auto",
     n_cheb: int | None = None,
     min_growth: float = 0.0,
+    gravity: str = "across",
+    g: float = G_STANDARD,
 ) -> ContinuumStability:
     """Linear whirl stability of the balanced rotor with the continuous liquid (section 2.3).
 
     Parameters
     ----------
-    rotor : Dimensional or Dimensionless
-        The rotor (a filled one counts without its ring). Its bearing decides the supports:
-        RigidBearing -> rigid supports; a film or linear bearing -> linearised at the
-        balanced rotor's static equilibrium at each speed.
-    fill : LiquidFill or DimensionlessFill
-        The liquid (a DimensionlessFill with a Dimensionless rotor).
+    rotor : Dimensional, Dimensionless or liquidrotor.structure.Structure
+        The paper's rotor (a filled one counts without its ring; its bearing decides the
+        supports: RigidBearing -> rigid supports; a film or linear bearing -> linearised at
+        the balanced rotor's static equilibrium at each speed), or any rotor's structure with
+        its :class:`~liquidrotor.structure.LiquidFilling` s on any nodes (its film stations
+        linearised at the equilibrium at each speed, its rings in its matrices).
+    fill : LiquidFill or DimensionlessFill, optional
+        The paper rotor's liquid (a DimensionlessFill with a Dimensionless rotor); none for a
+        structure (it carries its fillings).
     f_min, f_max : float
         Speed range in ``unit``.
     n : int
         Scan points (>= 2); band edges are refined between them.
-    unit : {"Hz", "rpm", "omega_bar"}
-        Unit of the speeds and bands (a Dimensionless rotor needs "omega_bar").
+    unit : {"Hz", "rpm", "omega_bar", "rad/s"}
+        Unit of the speeds and bands (a Dimensionless rotor needs "omega_bar"; "omega_bar"
+        for the paper's rotor only, "rad/s" for a structure only). A structure's
+        eigenvalues and growth rates are in 1/s, the paper rotor's in sqrt(g/C).
     model : {"auto", "inviscid", "viscous"}
         Potential flow (closed form) or linearised Navier-Stokes; "auto" by the viscosity.
     n_cheb : int, optional
@@ -515,10 +658,22 @@ def continuum_stability(
         mode, 1e-9 of the tested eigenvalue's modulus). A viscous liquid without external
         damping is weakly unstable at every speed above Kollmann's critical speed (growth of
         order nu); a small floor such as 1e-3 isolates the strongly unstable band.
+    gravity : {"across", "along", "off"}
+        A structure's gravity for the equilibrium of its films (the paper's rotor: across,
+        its own g).
+    g : float
+        A structure's gravity, m/s^2.
 
     Returns
     -------
     ContinuumStability
+
+    Raises
+    ------
+    ParameterError
+        For bad speeds, unit, model, sizes or floor, a fill that does not suit the rotor, a
+        structure without a LiquidFilling (its rings: :func:`ring_stability`), a rigid
+        station beside film stations.
 
     Examples
     --------
@@ -533,11 +688,44 @@ def continuum_stability(
     if n_cheb is not None:  # a dense complex pencil of about 4 (n_cheb + 1) rows, a few copies
         check_size("n_cheb", n_cheb, minimum=8, maximum=4096,
                    memory=lambda m: 8 * (4 * (m + 1)) ** 2 * 16, what="the viscous pencil")
+    if isinstance(rotor, GeneralStructure):
+        if fill is not None:
+            raise ParameterError("continuum_stability: a structure carries its fillings "
+                                 "(LiquidFilling at a node); give fill=None")  # fmt: skip
+        if not rotor.liquids:
+            raise ParameterError("continuum_stability: the structure has no LiquidFilling "
+                                 "(for its rings use ring_stability)")  # fmt: skip
+        speed, grid = _structure_grid(f_min, f_max, n, unit)
+        st = LiquidSystem(rotor, tuple(f.node for f in rotor.liquids),
+                          tuple(f.mass for f in rotor.liquids), gravity=gravity, g=g)
+        lm = tuple(liquid_model(_groups(f), model, n=n_cheb, omega_bar=grid[-1])
+                   for f in rotor.liquids)  # fmt: skip
+        return _result(None, st, lm, speed, grid, unit, None, _floor(min_growth))
     speed, grid = _grid(rotor, f_min, f_max, n, unit)
     fq = _dimensionless_fill(rotor, fill)
-    st = Structure.of(rotor, load=fq.mass)
+    st = LiquidSystem.of(rotor, load=fq.mass)
     lm = liquid_model(fq, model, n=n_cheb, omega_bar=grid[-1])
     return _result(rotor, st, lm, speed, grid, unit, fq, _floor(min_growth))
+
+
+def _groups(f) -> DimensionlessFill:
+    """A LiquidFilling's groups for the continuum blocks in SI (mass kg, nu / a^2 in 1/s):
+    with time in s and mass in kg the blocks are those of the Table 1 form."""
+    return DimensionlessFill(filling_ratio=f.filling_ratio, mass=f.mass,
+                             viscosity=f.kinematic_viscosity / f.radius**2)  # fmt: skip
+
+
+STRUCTURE_UNITS = ("Hz", "rpm", "rad/s")
+RAD_S = {"Hz": 2.0 * math.pi, "rpm": math.pi / 30.0, "rad/s": 1.0}  # rad/s per unit
+
+
+def _structure_grid(f_min, f_max, n, unit) -> tuple[np.ndarray, np.ndarray]:
+    """The scan of a structure: speeds in ``unit`` and in rad/s."""
+    if unit not in STRUCTURE_UNITS:
+        raise ParameterError(f"unit must be one of {STRUCTURE_UNITS} for a structure, "
+                             f"got {unit!r}")  # fmt: skip
+    speed = _speeds(f_min, f_max, n)
+    return speed, speed * RAD_S[unit]
 
 
 def _floor(min_growth) -> float:
@@ -547,18 +735,75 @@ def _floor(min_growth) -> float:
     return g
 
 
-def ring_stability(rotor, ring: RingLiquid, f_min, f_max, n=200, *, unit="Hz", min_growth=0.0):
-    """The scan of :func:`continuum_stability` for the discrete ring (empty rotor's groups)."""
+def ring_stability(rotor, ring: RingLiquid | None = None, f_min=None, f_max=None, n=200, *,
+                   unit="Hz", min_growth=0.0, gravity="across", g=G_STANDARD):
+    """The scan of :func:`continuum_stability` for the discrete ring.
+
+    Parameters
+    ----------
+    rotor : Dimensional, Dimensionless or liquidrotor.structure.Structure
+        The paper's rotor (its empty variant), or a structure whose
+        :class:`~liquidrotor.structure.RingFilling` s are in its matrices (continuous
+        fillings count as their rigid mass).
+    ring : RingLiquid, optional
+        The paper rotor's ring in the empty rotor's groups; none for a structure.
+    f_min, f_max : float
+        Speed range in ``unit``.
+    n : int
+        Scan points (>= 2).
+    unit : {"Hz", "rpm", "omega_bar", "rad/s"}
+        As for :func:`continuum_stability`.
+    min_growth : float
+        Growth per radian of rotation counted as stable (>= 0).
+    gravity : {"across", "along", "off"}
+        A structure's gravity for its films' equilibrium.
+    g : float
+        A structure's gravity, m/s^2.
+
+    Returns
+    -------
+    ContinuumStability
+        With ``model`` "ring".
+
+    Raises
+    ------
+    ParameterError
+        For bad speeds, unit or floor, a ring with a structure (or none with a paper rotor).
+
+    Examples
+    --------
+    >>> import liquidrotor as lr
+    >>> from liquidrotor.structure import (Structure, PointMass, Spring, RingFilling,
+    ...                                    BearingElement)
+    >>> s = Structure({"disk": 0.0}, (), point_masses=[PointMass("disk", 10.0)],
+    ...               bearings=[BearingElement("disk", kxx=4e5, cxx=20.0)],
+    ...               rings=[RingFilling("disk", m=1.0, k=2e5, xi=5.0, zeta=0.0, R=0.05)],
+    ...               planar=True)
+    >>> r = ring_stability(s, None, 5.0, 60.0, n=12)
+    >>> r.model, r.unit
+    ('ring', 'Hz')
+    """
+    if isinstance(rotor, GeneralStructure):
+        if ring is not None:
+            raise ParameterError("ring_stability: a structure carries its rings (RingFilling "
+                                 "at a node); give ring=None")  # fmt: skip
+        speed, grid = _structure_grid(f_min, f_max, n, unit)
+        st = LiquidSystem(rotor, gravity=gravity, g=g)
+        return _result(None, st, (), speed, grid, unit, None, _floor(min_growth), "ring")
+    if not isinstance(ring, RingLiquid):
+        raise ParameterError(f"ring_stability: ring must be a RingLiquid for the paper's "
+                             f"rotor, got {type(ring).__name__}")  # fmt: skip
     speed, grid = _grid(rotor, f_min, f_max, n, unit)
-    st = Structure.of(rotor, ring.m_0 + ring.m_R)
+    st = LiquidSystem.of(rotor, ring.m_0 + ring.m_R)
     return _result(rotor, st, ring, speed, grid, unit, ring.fill, _floor(min_growth))
 
 
-def _result(rotor, st, lm, speed, grid, unit, fq, min_growth=0.0) -> ContinuumStability:
+def _result(rotor, st, lm, speed, grid, unit, fq, min_growth=0.0, name=None
+            ) -> ContinuumStability:  # fmt: skip
     with threadpool_limits(1, "blas"):  # small dense problems: one BLAS thread is fastest
         lams, ratios = _scan(st, lm, grid)
         bands_w = find_bands(st, lm, grid, lams, min_growth)
-        status, message, err = _check_resolution(st, fq, lm, grid)
+        status, message, err = _check_resolution(st, lm, grid)
     bands = [(_to_unit(rotor, a, unit), _to_unit(rotor, b, unit)) for a, b in bands_w]
     if not bands_w:
         message = ("stable throughout; " + message).rstrip("; ")
@@ -566,12 +811,19 @@ def _result(rotor, st, lm, speed, grid, unit, fq, min_growth=0.0) -> ContinuumSt
     if fq is not None:
         attrs = {"filling_ratio": fq.filling_ratio, "mass_ratio": fq.mass,
                  "viscosity_group": fq.viscosity}  # fmt: skip
-    if getattr(lm, "n", None):
-        attrs["n_cheb"] = lm.n
+    models = _models(lm)
+    ns = [m.n for m in models if getattr(m, "n", None)]
+    if ns:
+        attrs["n_cheb"] = max(ns)
     if err is not None:
         attrs["resolution_error"] = err
+    if rotor is None:
+        attrs["eigenvalue_units"] = "1/s"
+        attrs["liquid_nodes"] = ",".join(st.nodes)
+    names = sorted({m.name for m in models})
+    name = name or ("+".join(names) if names else "ring")
     return ContinuumStability(
-        grid, speed, unit, lams, lams[:, 0].real, ratios, bands, bands_w, lm.name, st.rigid,
+        grid, speed, unit, lams, lams[:, 0].real, ratios, bands, bands_w, name, st.rigid,
         status, message, attrs,
     )  # fmt: skip
 

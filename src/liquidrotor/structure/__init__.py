@@ -4,7 +4,8 @@ A :class:`Structure` is built from elements: Timoshenko :class:`ShaftElement` s 
 :class:`Node` s (hollow, stepped, conical; layers on one span add up), rigid :class:`Disk` s
 and :class:`PointMass` es, linear :class:`BearingElement` stations (constant or tables against
 speed) and :class:`Support` s (pedestals); lumped :class:`Spring` s, :class:`Damper` s and
-liquid :class:`RingFilling` s build planar models such as the paper's Laval rotor. It
+liquid :class:`RingFilling` s build planar models; a continuous
+:class:`LiquidFilling` sits in a disk's cavity at any node such as the paper's Laval rotor. It
 assembles mass, damping, gyroscopic and stiffness matrices with named degrees of freedom;
 :func:`modes` gives the damped modes at a speed and :func:`campbell` the Campbell diagram with
 mode tracking. Nonlinear film bearings (:class:`FilmBearingStation`, any bearing model with
@@ -21,6 +22,7 @@ from .critical_map import CriticalSpeedMap, critical_speed_map
 from .drawing import draw
 from .film import FilmBearingStation
 from .linearise import linearised
+from .liquid import LiquidFilling
 from .masses import Disk, PointMass
 from .material import STEEL, Material
 from .modes import Modes, modes
@@ -47,6 +49,7 @@ __all__ = [
     "Disk",
     "FilmBearingStation",
     "Imbalance",
+    "LiquidFilling",
     "Material",
     "Matrices",
     "Modes",

@@ -42,6 +42,7 @@ import scipy.sparse as sps
 from ..errors import ParameterError
 from ._checks import name, number
 from .film import FilmBearingStation
+from .liquid import LiquidFilling
 from .masses import Disk, PointMass
 from .planar import Damper, RingFilling, Spring
 from .shaft import ShaftElement
@@ -160,6 +161,9 @@ class Structure:
         Liquid rings on nodes (each adds its own two translations).
     planar : bool, optional
         Nodes with x and y only, no shaft elements (a lumped model: module docstring).
+    liquids : sequence of LiquidFilling, optional
+        Continuous liquid fillings at nodes: their mass rides on the node's translations in
+        M; :func:`liquidrotor.continuum_stability` adds their dynamics.
 
     Raises
     ------
@@ -192,6 +196,7 @@ class Structure:
     dampers: tuple[Damper, ...] = ()
     rings: tuple[RingFilling, ...] = ()
     planar: bool = False
+    liquids: tuple[LiquidFilling, ...] = ()
 
     def __post_init__(self) -> None:
         nodes = self.nodes
@@ -209,6 +214,7 @@ class Structure:
         put(self, "springs", _tuple("springs", self.springs, Spring))
         put(self, "dampers", _tuple("dampers", self.dampers, Damper))
         put(self, "rings", _tuple("rings", self.rings, RingFilling))
+        put(self, "liquids", _tuple("liquids", self.liquids, LiquidFilling))
         if not isinstance(self.planar, bool):
             raise ParameterError(f"Structure: planar must be True or False, got {self.planar!r}")
         self._validate()
@@ -260,7 +266,8 @@ class Structure:
         linked = set()
         for group, items in (("disks", self.disks), ("point_masses", self.point_masses),
                              ("bearings", self.bearings), ("films", self.films),
-                             ("dampers", self.dampers), ("rings", self.rings)):  # fmt: skip
+                             ("dampers", self.dampers), ("rings", self.rings),
+                             ("liquids", self.liquids)):  # fmt: skip
             for i, e in enumerate(items):
                 where = f"Structure: {group}[{i}] ({type(e).__name__} at node {e.node!r})"
                 if e.node not in z:
@@ -363,10 +370,11 @@ class Structure:
 
     @cached_property
     def mass(self) -> float:
-        """Total mass in x, kg: shaft elements, disks, point masses, rings (supports excluded)."""
+        """Total mass in x, kg: shaft elements, disks, point masses, rings, liquids (supports
+        excluded)."""
         z = self.positions
         m = sum(e.mass(z[e.right] - z[e.left]) for e in self.shaft)
-        m += sum(r.m for r in self.rings)
+        m += sum(r.m for r in self.rings) + sum(f.mass for f in self.liquids)
         return float(m + sum(d.m for d in self.disks) + sum(p.m for p in self.point_masses))
 
     # ---------------------------------------------------------------- assembly
@@ -401,6 +409,8 @@ class Structure:
             out.append(("C", self._node_dofs(dm.node)[:2], dm.block()))
         for r in self.rings:
             out.append(("M", self._node_dofs(r.name), np.diag([r.m, r.m])))
+        for f in self.liquids:
+            out.append(("M", self._node_dofs(f.node)[:2], np.diag([f.mass, f.mass])))
         return tuple(out)
 
     def _blocks(self, speed: float):
