@@ -195,3 +195,46 @@ def test_the_filling_mass_is_in_the_statics_and_the_rigid_views():
     assert math.isclose(s.mass, 20.0 + 2 * mF, rel_tol=1e-14)
     f = lr.structure.gravity_load(s, g=9.81)
     assert math.isclose(f[s.dof_index("a.x")], 9.81 * (10.0 + mF), rel_tol=1e-14)
+
+
+def test_liquid_tables_round_trip_exactly_and_name_table_index_key():
+    from liquidrotor.structure.toml_form import structure_from_dict, structure_to_dict
+
+    s = overhung()
+    s = Structure(s.nodes, s.shaft, disks=s.disks, bearings=s.bearings, liquids=s.liquids,
+                  rings=[RingFilling("c", m=0.3, k=1e5, xi=2.0, zeta=1.0, R=0.04, k2=0.5,
+                                     name="seal_ring")])  # fmt: skip
+    d = structure_to_dict(s)
+    kinds = [t["kind"] for t in d["liquid"]]
+    assert kinds == ["ring", "continuum"]
+    back = structure_from_dict(d)
+    assert back.rings == s.rings and back.liquids == s.liquids
+    assert structure_to_dict(back) == d
+    text = {"nodes": {"a": 0.0, "b": "0.5 m"},
+            "shaft": [{"left": "a", "right": "b", "d_out": "60 mm"}],
+            "disk": [{"node": "b", "m": 5.0, "Id": 0.01, "Ip": 0.02}],
+            "bearing": [{"node": "a", "kxx": "10 MN/m"}, {"node": "b", "kxx": 1e7}],
+            "liquid": [{"kind": "continuum", "node": "b", "radius": "50 mm", "length": "20 cm",
+                        "filling_ratio": 0.6, "viscosity": "1 mPa*s", "density": 1000.0}]}
+    f = structure_from_dict(text).liquids[0]
+    assert (f.radius, f.length, f.viscosity) == (0.05, 0.2, 1e-3)
+    cases = [({"kind": "drop"}, r"r.toml: liquid\[0\].kind"),
+             ({"viscocity": 0.0}, r"liquid\[0\]: unknown key 'viscocity' \(did you mean "
+                                  r"'viscosity'\?\)"),
+             ({"radius": "5 kg"}, r"liquid\[0\].radius"),
+             ({"node": "q"}, r"r.toml: liquid\[0\]: .*unknown node 'q'"),
+             ({"filling_ratio": 1.5}, r"liquid\[0\].*filling_ratio")]
+    for change, match in cases:
+        bad = {**text, "liquid": [{**text["liquid"][0], **change}]}
+        with pytest.raises(lr.ParameterError, match=match):
+            structure_from_dict(bad, "r.toml")
+
+
+def test_the_drawing_shows_the_fillings():
+    from matplotlib.patches import Rectangle
+
+    s = overhung()
+    fig = lr.structure.draw(s)
+    hatched = [p for p in fig.axes[0].patches if isinstance(p, Rectangle) and p.get_hatch()]
+    assert len(hatched) == 2  # the band above and below the axis
+    assert math.isclose(hatched[0].get_width(), min(s.liquids[0].length, 0.2 * 0.8))

@@ -298,10 +298,11 @@ class Structure:
                 raise ParameterError(f"Structure: supports[{i}]: support {s.name!r} carries "
                                      "no bearing (set a bearing's link)")  # fmt: skip
 
-    def _refuse_lumped(self, where: str) -> None:
-        """ParameterError naming the first lumped element (or planar layout) ``where`` lacks."""
+    def _refuse_lumped(self, where: str, allow: tuple[str, ...] = ()) -> None:
+        """ParameterError naming the first lumped element (or planar layout) ``where`` lacks
+        (the groups in ``allow`` pass)."""
         for group in ("springs", "dampers", "rings"):
-            items = getattr(self, group)
+            items = () if group in allow else getattr(self, group)
             if items:
                 e = items[0]
                 label = getattr(e, "tag", None) or e.name

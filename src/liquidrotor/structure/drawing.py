@@ -1,10 +1,13 @@
-"""A drawing of a rotor's structure: shaft sections, disks, bearings, film stations, supports.
+"""A drawing of a rotor's structure: shaft sections, disks, bearings, film stations, supports,
+liquid fillings.
 
 The shaft is drawn in its axial section (z along the axis, radius across): each element as a
 rectangle (a trapezoid for a conical one) between its inner and outer radius, layers on top of
 each other; disks as tall bars whose height grows with the cube root of their mass (a rigid disk
 carries no diameter); point masses as dots; linear bearings as springs (triangles to the
-ground), film stations as journals in a housing, supports as blocks under their bearings.
+ground), film stations as journals in a housing, supports as blocks under their bearings, and
+liquid fillings (continuous or rings) as hatched bands inside their disk, the continuum as wide
+as its cavity's length.
 """
 
 from __future__ import annotations
@@ -33,7 +36,7 @@ def draw(structure: Structure, title: str | None = None):
     Raises
     ------
     ParameterError
-        For a planar structure or lumped elements (springs, dampers, rings): not drawn yet.
+        For a planar structure or lumped springs and dampers: not drawn yet.
 
     Examples
     --------
@@ -49,7 +52,7 @@ def draw(structure: Structure, title: str | None = None):
 
     from ..plots.style import subplots
 
-    structure._refuse_lumped("draw")
+    structure._refuse_lumped("draw", allow=("rings",))
     z = structure.positions
     length = max(z.values()) - min(z.values())
     rmax = max(max(e.d_out, e.d_out_right) for e in structure.shaft) / 2.0
@@ -70,6 +73,7 @@ def draw(structure: Structure, title: str | None = None):
         ax.annotate(d.tag, (z[d.node], h), ha="center", va="bottom", fontsize=7)
     for p in structure.point_masses:
         ax.plot([z[p.node]], [0.0], "o", color="C1", ms=6)
+    _fillings(ax, structure, z, length, rmax)
     base = -top * 1.2
     for b in (*structure.bearings, *structure.films):
         zb = z[b.node]
@@ -101,3 +105,19 @@ def draw(structure: Structure, title: str | None = None):
                  f"{n_st} bearing stations ({len(structure.films)} film), "
                  f"{len(structure.supports)} supports", fontsize=9)  # fmt: skip
     return fig
+
+
+def _fillings(ax, structure: Structure, z: dict, length: float, rmax: float) -> None:
+    """Hatched bands inside the disks for the liquids (continuum as long as its cavity)."""
+    from matplotlib.patches import Rectangle
+
+    mref = max([d.m for d in structure.disks] + [1e-300])
+    height = {d.node: rmax * (1.2 + 2.0 * (d.m / mref) ** (1 / 3)) for d in structure.disks}
+    items = [(f.node, min(f.length, 0.2 * length), f.name) for f in structure.liquids]
+    items += [(r.node, 0.03 * length, r.name) for r in structure.rings]
+    for node, width, label in items:
+        h = height.get(node, 1.5 * rmax)
+        for lo in (0.35 * h, -0.75 * h):
+            ax.add_patch(Rectangle((z[node] - width / 2, lo), width, 0.4 * h, fc="C9",
+                                   alpha=0.5, hatch="////", ec="C9", lw=0.6))  # fmt: skip
+        ax.annotate(label, (z[node], -0.8 * h), ha="center", va="top", fontsize=6, color="C9")

@@ -33,6 +33,15 @@ A structure file reads::
     [[support]]                  # name, m, kxx; optional kyy, cxx, cyy, m_y
     [[point_mass]]               # node, m; optional m_y
 
+    [[liquid]]                   # a liquid on a node: the continuum (cavity radius, length,
+    kind = "continuum"           # filling_ratio, viscosity, and mass or density; optional name)
+    node = "n1"                  # or kind = "ring" with m, k, xi, zeta, R (optional J, k2,
+    radius = "50 mm"             # name): RingFilling's fields
+    length = "0.2 m"
+    filling_ratio = 0.6
+    viscosity = "1 mPa s"
+    density = 1000.0
+
 Every number is SI (m, kg, kg m^2, N/m, N s/m, Pa, kg/m^3, rad/s for speeds, rad for a phase)
 or a string with its unit (``"10 um"``, ``"1 MN/m"``, ``"8000 rpm"``, ``"90 deg"``),
 converted by pint as the package's rotor parameters are. The axes are the package's (x down,
@@ -52,8 +61,10 @@ import pint
 from ..errors import ParameterError, check_keys
 from ..units import Q_, is_quantity, speed_to_hz, to_si
 from .assembly import Node, Structure
+from .liquid import LiquidFilling
 from .masses import Disk, PointMass
 from .material import STEEL, Material
+from .planar import RingFilling
 from .shaft import ShaftElement
 from .stations import COEFFICIENTS, BearingElement, Support
 
@@ -61,7 +72,8 @@ __all__ = ["TABLES", "is_structure_dict", "structure_from_dict", "structure_to_d
 
 #: The top-level keys of a structure file.
 TABLES = ("description", "nodes", "material", "shaft", "disk", "bearing", "support",
-          "point_mass")  # fmt: skip
+          "point_mass",
+          "liquid")  # fmt: skip
 
 _SHAFT_UNITS = {"d_out": "m", "d_in": "m", "d_out_right": "m", "d_in_right": "m"}
 _SHAFT_FLAGS = ("shear", "rotary_inertia", "gyroscopic")
@@ -71,6 +83,13 @@ _DISK_GEOMETRY = {"width": "m", "d_in": "m", "d_out": "m"}
 _SUPPORT_UNITS = {"m": "kg", "m_y": "kg", "kxx": "N/m", "kyy": "N/m", "cxx": "N*s/m",
                   "cyy": "N*s/m"}  # fmt: skip
 _POINT_UNITS = {"m": "kg", "m_y": "kg"}
+_RING_UNITS = {"m": "kg", "k": "N/m", "xi": "N*s/m**2", "zeta": "N*s/m**2", "R": "m",
+               "J": "kg*m**2", "k2": "kg"}  # fmt: skip
+_FILL_UNITS = {"radius": "m", "length": "m", "filling_ratio": "", "viscosity": "Pa*s",
+               "mass": "kg", "density": "kg/m**3"}  # fmt: skip
+_LIQUID_KINDS = {"ring": (RingFilling, _RING_UNITS, ("node", "m", "k", "xi", "zeta", "R")),
+                 "continuum": (LiquidFilling, _FILL_UNITS,
+                               ("node", "radius", "length", "filling_ratio", "viscosity"))}
 _COEFF_UNITS = {k: ("N/m" if k[0] == "k" else "N*s/m") for k in COEFFICIENTS}
 #: Structure's list names -> the tables of the file.
 _LISTS = {"shaft": "shaft", "disks": "disk", "bearings": "bearing", "supports": "support",
@@ -255,7 +274,23 @@ def _simple(where: str, t: dict, cls, units: dict, required: tuple[str, ...]):
     return _build(where, lambda: cls(**kw))
 
 
-_REF = re.compile(r"^Structure: (shaft|disks|bearings|supports|point_masses)\[(\d+)\] ?")
+_REF = re.compile(r"^Structure: (shaft|disks|bearings|supports|point_masses|rings|liquids)"
+                  r"\[(\d+)\] ?")
+
+
+def _liquid(where: str, t: dict):
+    """A ``[[liquid]]`` table: a RingFilling (kind "ring") or a LiquidFilling ("continuum")."""
+    t = _table(where, t)
+    kind = t.get("kind")
+    if kind not in _LIQUID_KINDS:
+        raise ParameterError(f"{where}.kind: must be one of {sorted(_LIQUID_KINDS)}, "
+                             f"got {kind!r}")  # fmt: skip
+    cls, units, required = _LIQUID_KINDS[kind]
+    check_keys(where, t, ["kind", "node", "name", *units], ("kind", *required))
+    kw = {k: (_name(f"{where}.{k}", v) if k in ("node", "name")
+              else _value(f"{where}.{k}", v, units[k]))
+          for k, v in t.items() if k != "kind"}  # fmt: skip
+    return _build(where, lambda: cls(**kw))
 
 
 def structure_from_dict(data: dict, source: str = "rotor") -> Structure:
@@ -311,12 +346,20 @@ right, rotary_inertia, shear, shear_method
                 for w, t in _elements(source, data, "support")]  # fmt: skip
     points = [_simple(w, t, PointMass, _POINT_UNITS, ("node", "m"))
               for w, t in _elements(source, data, "point_mass")]  # fmt: skip
+    liquids = [_liquid(w, t) for w, t in _elements(source, data, "liquid")]
+    rings = [e for e in liquids if isinstance(e, RingFilling)]
+    fills = [e for e in liquids if isinstance(e, LiquidFilling)]
+    at = {"rings": [i for i, e in enumerate(liquids) if isinstance(e, RingFilling)],
+          "liquids": [i for i, e in enumerate(liquids) if isinstance(e, LiquidFilling)]}
     try:
-        return Structure(nodes, shaft, disks, bearings, supports, points)
+        return Structure(nodes, shaft, disks, bearings, supports, points, rings=rings,
+                         liquids=fills)  # fmt: skip
     except ParameterError as exc:
         msg = str(exc)
         m = _REF.match(msg)
-        if m:
+        if m and m.group(1) in at:
+            msg = f"liquid[{at[m.group(1)][int(m.group(2))]}]: {msg[m.end():]}"
+        elif m:
             msg = f"{_LISTS[m.group(1)]}[{m.group(2)}]: {msg[m.end():]}"
         elif msg.startswith("Structure: nodes["):
             msg = "nodes" + msg[len("Structure: nodes"):]
@@ -408,7 +451,8 @@ def structure_to_dict(structure: Structure) -> dict:
     -------
     dict
         ``nodes``, ``material`` (when a shaft element is not of the built-in steel),
-        ``shaft``, and ``disk``, ``bearing``, ``support``, ``point_mass`` when present.
+        ``shaft``, and ``disk``, ``bearing``, ``support``, ``point_mass``, ``liquid`` (rings,
+        then continuous fillings) when present.
 
     Raises
     ------
@@ -428,7 +472,7 @@ def structure_to_dict(structure: Structure) -> dict:
     """
     if not isinstance(structure, Structure):
         raise ParameterError(f"expected a Structure, got {type(structure).__name__}")
-    structure._refuse_lumped("the rotor file")
+    structure._refuse_lumped("the rotor file", allow=("rings",))
     mats: dict[str, Material] = {}
     for i, e in enumerate(structure.shaft):
         m = e.material
@@ -450,7 +494,28 @@ def structure_to_dict(structure: Structure) -> dict:
                            ("point_mass", structure.point_masses, _point_dict)):  # fmt: skip
         if items:
             out[key] = [fn(e) for e in items]
+    liquids = [_ring_dict(r) for r in structure.rings]
+    liquids += [_fill_dict(f) for f in structure.liquids]
+    if liquids:
+        out["liquid"] = liquids
     return out
+
+
+def _ring_dict(r: RingFilling) -> dict:
+    d = {"kind": "ring", "node": r.node, "m": r.m, "k": r.k, "xi": r.xi, "zeta": r.zeta,
+         "R": r.R}  # fmt: skip
+    d.update({k: getattr(r, k) for k in ("J", "k2") if getattr(r, k)})
+    if r.name != f"ring_{r.node}":
+        d["name"] = r.name
+    return d
+
+
+def _fill_dict(f: LiquidFilling) -> dict:
+    d = {"kind": "continuum", "node": f.node}
+    d.update({k: getattr(f, k) for k in _FILL_UNITS})
+    if f.name != f"liquid_{f.node}":
+        d["name"] = f.name
+    return d
 
 
 def _point_dict(p: PointMass) -> dict:
