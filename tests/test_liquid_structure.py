@@ -7,6 +7,7 @@ exact ring of eq. (C5) written out by hand as a RingFilling in the structure's m
 whose eigenvalues numpy computes from M, C + Omega G and K(Omega) (no liquid blocks at all).
 """
 
+import itertools
 import math
 
 import numpy as np
@@ -107,7 +108,7 @@ def overhung():
     """A steel shaft on two anisotropic bearings with an overhung bowl (gyroscopic disk)."""
     nodes = {"A": 0.0, "m": 0.25, "B": 0.5, "c": 0.65, "bowl": 0.8}
     names = list(nodes)
-    shaft = [ShaftElement(a, b, d_out=0.06) for a, b in zip(names, names[1:], strict=False)]
+    shaft = [ShaftElement(a, b, d_out=0.06) for a, b in itertools.pairwise(names)]
     return Structure(
         nodes, shaft, disks=[Disk("bowl", m=12.0, Id=0.09, Ip=0.15)],
         bearings=[BearingElement("A", kxx=3e7, kyy=2e7, cxx=800.0),
@@ -169,11 +170,11 @@ def test_ring_stability_of_a_structure_is_the_largest_real_part_of_its_matrices(
 def test_bad_fillings_and_calls_are_refused_by_name():
     with pytest.raises(lr.ParameterError, match="filling_ratio"):
         LiquidFilling("a", **{**FILL, "filling_ratio": 1.0})
-    with pytest.raises(lr.ParameterError, match="mass .* or its density"):
+    with pytest.raises(lr.ParameterError, match=r"mass .* or its density"):
         LiquidFilling("a", radius=0.05, length=0.2, filling_ratio=0.5, viscosity=0.0)
     with pytest.raises(lr.ParameterError, match="disagree"):
         LiquidFilling("a", **FILL, mass=1.0)
-    with pytest.raises(lr.ParameterError, match="liquids\\[0\\].*unknown node 'z'"):
+    with pytest.raises(lr.ParameterError, match=r"liquids\[0\].*unknown node 'z'"):
         Structure({"a": 0.0}, (), point_masses=[PointMass("a", 1.0)],
                   bearings=[BearingElement("a", kxx=1.0)], liquids=[LiquidFilling("z", **FILL)],
                   planar=True)  # fmt: skip
@@ -238,3 +239,15 @@ def test_the_drawing_shows_the_fillings():
     hatched = [p for p in fig.axes[0].patches if isinstance(p, Rectangle) and p.get_hatch()]
     assert len(hatched) == 2  # the band above and below the axis
     assert math.isclose(hatched[0].get_width(), min(s.liquids[0].length, 0.2 * 0.8))
+
+
+def test_a_run_up_of_a_rotor_with_a_ring_says_the_engine_lacks_its_speed_terms():
+    """The ring's K(Omega) has Omega and Omega^2 terms; the engine takes constant matrices, so it
+    refuses the ring by name instead of freezing its stiffness at one speed."""
+    b = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
+    s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.05)],
+                  films=[lr.structure.FilmBearingStation("A", **b),
+                         lr.structure.FilmBearingStation("B", **b)],
+                  rings=[RingFilling("B", m=0.2, k=1e5, xi=1.0, zeta=0.5, R=0.03)])
+    with pytest.raises(lr.ParameterError, match=r"ring 'ring_B'.*changes with speed"):
+        lr.runup(s, f0=10.0, rate=1.0, t_end=0.1)

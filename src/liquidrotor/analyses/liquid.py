@@ -1,23 +1,33 @@
-"""Linear whirl stability of the balanced rotor with a liquid: continuous model or ring.
+"""Linear whirl stability of a balanced rotor with liquid fillings: continuous model or ring.
 
-The rotor's structure (Table 1 groups of its *empty* variant, time in sqrt(C/g), lengths in C)
-is joined to a liquid given as complex descriptor blocks (:mod:`liquidrotor.model.continuum`:
-inviscid potential flow or viscous collocation; :func:`liquidrotor.model.ring.ring_liquid_blocks`:
-the discrete ring). In complex coordinates z = x + i y (inertial frame) and v = z',
+Any rotor's structure (:class:`liquidrotor.structure.Structure`) is joined to liquids given as
+complex descriptor blocks (:mod:`liquidrotor.model.continuum`: inviscid potential flow or
+viscous collocation; :func:`liquidrotor.model.ring.ring_liquid_blocks`: the discrete ring), one
+per filled node. At a speed Omega the structure is linearised (:class:`LiquidSystem`): every
+film station is replaced by its coefficients at the static equilibrium under the filled
+rotor's weight (:func:`liquidrotor.structure.linearised`), a rigid station clamps its journal,
+and the first-order system of M q'' + (C + Omega G) q' + K(Omega) q = F is, with v = q',
 
-    z' = v
-    m_B v_B' = -k_D (z_B - z_D) + F_B            (journal; absent on rigid supports)
-    m_D v_D' = -d_a v_D - k_D (z_D - z_B) + F    (disk; F of the liquid, eq. C2)
-    E y' + e_v v_D' = A y                        (liquid)
+    q' = v,   M v' = -K q - (C + Omega G) v + sum_k B_k F_k,
+    E_k y_k' + e_v v_k' = A_k y_k                    (liquid k on its node's v_k = v_x + i v_y)
+    F_k = -(m_k - m_in) v_k' - f_E y_k' + f_A y_k    (eq. C2; m_in of the liquid already in M)
 
-The bearing force is the film's linearisation at the balanced rotor's static equilibrium
-(:func:`liquidrotor.bearing_coefficients`: F_B/(m g) = -K_bar x - D_bar x'/omega_bar, real
-2 x 2, anisotropic under the load), so with a film bearing the system is written in real
-coordinates (the complex blocks realified); on rigid supports it stays complex and the sign of
-Im(lambda) is the whirl direction. Gravity enters only through the journal's static
-eccentricity; the liquid does not feel it (section 2.3: "the balanced rotor without external
-force fields"). Eigenvalues are in units of sqrt(g/C) as in :mod:`.linear`; the whirl ratio is
-Im(lambda)/omega_bar, positive for forward whirl.
+in complex coordinates z = x + i y when the linear structure is isotropic (its matrices act on
+every (x, y) and (theta_x, theta_y) pair as complex numbers: rigid or isotropic supports; the
+sign of Im(lambda) is then the whirl direction), and otherwise in real coordinates with the
+liquid's blocks realified (anisotropic film coefficients under the load, or a beam's
+rotations). Rings (:class:`~liquidrotor.structure.RingFilling`) are in the structure's
+matrices; a :class:`~liquidrotor.structure.LiquidFilling` puts its mass in M (the statics and
+the rigid views) and its continuum blocks here.
+
+The paper's rotor is one such structure (:func:`liquidrotor.model.paper_structure.structure_of`
+of its empty variant, the liquid's mass on the disk), in Table 1's units of the empty rotor
+(masses in m_B + m_D, time in sqrt(C/g); a Dimensionless rotor is the Dimensional one of mass,
+clearance and gravity 1): eigenvalues in units of sqrt(g/C), speeds omega_bar, the whirl ratio
+Im(lambda)/omega_bar, positive for forward whirl. Gravity enters only through the journals'
+static eccentricity; the liquid does not feel it (section 2.3: "the balanced rotor without
+external force fields"). A general structure's eigenvalues are in 1/s, its speeds in rad/s
+(Hz or rpm at the edges).
 """
 
 from __future__ import annotations

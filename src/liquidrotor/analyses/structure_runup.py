@@ -463,6 +463,10 @@ def _model_and_start(structure, model, reduction, state0, omega0, omega_max, imb
     equilibrium at the start speed, or None to find it on the model)."""
     if model is not None and reduction is not None:
         raise ParameterError("runup: give a model or a reduction, not both")
+    if model is None and structure.rings:
+        raise ParameterError(f"runup: ring {structure.rings[0].name!r}: a liquid ring's "
+                             "stiffness changes with speed (Omega and Omega^2 terms), which "
+                             "the structure run-up engine does not carry yet")  # fmt: skip
     if model is None:
         K0, K1 = structure.matrices(omega0), structure.matrices(omega_max)
         if not (np.allclose(K1.K, K0.K, rtol=1e-12, atol=0.0)
