@@ -262,6 +262,31 @@ def _is_structure_dict(data) -> bool:
     return is_structure_dict(data)
 
 
+def _is_ross_dict(data) -> bool:
+    """Whether a parsed file is a ROSS rotor file (``ross.Rotor.save``'s TOML).
+
+    Parameters
+    ----------
+    data : dict
+        The parsed file.
+
+    Returns
+    -------
+    bool
+        True when it names a ``ross_version`` or holds ROSS's element tables
+        (``"ShaftElement_..."``, ``"DiskElement_..."``, ``"BearingElement_..."``).
+
+    Examples
+    --------
+    >>> _is_ross_dict({"ross_version": "1.5.0"}), _is_ross_dict({"dimensional": {}})
+    (True, False)
+    """
+    if not isinstance(data, dict) or "dimensional" in data or "dimensionless" in data:
+        return False
+    return "ross_version" in data or any(
+        isinstance(k, str) and k.split("_", 1)[0].endswith("Element") for k in data)
+
+
 def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless | Structure:
     """Read a rotor from a TOML file.
 
@@ -274,7 +299,8 @@ def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless | Structu
     -------
     Dimensional, Dimensionless or Structure
         The paper's rotor (``[dimensional]`` / ``[dimensionless]``), or a general rotor
-        (arrays of element tables, :mod:`liquidrotor.structure.toml_form`).
+        (arrays of element tables, :mod:`liquidrotor.structure.toml_form`, or a ROSS rotor
+        file, read as :func:`read_ross` reads it).
 
     Raises
     ------
@@ -290,6 +316,10 @@ def load_rotor(path: str | os.PathLike) -> Dimensional | Dimensionless | Structu
     True
     """
     data = read_toml(path, "rotor file")
+    if _is_ross_dict(data):
+        from .structure.ross import structure_from_ross
+
+        return structure_from_ross(data, str(path))
     if _is_structure_dict(data):
         from .structure.toml_form import structure_from_dict
 

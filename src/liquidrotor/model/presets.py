@@ -30,6 +30,11 @@ equivalent-mass rotor)
 
 The same rotor ships as a TOML file, :func:`paper_toml` (``liquidrotor preset`` writes
 a copy).
+
+Example general rotors ship as files of element tables too (:data:`EXAMPLES`,
+:func:`example_toml`; ``liquidrotor example`` lists them, and every command that takes a
+rotor file takes ``example:<name>``): Friswell et al.'s Example 5.9.1 on its springs and on
+two short journal bearings.
 """
 
 from __future__ import annotations
@@ -38,7 +43,7 @@ import math
 
 from .parameters import Dimensional
 
-__all__ = ["PAPER_FACTS", "paper", "paper_toml"]
+__all__ = ["EXAMPLES", "PAPER_FACTS", "example_toml", "paper", "paper_toml"]
 
 G = 9.81
 #: Numbers the text pins down (ERRATA.md), used by the preset and its tests.
@@ -124,3 +129,46 @@ def paper_toml():
     from importlib.resources import files
 
     return files("liquidrotor") / "data" / "paper.toml"
+
+
+#: The example general rotors shipped with the package: name -> (file, what it is).
+EXAMPLES = {
+    "friswell": ("friswell.toml", "Friswell et al., Example 5.9.1: two disks on a 1.5 m shaft "
+                 "in six Timoshenko elements, bearings of 1 MN/m"),
+    "friswell-journal": ("friswell_journal.toml", "the same rotor on two short journal "
+                         "bearings (D 100 mm, L 30 mm, c 0.1 mm, 0.1 Pa s)"),
+}
+
+
+def example_toml(name: str):
+    """Path of an example general rotor's TOML file shipped with the package.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`EXAMPLES` ("friswell", "friswell-journal").
+
+    Returns
+    -------
+    importlib.resources.abc.Traversable
+        The file in ``liquidrotor/data`` (read it with :func:`liquidrotor.load_rotor`).
+
+    Raises
+    ------
+    ParameterError
+        For an unknown name (with the closest one).
+
+    Examples
+    --------
+    >>> from liquidrotor import load_rotor
+    >>> s = load_rotor(example_toml("friswell"))
+    >>> len(s.shaft), len(s.disks), round(s.mass, 1)
+    (6, 2, 107.1)
+    """
+    from importlib.resources import files
+
+    from ..errors import check_keys
+
+    if name not in EXAMPLES:
+        check_keys("example", [str(name)], EXAMPLES, noun="example rotor")
+    return files("liquidrotor") / "data" / EXAMPLES[name][0]

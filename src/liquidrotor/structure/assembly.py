@@ -54,6 +54,8 @@ NODE_DOFS = ("x", "y", "theta_x", "theta_y")
 SUPPORT_DOFS = ("x", "y")
 #: Degrees of freedom of a node of a planar structure (and of a liquid ring).
 PLANAR_DOFS = ("x", "y")
+#: The gravity of a structure (:data:`liquidrotor.structure.GRAVITY` of the statics).
+GRAVITY_OPTIONS = ("across", "along", "off")
 
 
 @dataclass(frozen=True)
@@ -160,6 +162,10 @@ class Structure:
         Liquid rings on nodes (each adds its own two translations).
     planar : bool, optional
         Nodes with x and y only, no shaft elements (a lumped model: module docstring).
+    gravity : {"across", "along", "off"}, optional
+        The machine's gravity as its file states it: across the axis (a horizontal rotor,
+        along +x), along it (a vertical rotor) or off. The command line solves the statics
+        with it; the functions of this package take their own ``gravity`` argument.
 
     Raises
     ------
@@ -192,6 +198,7 @@ class Structure:
     dampers: tuple[Damper, ...] = ()
     rings: tuple[RingFilling, ...] = ()
     planar: bool = False
+    gravity: str = "across"
 
     def __post_init__(self) -> None:
         nodes = self.nodes
@@ -211,6 +218,9 @@ class Structure:
         put(self, "rings", _tuple("rings", self.rings, RingFilling))
         if not isinstance(self.planar, bool):
             raise ParameterError(f"Structure: planar must be True or False, got {self.planar!r}")
+        if self.gravity not in GRAVITY_OPTIONS:
+            raise ParameterError(f"Structure: gravity must be one of {GRAVITY_OPTIONS}, got "
+                                 f"{self.gravity!r}")  # fmt: skip
         self._validate()
 
     def _validate(self) -> None:

@@ -33,6 +33,16 @@ A structure file reads::
     [[support]]                  # name, m, kxx; optional kyy, cxx, cyy, m_y
     [[point_mass]]               # node, m; optional m_y
 
+    [[film]]                     # a nonlinear film bearing: node, R, B, C, eta; optional
+    node = "n0"                  # model (default "short"), link (a support), tag
+    model = "short"              # or "finite", "finite-reynolds", or a table of the model's
+    R = "50 mm"                  # fields: {model = "finite", cavitation = "reynolds"}
+    B = "30 mm"
+    C = "0.1 mm"
+    eta = "0.1 Pa*s"
+
+    gravity = "across"           # top level: "across" (default), "along" (vertical) or "off"
+
 Every number is SI (m, kg, kg m^2, N/m, N s/m, Pa, kg/m^3, rad/s for speeds, rad for a phase)
 or a string with its unit (``"10 um"``, ``"1 MN/m"``, ``"8000 rpm"``, ``"90 deg"``),
 converted by pint as the package's rotor parameters are. The axes are the package's (x down,
@@ -52,6 +62,7 @@ import pint
 from ..errors import ParameterError, check_keys
 from ..units import Q_, is_quantity, speed_to_hz, to_si
 from .assembly import Node, Structure
+from .film import FilmBearingStation
 from .masses import Disk, PointMass
 from .material import STEEL, Material
 from .shaft import ShaftElement
@@ -62,6 +73,8 @@ __all__ = ["TABLES", "is_structure_dict", "structure_from_dict", "structure_to_d
 #: The top-level keys of a structure file.
 TABLES = ("description", "nodes", "material", "shaft", "disk", "bearing", "support",
           "point_mass")  # fmt: skip
+TABLES += ("film",)
+TABLES += ("gravity",)
 
 _SHAFT_UNITS = {"d_out": "m", "d_in": "m", "d_out_right": "m", "d_in_right": "m"}
 _SHAFT_FLAGS = ("shear", "rotary_inertia", "gyroscopic")
@@ -71,10 +84,12 @@ _DISK_GEOMETRY = {"width": "m", "d_in": "m", "d_out": "m"}
 _SUPPORT_UNITS = {"m": "kg", "m_y": "kg", "kxx": "N/m", "kyy": "N/m", "cxx": "N*s/m",
                   "cyy": "N*s/m"}  # fmt: skip
 _POINT_UNITS = {"m": "kg", "m_y": "kg"}
+_FILM_UNITS = {"R": "m", "B": "m", "C": "m", "eta": "Pa*s"}
 _COEFF_UNITS = {k: ("N/m" if k[0] == "k" else "N*s/m") for k in COEFFICIENTS}
 #: Structure's list names -> the tables of the file.
 _LISTS = {"shaft": "shaft", "disks": "disk", "bearings": "bearing", "supports": "support",
           "point_masses": "point_mass"}  # fmt: skip
+_LISTS["films"] = "film"
 
 
 def is_structure_dict(data) -> bool:
@@ -255,7 +270,45 @@ def _simple(where: str, t: dict, cls, units: dict, required: tuple[str, ...]):
     return _build(where, lambda: cls(**kw))
 
 
-_REF = re.compile(r"^Structure: (shaft|disks|bearings|supports|point_masses)\[(\d+)\] ?")
+def _film_model(where: str, v):
+    """A film model: a name (a registered model or a command-line name) or a table."""
+    from ..bearings import CHOICES, choose_bearing
+    from ..bearings.base import bearing_from_dict, registered_models
+
+    if isinstance(v, str):
+        if v in CHOICES and v not in registered_models():
+            return choose_bearing(v)
+        if v not in registered_models():
+            check_keys(where, [v], sorted(set(registered_models()) | set(CHOICES)),
+                       noun="bearing model")  # fmt: skip
+        return bearing_from_dict({"model": v}, where)
+    return bearing_from_dict(_table(where, v), where)
+
+
+def _film(where: str, t: dict) -> FilmBearingStation:
+    check_keys(where, t, ["node", "model", "link", "tag", *_FILM_UNITS], ("node", *_FILM_UNITS))
+    kw = {}
+    for k, v in t.items():
+        if k in _FILM_UNITS:
+            kw[k] = _value(f"{where}.{k}", v, _FILM_UNITS[k])
+        elif k == "model":
+            kw[k] = _film_model(f"{where}.model", v)
+        else:
+            kw[k] = _name(f"{where}.{k}", v)
+    if "model" not in kw:
+        kw["model"] = _film_model(f"{where}.model", "short")
+    return _build(where, lambda: FilmBearingStation(**kw))
+
+
+def _gravity(source: str, v) -> str:
+    from .assembly import GRAVITY_OPTIONS
+
+    if not isinstance(v, str) or v not in GRAVITY_OPTIONS:
+        check_keys(f"{source}: gravity", [str(v)], GRAVITY_OPTIONS, noun="gravity")
+    return v
+
+
+_REF = re.compile(rf"^Structure: ({'|'.join(_LISTS)})\[(\d+)\] ?")
 
 
 def structure_from_dict(data: dict, source: str = "rotor") -> Structure:
@@ -311,8 +364,11 @@ right, rotary_inertia, shear, shear_method
                 for w, t in _elements(source, data, "support")]  # fmt: skip
     points = [_simple(w, t, PointMass, _POINT_UNITS, ("node", "m"))
               for w, t in _elements(source, data, "point_mass")]  # fmt: skip
+    films = [_film(w, t) for w, t in _elements(source, data, "film")]
+    gravity = _gravity(source, data.get("gravity", "across"))
     try:
-        return Structure(nodes, shaft, disks, bearings, supports, points)
+        return Structure(nodes, shaft, disks, bearings, supports, points, films=films,
+                         gravity=gravity)  # fmt: skip
     except ParameterError as exc:
         msg = str(exc)
         m = _REF.match(msg)
@@ -408,7 +464,8 @@ def structure_to_dict(structure: Structure) -> dict:
     -------
     dict
         ``nodes``, ``material`` (when a shaft element is not of the built-in steel),
-        ``shaft``, and ``disk``, ``bearing``, ``support``, ``point_mass`` when present.
+        ``shaft``, and ``disk``, ``bearing``, ``support``, ``point_mass``, ``film`` when
+        present, ``gravity`` when not "across".
 
     Raises
     ------
@@ -447,10 +504,39 @@ def structure_to_dict(structure: Structure) -> dict:
     for key, items, fn in (("disk", structure.disks, _disk_dict),
                            ("bearing", structure.bearings, _bearing_dict),
                            ("support", structure.supports, _support_dict),
-                           ("point_mass", structure.point_masses, _point_dict)):  # fmt: skip
+                           ("point_mass", structure.point_masses, _point_dict),
+                           ("film", structure.films, _film_dict)):  # fmt: skip
         if items:
             out[key] = [fn(e) for e in items]
+    if structure.gravity != "across":
+        out["gravity"] = structure.gravity
     return out
+
+
+def _film_dict(st: FilmBearingStation) -> dict:
+    d = {"node": st.node}
+    model = _film_model_dict(st)
+    if model != "short":
+        d["model"] = model
+    d.update({k: getattr(st, k) for k in _FILM_UNITS})
+    if st.link is not None:
+        d["link"] = st.link
+    if st.tag != f"film@{st.node}":
+        d["tag"] = st.tag
+    return d
+
+
+def _film_model_dict(st: FilmBearingStation):
+    """The model's name, or its table with the fields that differ from its defaults."""
+    m = st.model
+    table = m.to_dict()
+    try:  # the default instance, completed with this station's geometry
+        base = type(m)().complete(units="SI", B_over_R=st.B / st.R, R_over_C=st.R / st.C)
+        default = base.to_dict()
+    except (TypeError, ValueError):  # a model without defaults: every field is written
+        default = {"model": m.model}
+    extra = {k: v for k, v in table.items() if k != "model" and default.get(k) != v}
+    return {"model": m.model, **extra} if extra else m.model
 
 
 def _point_dict(p: PointMass) -> dict:
