@@ -12,7 +12,10 @@ take units (``300Hz``, ``18000rpm``; plain numbers are in ``--speed-unit``). See
   ``hysteresis``;
 * :mod:`.study_commands` - ``sweep``, ``reproduce``, ``bearing``, ``preset``;
 * :mod:`.liquid_commands` - ``liquid`` (the liquid from its physical data);
-* :mod:`.ross_commands` - ``convert-ross`` (a ROSS rotor file as our TOML form).
+* :mod:`.ross_commands` - ``convert-ross`` (a ROSS rotor file as our TOML form);
+* :mod:`.structure_commands` - ``modes``, ``stability``, ``equilibrium``, ``draw``,
+  ``example`` and the general-rotor halves of ``campbell``, ``unbalance``,
+  ``coefficients``, ``runup`` (any rotor file: element tables, ROSS, ``example:<name>``).
 
 A new command is a function decorated with ``@app.command()`` (``from .app import app``) in
 one of these modules or a new one imported below.
@@ -29,6 +32,7 @@ from . import (  # noqa: F401  (they register their commands)
     liquid_commands,
     ross_commands,
     runup_commands,
+    structure_commands,
     study_commands,
     views,
 )

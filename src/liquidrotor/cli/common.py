@@ -121,7 +121,8 @@ def add_row(t: Table, *cells) -> None:
 
 # ------------------------------------------------------------------ options
 RotorArg = Annotated[
-    Path | None, typer.Argument(help="Rotor TOML file; the built-in default rotor if omitted.")
+    Path | None, typer.Argument(help="Rotor TOML file (or example:<name>, see `liquidrotor "
+                                "example`); the built-in default rotor if omitted.")
 ]
 VariantOpt = Annotated[
     list[VariantName] | None,
@@ -203,12 +204,19 @@ def speed_help(what: str, default: str) -> str:
 
 
 # ------------------------------------------------------------------ rotor and units
-def load(path: Path | None, bearing=None):
-    """The rotor of the file (or the default rotor), with ``--bearing`` applied; exit 2 if bad."""
+def load(path: Path | None, bearing=None, general: bool = False):
+    """The rotor of the file (or the default rotor), with ``--bearing`` applied; exit 2 if bad.
+
+    ``example:<name>`` names a shipped example rotor. A general rotor (element tables or a
+    ROSS file) is returned only with ``general``; otherwise the command refuses it (exit 2).
+    """
     from ..bearings import choose_bearing
     from ..io import load_rotor
     from ..model import presets
 
+    if path is not None and str(path).startswith("example:"):
+        with checking():
+            path = presets.example_toml(str(path)[len("example:"):])
     if path is not None and not path.exists() and _looks_like_unit(str(path)):
         fail(f"rotor file not found: {path}; {str(path)!r} looks like a unit: write a number "
              f"and its unit together (300{path}, not 300 {path})")
@@ -217,10 +225,27 @@ def load(path: Path | None, bearing=None):
     except Exception as exc:  # any failure to read a user's file is an input error
         fail(exc if isinstance(exc, ParameterError | FileNotFoundError) else
              f"cannot read rotor file {path}: {type(exc).__name__}: {exc}")  # fmt: skip
+    if not hasattr(p, "is_filled"):  # a general rotor (liquidrotor.structure.Structure)
+        if not general:
+            fail(f"{_command()} cannot take a general rotor yet ({path} holds element tables "
+                 "or a ROSS model): it runs on the paper's Laval rotor ([dimensional] or "
+                 "[dimensionless]) only; general rotors run through modes, campbell, "
+                 "stability, unbalance, equilibrium, coefficients, draw and runup")
+        return p
     if bearing is None:
         return p
     with checking(f"--bearing {value(bearing)}: "):
         return p.replace(bearing=choose_bearing(value(bearing), like=p.bearing))
+
+
+def _command() -> str:
+    """The running command's name ("liquidrotor hysteresis"), for messages."""
+    try:
+        from typer._click.globals import get_current_context
+    except ImportError:  # a typer that uses click itself
+        from click import get_current_context
+    ctx = get_current_context(silent=True)
+    return ctx.command_path if ctx is not None else "this command"
 
 
 def _looks_like_unit(text: str) -> bool:

@@ -35,6 +35,7 @@ from .common import (
     seconds,
     variants,
 )
+from .structure_commands import is_general, not_for_general, runup_general
 
 #: Series per variant in a run-up file (positions, speeds, angles), for the size estimate.
 SERIES = 16
@@ -144,6 +145,9 @@ def runup(
     from ..units import check_scalar, parse_rate, parse_speed, speed_to_hz
 
     t_end = seconds(t_end, "--t-end")
+    g = load(rotor, general=True)
+    if is_general(g):
+        return _runup_general(g, locals())
     p = load(rotor, bearing)
     names = variants(p, variant)
     if not isinstance(p, Dimensional):
@@ -189,6 +193,29 @@ def runup(
         raise typer.Exit(EXIT_INTERRUPTED)
     if runs and len(empty) == len(runs):  # nothing asked for exists: a failed run
         raise typer.Exit(EXIT_FAILED)
+
+
+def _runup_general(s, kw: dict) -> None:
+    """The run-up of a general rotor: the paper's options refused, the speeds in Hz."""
+    from ..units import parse_rate, parse_speed, speed_to_hz
+
+    why = "a general rotor's stations are in its file"
+    not_for_general(**{"--bearing": (kw["bearing"], why),
+                       "--variant": (kw["variant"], "a general rotor has no variants"),
+                       "--snapshot": (kw["snapshot"], "not yet (the orbits are drawn at the end)"),
+                       "--contact": (kw["contact"], "not yet"),
+                       "--eps-contact": (kw["eps_contact"], "not yet"),
+                       "--jobs": (kw["jobs"], "a general rotor is one run")})  # fmt: skip
+    with checking():
+        q0 = parse_speed(kw["f0"], default="Hz", name="--f0")
+        if not hasattr(q0, "to"):
+            raise ParameterError(f"--f0 takes Hz, rpm or rad/s, got {kw['f0']!r}")
+        f0 = speed_to_hz(q0, "--f0")
+        rate = parse_rate(kw["rate"], name="--rate")
+        t_end = kw["t_end"]
+        if not (math.isfinite(t_end) and t_end > 0):
+            raise ParameterError(f"--t-end must be a time > 0 s, got {t_end!r}")
+    runup_general(s, t_end, f0, rate, kw["rtol"], kw["fs_out"], kw["fmt"], kw["out"])
 
 
 def with_contact(p, stiffness, damping, friction, min_film):

@@ -41,6 +41,13 @@ from .common import (
     variants,
 )
 from .linear_commands import speed_range
+from .structure_commands import (
+    campbell_general,
+    coefficients_general,
+    is_general,
+    not_for_general,
+    unbalance_general,
+)
 
 SpeedMin = Annotated[
     str | None, typer.Option("--speed-min", help=speed_help("Lowest speed", "omega_bar 0.5"))
@@ -75,6 +82,13 @@ def campbell(
     from ..analyses.campbell import stability_margin
 
     n = sized("--n", n)
+    if not np.isfinite(threshold):
+        fail(f"--threshold must be a finite log decrement, got {threshold!r}")
+    g = load(rotor, general=True)
+    if is_general(g):
+        not_for_general(**{"--bearing": (bearing, "a general rotor's stations are in its file"),
+                           "--variant": (variant, "a general rotor has no variants")})
+        return campbell_general(g, speed_min, speed_max, n, at, threshold, speed_unit, fmt, out)
     p, names, u = start(rotor, bearing, variant, speed_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
     at_w = [u.omega_bar(a, "--at") for a in at] if at else []
@@ -132,6 +146,12 @@ def unbalance(
     runup_file: Annotated[list[Path] | None, typer.Option(
         "--runup", help="Run-up file (runup_<variant>.nc) whose 1x order tracking is drawn "
         "beside (repeatable).")] = None,
+    imbalance: Annotated[list[str] | None, typer.Option(
+        "--imbalance", help="General rotor: an imbalance NODE:ME, m e in kg m or with a unit "
+        "(n2:1e-4, n2:'10 g*mm'; repeatable; default the disks' imbalances).")] = None,
+    node: Annotated[str | None, typer.Option(
+        "--node", help="General rotor: the node whose response is drawn (default the first "
+        "imbalance's).")] = None,
     speed_unit: SpeedUnitOpt = None,
     length_unit: LengthUnitOpt = None,
     fmt: FormatOpt = "png",
@@ -143,6 +163,20 @@ def unbalance(
     from ..units import parse_length
 
     n = sized("--n", n)
+    g = load(rotor, general=True)
+    if is_general(g):
+        why = "a general rotor's imbalances are its disks' (or --imbalance)"
+        not_for_general(**{"--bearing": (bearing, "a general rotor's stations are in its file"),
+                           "--variant": (variant, "a general rotor has no variants"),
+                           "--e-D": (e_d, why), "--runup": (runup_file, "not yet"),
+                           "--method": (None if value(method) == "both" else method,
+                                        "a general rotor's response is linear")})
+        if dof != "x_D":
+            fail("--dof applies to the paper's rotor: give --node for a general rotor")
+        return unbalance_general(g, speed_min, speed_max, n, imbalance, node, speed_unit,
+                                 fmt, out)  # fmt: skip
+    not_for_general(**{"--imbalance": (imbalance, "the paper's rotor takes --e-D"),
+                       "--node": (node, "the paper's rotor takes --dof")})
     p, names, u = start(rotor, bearing, variant, speed_unit, length_unit)
     lo, hi = speed_range(u, speed_min, speed_max, 0.5, 10.0)
     e = None
@@ -205,6 +239,11 @@ def coefficients(
     from ..analyses.coefficients import coefficient_table
 
     n = sized("--n", n)
+    g = load(rotor, general=True)
+    if is_general(g):
+        not_for_general(**{"--bearing": (bearing, "a general rotor's stations are in its file"),
+                           "--variant": (variant, "a general rotor has no variants")})
+        return coefficients_general(g, speed_min, speed_max, n, speed_unit, fmt, out)
     models = [value(b) for b in bearing] if bearing else [None]
     if "rigid" in models:
         fail("--bearing rigid: a rigid bearing holds the journal; it has no stiffness or "
