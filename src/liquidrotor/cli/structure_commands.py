@@ -360,7 +360,7 @@ def campbell_general(s, speed_min, speed_max, n, at, threshold, speed_unit, fmt,
             k = int(np.argmin(m.log_dec))
             add_row(t, u.speed(a), f"{m.whirl[k]}, {u.frequency(m.frequency[k])} "
                     f"({m.omega_d[k] / a:.3f}x)", f"{m.log_dec[k]:.4g}",
-                    "yes" if m.log_dec[k] > 0 else "NO",
+                    "yes" if m.log_dec[k] > -1e-9 else "NO",  # round-off of undamped modes
                     "above" if m.log_dec[k] >= threshold else "below")  # fmt: skip
     if at_w:
         console.print(t)
