@@ -43,6 +43,19 @@ COMMANDS: dict[str, list[str]] = {
     "liquid": ["liquid", "{tmp}/water.toml", "--n", "12", "--factor", "1.0", "--evaluations",
                "60", "--out", "{out}"],
     "bearing": ["bearing", "--b-over-r", "0.5", "--out", "{out}"],
+    "modes": ["modes", "example:friswell", "--speed", "4000rpm", "--out", "{out}"],
+    "stability": ["stability", "example:friswell-journal", "--speed-min", "1000rpm",
+                  "--speed-max", "3000rpm", "--n", "2", "--out", "{out}"],
+    "equilibrium": ["equilibrium", "example:friswell-journal", "--speed", "1500rpm", "--out",
+                    "{out}"],
+    "campbell-general": ["campbell", "example:friswell", "--speed-max", "4000rpm", "--n", "3",
+                         "--out", "{out}"],
+    "unbalance-general": ["unbalance", "example:friswell", "--imbalance", "n2:1e-4",
+                          "--speed-max", "3000rpm", "--n", "4", "--out", "{out}"],
+    "coefficients-general": ["coefficients", "example:friswell-journal", "--speed-min",
+                             "1000rpm", "--speed-max", "2000rpm", "--n", "2", "--out", "{out}"],
+    "runup-general": ["runup", "example:friswell-journal", "--t-end", "0.05", "--f0", "25",
+                      "--rate", "0", "--fs-out", "2000", "--out", "{out}"],
 }  # fmt: skip
 
 #: Inputs some commands read, written beside their output folder.
@@ -72,6 +85,14 @@ FILES: dict[str, tuple[str, str]] = {
     "continuum.nc": ("liquid", "continuum.nc"),
     "static_<model>.nc": ("bearing", "static_finite.nc"),
     "comparison.json": ("reproduce", "comparison.json"),
+    "modes.nc": ("modes", "modes.nc"),
+    "stability.nc": ("stability", "stability.nc"),
+    "equilibrium.nc": ("equilibrium", "equilibrium.nc"),
+    "campbell.nc": ("campbell-general", "campbell.nc"),
+    "unbalance.nc": ("unbalance-general", "unbalance.nc"),
+    "coefficients.nc": ("coefficients-general", "coefficients.nc"),
+    "coefficients.csv": ("coefficients-general", "coefficients.csv"),
+    "runup_structure.nc": ("runup-general", "runup_structure.nc"),
 }
 
 #: Produced through the Python API (the command has no option short enough for a build).
