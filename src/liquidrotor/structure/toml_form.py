@@ -42,6 +42,16 @@ A structure file reads::
     viscosity = "1 mPa s"
     density = 1000.0
 
+    [[film]]                     # a nonlinear film bearing: node, R, B, C, eta; optional
+    node = "n0"                  # model (default "short"), link (a support), tag
+    model = "short"              # or "finite", "finite-reynolds", or a table of the model's
+    R = "50 mm"                  # fields: {model = "finite", cavitation = "reynolds"}
+    B = "30 mm"
+    C = "0.1 mm"
+    eta = "0.1 Pa*s"
+
+    gravity = "across"           # top level: "across" (default), "along" (vertical) or "off"
+
 Every number is SI (m, kg, kg m^2, N/m, N s/m, Pa, kg/m^3, rad/s for speeds, rad for a phase)
 or a string with its unit (``"10 um"``, ``"1 MN/m"``, ``"8000 rpm"``, ``"90 deg"``),
 converted by pint as the package's rotor parameters are. The axes are the package's (x down,
@@ -61,6 +71,7 @@ import pint
 from ..errors import ParameterError, check_keys
 from ..units import Q_, is_quantity, speed_to_hz, to_si
 from .assembly import Node, Structure
+from .film import FilmBearingStation
 from .liquid import LiquidFilling
 from .masses import Disk, PointMass
 from .material import STEEL, Material
@@ -74,6 +85,8 @@ __all__ = ["TABLES", "is_structure_dict", "structure_from_dict", "structure_to_d
 TABLES = ("description", "nodes", "material", "shaft", "disk", "bearing", "support",
           "point_mass",
           "liquid")  # fmt: skip
+TABLES += ("film",)
+TABLES += ("gravity",)
 
 _SHAFT_UNITS = {"d_out": "m", "d_in": "m", "d_out_right": "m", "d_in_right": "m"}
 _SHAFT_FLAGS = ("shear", "rotary_inertia", "gyroscopic")
@@ -90,10 +103,12 @@ _FILL_UNITS = {"radius": "m", "length": "m", "filling_ratio": "", "viscosity": "
 _LIQUID_KINDS = {"ring": (RingFilling, _RING_UNITS, ("node", "m", "k", "xi", "zeta", "R")),
                  "continuum": (LiquidFilling, _FILL_UNITS,
                                ("node", "radius", "length", "filling_ratio", "viscosity"))}
+_FILM_UNITS = {"R": "m", "B": "m", "C": "m", "eta": "Pa*s"}
 _COEFF_UNITS = {k: ("N/m" if k[0] == "k" else "N*s/m") for k in COEFFICIENTS}
 #: Structure's list names -> the tables of the file.
 _LISTS = {"shaft": "shaft", "disks": "disk", "bearings": "bearing", "supports": "support",
           "point_masses": "point_mass"}  # fmt: skip
+_LISTS["films"] = "film"
 
 
 def is_structure_dict(data) -> bool:
@@ -274,8 +289,45 @@ def _simple(where: str, t: dict, cls, units: dict, required: tuple[str, ...]):
     return _build(where, lambda: cls(**kw))
 
 
-_REF = re.compile(r"^Structure: (shaft|disks|bearings|supports|point_masses|rings|liquids)"
-                  r"\[(\d+)\] ?")
+def _film_model(where: str, v):
+    """A film model: a name (a registered model or a command-line name) or a table."""
+    from ..bearings import CHOICES, choose_bearing
+    from ..bearings.base import bearing_from_dict, registered_models
+
+    if isinstance(v, str):
+        if v in CHOICES and v not in registered_models():
+            return choose_bearing(v)
+        if v not in registered_models():
+            check_keys(where, [v], sorted(set(registered_models()) | set(CHOICES)),
+                       noun="bearing model")  # fmt: skip
+        return bearing_from_dict({"model": v}, where)
+    return bearing_from_dict(_table(where, v), where)
+
+
+def _film(where: str, t: dict) -> FilmBearingStation:
+    check_keys(where, t, ["node", "model", "link", "tag", *_FILM_UNITS], ("node", *_FILM_UNITS))
+    kw = {}
+    for k, v in t.items():
+        if k in _FILM_UNITS:
+            kw[k] = _value(f"{where}.{k}", v, _FILM_UNITS[k])
+        elif k == "model":
+            kw[k] = _film_model(f"{where}.model", v)
+        else:
+            kw[k] = _name(f"{where}.{k}", v)
+    if "model" not in kw:
+        kw["model"] = _film_model(f"{where}.model", "short")
+    return _build(where, lambda: FilmBearingStation(**kw))
+
+
+def _gravity(source: str, v) -> str:
+    from .assembly import GRAVITY_OPTIONS
+
+    if not isinstance(v, str) or v not in GRAVITY_OPTIONS:
+        check_keys(f"{source}: gravity", [str(v)], GRAVITY_OPTIONS, noun="gravity")
+    return v
+
+
+_REF = re.compile(rf"^Structure: ({'|'.join([*_LISTS, 'rings', 'liquids'])})\[(\d+)\] ?")
 
 
 def _liquid(where: str, t: dict):
@@ -351,9 +403,11 @@ right, rotary_inertia, shear, shear_method
     fills = [e for e in liquids if isinstance(e, LiquidFilling)]
     at = {"rings": [i for i, e in enumerate(liquids) if isinstance(e, RingFilling)],
           "liquids": [i for i, e in enumerate(liquids) if isinstance(e, LiquidFilling)]}
+    films = [_film(w, t) for w, t in _elements(source, data, "film")]
+    gravity = _gravity(source, data.get("gravity", "across"))
     try:
-        return Structure(nodes, shaft, disks, bearings, supports, points, rings=rings,
-                         liquids=fills)  # fmt: skip
+        return Structure(nodes, shaft, disks, bearings, supports, points, films=films,
+                         rings=rings, liquids=fills, gravity=gravity)  # fmt: skip
     except ParameterError as exc:
         msg = str(exc)
         m = _REF.match(msg)
@@ -451,8 +505,9 @@ def structure_to_dict(structure: Structure) -> dict:
     -------
     dict
         ``nodes``, ``material`` (when a shaft element is not of the built-in steel),
-        ``shaft``, and ``disk``, ``bearing``, ``support``, ``point_mass``, ``liquid`` (rings,
-        then continuous fillings) when present.
+        ``shaft``, and ``disk``, ``bearing``, ``support``, ``point_mass``, ``film``,
+        ``liquid`` (rings, then continuous fillings) when present, ``gravity`` when not
+        "across".
 
     Raises
     ------
@@ -491,13 +546,16 @@ def structure_to_dict(structure: Structure) -> dict:
     for key, items, fn in (("disk", structure.disks, _disk_dict),
                            ("bearing", structure.bearings, _bearing_dict),
                            ("support", structure.supports, _support_dict),
-                           ("point_mass", structure.point_masses, _point_dict)):  # fmt: skip
+                           ("point_mass", structure.point_masses, _point_dict),
+                           ("film", structure.films, _film_dict)):  # fmt: skip
         if items:
             out[key] = [fn(e) for e in items]
     liquids = [_ring_dict(r) for r in structure.rings]
     liquids += [_fill_dict(f) for f in structure.liquids]
     if liquids:
         out["liquid"] = liquids
+    if structure.gravity != "across":
+        out["gravity"] = structure.gravity
     return out
 
 
@@ -516,6 +574,32 @@ def _fill_dict(f: LiquidFilling) -> dict:
     if f.name != f"liquid_{f.node}":
         d["name"] = f.name
     return d
+
+
+def _film_dict(st: FilmBearingStation) -> dict:
+    d = {"node": st.node}
+    model = _film_model_dict(st)
+    if model != "short":
+        d["model"] = model
+    d.update({k: getattr(st, k) for k in _FILM_UNITS})
+    if st.link is not None:
+        d["link"] = st.link
+    if st.tag != f"film@{st.node}":
+        d["tag"] = st.tag
+    return d
+
+
+def _film_model_dict(st: FilmBearingStation):
+    """The model's name, or its table with the fields that differ from its defaults."""
+    m = st.model
+    table = m.to_dict()
+    try:  # the default instance, completed with this station's geometry
+        base = type(m)().complete(units="SI", B_over_R=st.B / st.R, R_over_C=st.R / st.C)
+        default = base.to_dict()
+    except (TypeError, ValueError):  # a model without defaults: every field is written
+        default = {"model": m.model}
+    extra = {k: v for k, v in table.items() if k != "model" and default.get(k) != v}
+    return {"model": m.model, **extra} if extra else m.model
 
 
 def _point_dict(p: PointMass) -> dict:
