@@ -163,16 +163,13 @@ class Structure:
         Liquid rings on nodes (each adds its own two translations).
     planar : bool, optional
         Nodes with x and y only, no shaft elements (a lumped model: module docstring).
-<<<<<<< HEAD
     liquids : sequence of LiquidFilling, optional
         Continuous liquid fillings at nodes: their mass rides on the node's translations in
         M; :func:`liquidrotor.continuum_stability` adds their dynamics.
-=======
     gravity : {"across", "along", "off"}, optional
         The machine's gravity as its file states it: across the axis (a horizontal rotor,
         along +x), along it (a vertical rotor) or off. The command line solves the statics
         with it; the functions of this package take their own ``gravity`` argument.
->>>>>>> wt-cli
 
     Raises
     ------
@@ -205,11 +202,8 @@ class Structure:
     dampers: tuple[Damper, ...] = ()
     rings: tuple[RingFilling, ...] = ()
     planar: bool = False
-<<<<<<< HEAD
     liquids: tuple[LiquidFilling, ...] = ()
-=======
     gravity: str = "across"
->>>>>>> wt-cli
 
     def __post_init__(self) -> None:
         nodes = self.nodes
