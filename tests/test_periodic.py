@@ -129,7 +129,7 @@ def test_radau_flow_is_fifth_order_and_its_derivative_exact():
     xp = oscillator_steady_state(w0, zeta, F)
     z_exact = xp + Phi @ (z0 - xp)
     errs, errs_M = [], []
-    midx = np.array([0, 1, 0, 1])
+    midx = np.array([[0, 1], [0, 1]])
     for ns in (20, 40, 80):
         out, M, meas = np.empty(2), np.empty((2, 2)), np.zeros(2)
         assert flow(z0, 0.0, 2 * math.pi, ns, args, True, out, M, meas, midx, 0) == 0

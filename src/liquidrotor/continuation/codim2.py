@@ -72,8 +72,8 @@ class TwoParameterProblem:
         (l1, l2) -> the ``args`` tuple of ``rhs``.
     names : tuple of str
         The two parameters' names (the first is continued on the branch).
-    measure_index : tuple of int
-        State indices of the two amplitude measures.
+    measure_index : sequence of int pairs
+        The flow's amplitude measures (see :class:`~.shooting.ForcedProblem`).
     outside_message : str
         What a nonzero status of ``rhs`` means.
     flow : callable, optional
@@ -89,7 +89,7 @@ class TwoParameterProblem:
     n: int
     make_args: object
     names: tuple[str, str]
-    measure_index: tuple = (0, 1, 2, 3)
+    measure_index: tuple | None = None
     outside_message: str = "the right-hand side left its domain"
     flow: object = None
     second_order: bool = False

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from .flow import generic_flow
+from .flow import generic_flow, measure_pairs
 from .iterator import ContinuationProblem, Evaluation
 from .results import BranchPoint
 from .shooting import ShootingError, checked_record, default_record, sorted_multipliers
@@ -57,7 +57,7 @@ class AutonomousProblem:
     n: int
     make_args: object
     parameter: str = "lambda"
-    measure_index: tuple = (0, 1, 2, 3)
+    measure_index: tuple | None = None
     outside_message: str = "the right-hand side left its domain"
     flow: object = None
     second_order: bool = False
@@ -79,7 +79,7 @@ class AutonomousProblem:
         zs : numpy.ndarray
             The state at the section, shape (1, n).
         peaks : numpy.ndarray
-            The flow's two maxima over the cycle.
+            The flow's maxima over the cycle (one per pair of ``measure_index``).
 
         Returns
         -------
@@ -114,8 +114,8 @@ class AutonomousProblem:
         args = self.make_args(lam) if args is None else args
         out = np.empty(self.n)
         M = np.empty((self.n, self.n)) if want_M else np.empty((1, 1))
-        meas = np.zeros(2)
-        midx = np.array(self.measure_index, dtype=np.int64)
+        midx = measure_pairs(self.measure_index, self.n)
+        meas = np.zeros(midx.shape[0])
         st = self.flow(np.ascontiguousarray(z0, dtype=float), 0.0, float(T), int(nsteps), args,
                        want_M, out, M, meas, midx, self.half)  # fmt: skip
         if st == 2:

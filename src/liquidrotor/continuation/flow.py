@@ -36,7 +36,7 @@ import math
 import numba as nb
 import numpy as np
 
-__all__ = ["flow", "generic_flow"]
+__all__ = ["flow", "generic_flow", "measure_pairs"]
 
 
 @nb.njit(cache=False, inline="always")
@@ -45,6 +45,36 @@ def copy_matrix(src, dst):
     for r in range(src.shape[0]):
         for s in range(src.shape[1]):
             dst[r, s] = src[r, s]
+
+
+@nb.njit(cache=False, inline="always")
+def _peak_of(z, midx, r):
+    """hypot of pair r of ``midx`` at z: (a, b), or (a, b, c, d) for hypot(z_a - z_c, z_b - z_d)
+    (an index -1 in the last two columns: nothing subtracted)."""
+    a = z[midx[r, 0]]
+    b = z[midx[r, 1]]
+    if midx.shape[1] >= 4:
+        if midx[r, 2] >= 0:
+            a -= z[midx[r, 2]]
+        if midx[r, 3] >= 0:
+            b -= z[midx[r, 3]]
+    return math.hypot(a, b)
+
+
+@nb.njit(cache=False, inline="always")
+def peaks_start(z, measures, midx):
+    """measures[r] = the peak of pair r at the first state (loops, no slice assignment)."""
+    for r in range(midx.shape[0]):
+        measures[r] = _peak_of(z, midx, r)
+
+
+@nb.njit(cache=False, inline="always")
+def peaks_update(z, measures, midx):
+    """measures[r] = max(measures[r], the peak of pair r at z)."""
+    for r in range(midx.shape[0]):
+        v = _peak_of(z, midx, r)
+        if v > measures[r]:
+            measures[r] = v
 
 
 @nb.njit(cache=False, inline="always")
@@ -70,8 +100,10 @@ def flow(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx
     """RK4 flow z(tau1) of z(tau0) = z0 and (if want_M) its derivative M = dz(tau1)/dz0.
 
     ``rhs(tau, z, args, dz, jac, want_jac) -> status`` is a compiled right-hand side.
-    ``measures`` receives max hypot(z[midx[0]], z[midx[1]]) and max hypot(z[midx[2]],
-    z[midx[3]]) over the step points (for the rotor: journal eccentricity and disk radius).
+    ``midx`` is an (m, 2) int64 array of index pairs (or (m, 4): a pair and the pair
+    subtracted from it, -1 for none); ``measures`` (length m) receives for every pair r the
+    max over the step points of hypot(z[midx[r, 0]], z[midx[r, 1]]) (for the paper's rotor:
+    the journal's eccentricity and the disk's radius; for a structure: per station and disk).
     ``half``: 0, or n/2 for a second-order system (see the module docstring). Returns 0, or the
     right-hand side's nonzero status (e.g. 1: the rotor's journal left the bearing model's
     domain). Inlined into its callers (a cached specialisation must not pass ``rhs`` on as a
@@ -87,8 +119,7 @@ def flow(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx
     Phi = np.eye(m)
     P = np.empty((4, m, m))
     Pt = np.empty((m, m))
-    m_eps = math.hypot(z[midx[0]], z[midx[1]])
-    m_disk = math.hypot(z[midx[2]], z[midx[3]])
+    peaks_start(z, measures, midx)
     tau = tau0
     for _ in range(nsteps):
         for s in range(4):
@@ -116,17 +147,61 @@ def flow(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx
                     Phi[i, j] += h / 6.0 * (P[0, i, j] + 2.0 * P[1, i, j] + 2.0 * P[2, i, j]
                                             + P[3, i, j])  # fmt: skip
         tau += h
-        m_eps = max(m_eps, math.hypot(z[midx[0]], z[midx[1]]))
-        m_disk = max(m_disk, math.hypot(z[midx[2]], z[midx[3]]))
+        peaks_update(z, measures, midx)
     for i in range(n):
         z_out[i] = z[i]
     if want_M:
         for i in range(n):
             for j in range(n):
                 M_out[i, j] = Phi[i, j]
-    measures[0] = m_eps
-    measures[1] = m_disk
     return 0
+
+
+def measure_pairs(index, n: int | None = None) -> np.ndarray:
+    """The flow's measure pairs as a C-contiguous (m, 2) or (m, 4) int64 array.
+
+    Parameters
+    ----------
+    index : sequence of int or of pairs, or None
+        Pairs of state indices ((i0, i1), (i2, i3), ...), rows of four (a pair and the pair
+        subtracted from it, -1 for none), or a flat sequence of an even length read as pairs
+        (the older form ``(0, 1, 2, 3)``: two pairs). None: (0, 1, 2, 3) on four states or
+        more, else the pair (0, 1) (or (0, 0) on one state).
+    n : int, optional
+        The number of states: indices must lie below it.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (m, 2) or (m, 4), m >= 1.
+
+    Raises
+    ------
+    ValueError
+        For an empty index, an odd flat length, rows that are not 2 or 4 long, or an index
+        that is not a state.
+
+    Examples
+    --------
+    >>> measure_pairs((0, 1, 2, 3)).tolist()
+    [[0, 1], [2, 3]]
+    >>> measure_pairs([(4, 5, 0, 1)]).shape
+    (1, 4)
+    """
+    if index is None:
+        m = 1 if n is None else int(n)
+        index = (0, 1, 2, 3) if m >= 4 else (0, min(1, m - 1))
+    a = np.array(index, dtype=np.int64)
+    if a.ndim == 1:
+        if a.size == 0 or a.size % 2:
+            raise ValueError(f"measure index: need pairs of state indices, got {index!r}")
+        a = a.reshape(-1, 2)
+    if a.ndim != 2 or a.shape[0] < 1 or a.shape[1] not in (2, 4):
+        raise ValueError(f"measure index: need rows of 2 (or 4) state indices, got {index!r}")
+    low = a[:, :2].min() if a.shape[1] == 2 else min(a[:, :2].min(), a[:, 2:].min() + 1)
+    if low < 0 or (n is not None and a.max() >= int(n)):
+        raise ValueError(f"measure index {index!r}: not state indices of {n} states")
+    return np.ascontiguousarray(a)
 
 
 class generic_flow:  # noqa: N801 - used like a function

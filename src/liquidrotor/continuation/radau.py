@@ -29,7 +29,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .flow import copy_matrix
+from .flow import copy_matrix, peaks_start, peaks_update
 
 __all__ = ["flow_radau", "generic_radau_flow"]
 
@@ -206,8 +206,7 @@ def flow_radau(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures
             np.empty(m3), np.empty((m, m)), np.empty((m, m)))  # fmt: skip
     Z = work[0]
     Phi = np.eye(m)
-    m_eps = math.hypot(z[midx[0]], z[midx[1]])
-    m_disk = math.hypot(z[midx[2]], z[midx[3]])
+    peaks_start(z, measures, midx)
     tau = tau0
     for _ in range(nsteps):
         st = _stages(rhs, tau, h, z, args, work)
@@ -220,16 +219,13 @@ def flow_radau(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures
         for r in range(n):
             z[r] += Z[2, r]
         tau += h
-        m_eps = max(m_eps, math.hypot(z[midx[0]], z[midx[1]]))
-        m_disk = max(m_disk, math.hypot(z[midx[2]], z[midx[3]]))
+        peaks_update(z, measures, midx)
     for i in range(n):
         z_out[i] = z[i]
     if want_M:
         for i in range(n):
             for j in range(n):
                 M_out[i, j] = Phi[i, j]
-    measures[0] = m_eps
-    measures[1] = m_disk
     return 0
 
 

@@ -16,12 +16,12 @@ strongly unstable orbits); the monodromy is the product of the segment matrices.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from ..limits import MAX_SEGMENTS, check_size
-from .flow import generic_flow
+from .flow import generic_flow, measure_pairs
 
 __all__ = [
     "ForcedProblem",
@@ -73,9 +73,12 @@ class ForcedProblem:
         lambda -> the ``args`` tuple of ``rhs``.
     parameter : str
         Name of lambda.
-    measure_index : tuple of 4 int
-        State indices of the flow's two peaks over the orbit, max hypot(z[i0], z[i1]) and max
-        hypot(z[i2], z[i3]) (what :attr:`record` receives as ``peaks``).
+    measure_index : sequence of int pairs
+        The flow's peaks over the orbit: per pair (i, j), max hypot(z[i], z[j]) (what
+        :attr:`record` receives as ``peaks``); rows of four (i, j, k, l) measure
+        hypot(z[i] - z[k], z[j] - z[l]) (-1: nothing subtracted). A flat tuple is read as
+        pairs: (0, 1, 2, 3) is two peaks (the default None: that on four states or more, else
+        the pair (0, 1)).
     omega_of : callable
         lambda -> the speed reported by the default record (``omega_bar``).
     guess : callable, optional
@@ -92,7 +95,7 @@ class ForcedProblem:
     record : callable, optional
         What a point records (as BifurcationKit's ``record_from_solution``):
         ``record(lam, zs, peaks) -> dict`` of named floats, with ``zs`` the shooting states
-        (segments, n) and ``peaks`` the flow's two maxima (see ``measure_index``). Every
+        (segments, n) and ``peaks`` the flow's maxima (one per pair of ``measure_index``). Every
         branch point and bifurcation carries it (``BranchPoint.record``); default
         :func:`default_record`.
     segments : int
@@ -118,7 +121,7 @@ class ForcedProblem:
     n: int
     make_args: object
     parameter: str = "lambda"
-    measure_index: tuple = (0, 1, 2, 3)
+    measure_index: tuple | None = None
     omega_of: object = None
     guess: object = None
     outside_message: str = "the right-hand side left its domain"
@@ -132,6 +135,7 @@ class ForcedProblem:
     def __post_init__(self) -> None:
         if self.flow is None:
             object.__setattr__(self, "flow", generic_flow(self.rhs))
+        object.__setattr__(self, "_pairs", measure_pairs(self.measure_index, self.n))
         if int(self.periods) < 1:
             raise ValueError(f"periods must be >= 1, got {self.periods!r}")
         if int(self.segments) < 1:
@@ -145,6 +149,11 @@ class ForcedProblem:
     def half(self) -> int:
         """Number of coordinates q of a second-order system z = (q, q'); 0 otherwise."""
         return self.n // 2 if self.second_order else 0
+
+    @property
+    def measure_pairs(self) -> np.ndarray:
+        """``measure_index`` as the flow's (m, 2) or (m, 4) int64 array of pairs."""
+        return self._pairs
 
     @property
     def period(self) -> float:
@@ -183,7 +192,7 @@ class ForcedProblem:
         zs : numpy.ndarray
             Shooting states, shape (segments, n).
         peaks : numpy.ndarray
-            The flow's two maxima over the orbit (see ``measure_index``).
+            The flow's maxima over the orbit (one per pair of ``measure_index``).
 
         Returns
         -------
@@ -313,7 +322,7 @@ def default_record(omega_bar: float, peaks) -> dict:
     omega_bar : float
         The speed (a model problem's parameter itself).
     peaks : sequence of float
-        The flow's two maxima over the orbit.
+        The flow's maxima over the orbit (the first two are recorded; NaN where missing).
 
     Returns
     -------
@@ -324,8 +333,8 @@ def default_record(omega_bar: float, peaks) -> dict:
     >>> default_record(2.0, [0.5, 0.1])
     {'omega_bar': 2.0, 'max_eps': 0.5, 'max_disk': 0.1}
     """
-    return {"omega_bar": float(omega_bar), "max_eps": float(peaks[0]),
-            "max_disk": float(peaks[1])}  # fmt: skip
+    first = [float(peaks[k]) if k < len(peaks) else math.nan for k in (0, 1)]
+    return {"omega_bar": float(omega_bar), "max_eps": first[0], "max_disk": first[1]}
 
 
 def checked_record(rec) -> dict:
@@ -353,11 +362,16 @@ class PeriodicOrbit:
     multipliers : numpy.ndarray
         Floquet multipliers, by descending modulus.
     max_eps, max_disk : float
-        Amplitude measures over the orbit (rotor: journal eccentricity, disk radius / C).
+        Amplitude measures over the orbit (the first two peaks; rotor: journal eccentricity,
+        disk radius / C; NaN for a problem with fewer).
     newton_iterations, nsteps : int
         Newton iterations and RK4 steps per period.
     residual : float
         max |x(2 pi) - x(0)| at convergence.
+    record : dict
+        What the problem records at the orbit (its ``record`` hook).
+    peaks : numpy.ndarray
+        The flow's maxima over the orbit, one per pair of ``measure_index``.
 
     Examples
     --------
@@ -377,6 +391,8 @@ class PeriodicOrbit:
     newton_iterations: int
     nsteps: int
     residual: float
+    record: dict = field(default_factory=dict, compare=False)
+    peaks: np.ndarray = field(default_factory=lambda: np.zeros(0), compare=False, repr=False)
 
     @property
     def stable(self) -> bool:
@@ -393,10 +409,10 @@ def shooting_residual(problem: ForcedProblem, zs, lam, nsteps, want_M=True, args
     m, n = zs.shape
     F = np.empty((m, n))
     Ms = np.empty((m, n, n)) if want_M else np.empty((m, 1, 1))
-    meas = np.zeros(2)
-    worst = np.zeros(2)
+    midx = problem.measure_pairs
+    meas = np.zeros(midx.shape[0])
+    worst = np.zeros(midx.shape[0])
     seg = max(1, nsteps // m)
-    midx = np.array(problem.measure_index, dtype=np.int64)
     T = problem.period
     for j in range(m):
         zout = np.empty(n)
@@ -457,8 +473,8 @@ def simulate_periods(problem: ForcedProblem, lam, z0, periods: int, nsteps: int,
     args = problem.args(lam)
     z = np.array(z0, dtype=float)
     out = np.empty_like(z)
-    meas = np.zeros(2)
-    midx = np.array(problem.measure_index, dtype=np.int64)
+    midx = problem.measure_pairs
+    meas = np.zeros(midx.shape[0])
     rows = [z.copy()] if record else None
     for k in range(periods):
         st = problem.flow(z, TWO_PI * k, TWO_PI * (k + 1), nsteps, args, False, out,
@@ -478,8 +494,8 @@ def spread(problem: ForcedProblem, lam, z0, segments, nsteps) -> np.ndarray:
     """Multiple-shooting start: integrate a state at tau = 0 over the first segments."""
     zs = [np.array(z0, dtype=float)]
     args = problem.args(lam)
-    meas = np.zeros(2)
-    midx = np.array(problem.measure_index, dtype=np.int64)
+    midx = problem.measure_pairs
+    meas = np.zeros(midx.shape[0])
     T = problem.period
     for j in range(segments - 1):
         out = np.empty_like(zs[0])
@@ -571,9 +587,11 @@ def solve_periodic(
         if float(np.abs(dz).max()) < tol and res < 1e3 * tol:
             F, Ms, meas = shooting_residual(problem, zs, lam, nsteps)
             M = monodromy_of(Ms)
+            first = [float(meas[k]) if k < meas.size else math.nan for k in (0, 1)]
             return PeriodicOrbit(
-                float(lam), problem.omega(lam), zs, M, sorted_multipliers(M), float(meas[0]),
-                float(meas[1]), it, nsteps, float(np.abs(F).max()),
+                float(lam), problem.omega(lam), zs, M, sorted_multipliers(M), first[0],
+                first[1], it, nsteps, float(np.abs(F).max()), problem.recorded(lam, zs, meas),
+                meas.copy(),
             )  # fmt: skip
     raise ShootingError(
         f"Newton did not converge in {max_iter} iterations at {problem.parameter} = {lam:.10g} "
