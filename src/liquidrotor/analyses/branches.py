@@ -53,11 +53,15 @@ def continue_periodic(
     """Continue the forced periodic solution over a parameter range and locate its bifurcations.
 
     The 2 pi-periodic response to the imbalance (eq. 15a) by shooting, continued by
-    pseudo-arclength; LP, PD and NS points are located and their normal forms computed.
+    pseudo-arclength; LP, PD and NS points are located and their normal forms computed. A
+    finite-element rotor (:class:`~liquidrotor.structure.Structure` or
+    :class:`~liquidrotor.structure.ReducedModel`) runs through
+    :func:`~liquidrotor.analyses.structure_periodic.continue_periodic_structure` (speeds in
+    Hz, ``imbalances=[...]``; a :class:`~.structure_periodic.StructureBranch`).
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless, Structure or ReducedModel
         The rotor (with its imbalance).
     omega_min, omega_max : float or pint.Quantity
         Range of the continuation parameter (omega_bar by default; speeds may be Hz, rpm,
@@ -99,6 +103,15 @@ def continue_periodic(
     >>> br.status, [(b.kind, round(b.omega, 1)) for b in br.bifurcations]
     ('completed', [('PD', 3.9), ('PD', 4.2)])
     """
+    from ..structure import ReducedModel, Structure
+
+    if isinstance(p, (Structure, ReducedModel)):  # a finite-element rotor: speeds in Hz
+        from .structure_periodic import continue_periodic_structure
+
+        if parameter != "omega_bar" or omega_bar is not None:
+            raise ParameterError("a structure's branch is continued in its speed (Hz) only")
+        return continue_periodic_structure(p, omega_min, omega_max, start=start, options=options,
+                                           progress=progress, direction=direction, **option_kw)
     omega_min, omega_max = omega_bar_range(p, omega_min, omega_max)  # Hz, rpm quantities too
     if parameter == "omega_bar" and not omega_min > 0:
         raise ParameterError(f"omega_min must be > 0, got {omega_min!r}")

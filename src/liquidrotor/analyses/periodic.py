@@ -143,14 +143,19 @@ def find_periodic_orbit(
 
     The fixed point x(2 pi) = x(0) of the period map of eq. (15a) (the forcing is the
     imbalance, m_e rho omega_bar^2), by Newton's method on the compiled RK4 flow with its
-    exact variational equations.
+    exact variational equations. A finite-element rotor (a
+    :class:`~liquidrotor.structure.Structure` or a
+    :class:`~liquidrotor.structure.ReducedModel`) runs through
+    :func:`~liquidrotor.analyses.structure_periodic.find_periodic_orbit_structure` (speed in
+    Hz, ``imbalances=[...]``).
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless, Structure or ReducedModel
         The rotor (with its imbalance).
     omega_bar : float or pint.Quantity
-        Speed omega sqrt(C/g) (> 0), or Hz, rpm, rad/s for a Dimensional rotor.
+        Speed omega sqrt(C/g) (> 0), or Hz, rpm, rad/s for a Dimensional rotor (a structure:
+        Hz, or a quantity).
     z_guess : array, optional
         State at tau = 0, or (segments, n) shooting states; default the balanced
         rotor's equilibrium (settled over ``settle_periods`` periods if given).
@@ -177,6 +182,12 @@ def find_periodic_orbit(
     >>> orb.stable, orb.residual < 1e-10
     (True, True)
     """
+    from ..structure import ReducedModel, Structure
+
+    if isinstance(p, (Structure, ReducedModel)):  # a finite-element rotor: speeds in Hz
+        from .structure_periodic import find_periodic_orbit_structure
+
+        return find_periodic_orbit_structure(p, omega_bar, z_guess=z_guess, **kw)
     w = float(speed_to_omega_bar(omega_bar, *rotor_scales(p), "omega_bar"))  # or Hz, rpm
     if not (math.isfinite(w) and w > 0):
         raise ParameterError(f"omega_bar must be a finite number > 0, got {omega_bar!r}")

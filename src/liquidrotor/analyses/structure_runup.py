@@ -539,6 +539,32 @@ def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup
     if not stations:
         raise ParameterError("runup: the structure has no FilmBearingStation (a linear rotor's "
                              "response is unbalance_response)")  # fmt: skip
+    params, eps_stop, disks = structure_params(structure, model, prof.breaks, prof.coefs,
+                                               opts.eps_contact, imbalances)  # fmt: skip
+    n = model.n
+    if opts.atol is None:
+        c_min = min(st.C for st in stations)
+        z = structure.positions.values()
+        length = max(z) - min(z)
+        scale = np.array([c_min / length if d.split(".")[-1].startswith("theta") else c_min
+                          for d in model.dofs])  # fmt: skip
+        if model.T is not None:  # a modal coordinate: per the largest translation it moves
+            tr = [i for i, d in enumerate(structure.dofs) if d.split(".")[-1] in ("x", "y")]
+            big = np.abs(model.T[tr]).max(axis=0)
+            modal = np.array([d.startswith("mode") for d in model.dofs]) & (big > 0.0)
+            scale[modal] = c_min / big[modal]
+        atol = opts.rtol * np.concatenate([scale, scale * max(omega_max, 1.0)])
+    else:
+        atol = np.broadcast_to(np.asarray(opts.atol, dtype=float), (2 * n,)).copy()
+    return _Setup(model, prof, opts, t_end, atol, omega_max, np.array(eps_stop), disks, params)
+
+
+def structure_params(structure: Structure, model: RunupModel, breaks, coefs, eps_contact,
+                     imbalances) -> tuple[StructureRunupParams, list, tuple]:  # fmt: skip
+    """The compiled record of a model's equations (stations, imbalances, observed disks) at
+    the speed profile (breaks, coefs); (record, eps_stop per station, observed disk nodes).
+    Shared by the run-up and the forced periodic problem (:mod:`.structure_periodic`)."""
+    stations = model.stations
     codes, datas, eps_stop = [], [], []
     for st in stations:
         if st.pinned:
@@ -549,15 +575,15 @@ def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup
         codes.append(code.code)
         datas.append(data)
         lim = st.model.eps_limit
-        if opts.eps_contact is not None:
-            if opts.eps_contact > lim:
-                raise ParameterError(f"eps_contact = {opts.eps_contact:g} lies beyond the "
+        if eps_contact is not None:
+            if eps_contact > lim:
+                raise ParameterError(f"eps_contact = {eps_contact:g} lies beyond the "
                                      f"domain of station {st.tag!r} ({st.model.model}, eps up "
                                      f"to {lim:g})")  # fmt: skip
-            lim = opts.eps_contact
+            lim = eps_contact
         eps_stop.append(lim)
     family = ClosedFormCode(0) if all(c in CLOSED_FORM for c in codes) else KernelCode(0)
-    width = max(d.size for d in datas)
+    width = max((d.size for d in datas), default=1)
     bdata = np.zeros((len(datas), width))
     for k, d in enumerate(datas):
         bdata[k, : d.size] = d
@@ -581,7 +607,7 @@ def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup
     Li = np.linalg.inv(L)
     minv = Li.T @ Li  # M^-1 from the Cholesky factor, once
     params = StructureRunupParams(
-        prof.breaks, prof.coefs, minv, -minv @ model.K, -minv @ model.C, -minv @ model.G,
+        breaks, coefs, minv, -minv @ model.K, -minv @ model.C, -minv @ model.G,
         minv @ model.f_gravity, jdof, sdof, np.array(codes, dtype=np.int64), bdata,
         np.array([st.scale for st in stations]), np.array([st.C for st in stations]),
         np.array(eps_stop, dtype=float), family, idof,
@@ -589,22 +615,7 @@ def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup
                                                                 dtype=float),
         ddof, np.empty((0, 0)),
     )  # fmt: skip
-    n = model.n
-    if opts.atol is None:
-        c_min = min(st.C for st in stations)
-        z = structure.positions.values()
-        length = max(z) - min(z)
-        scale = np.array([c_min / length if d.split(".")[-1].startswith("theta") else c_min
-                          for d in model.dofs])  # fmt: skip
-        if model.T is not None:  # a modal coordinate: per the largest translation it moves
-            tr = [i for i, d in enumerate(structure.dofs) if d.split(".")[-1] in ("x", "y")]
-            big = np.abs(model.T[tr]).max(axis=0)
-            modal = np.array([d.startswith("mode") for d in model.dofs]) & (big > 0.0)
-            scale[modal] = c_min / big[modal]
-        atol = opts.rtol * np.concatenate([scale, scale * max(omega_max, 1.0)])
-    else:
-        atol = np.broadcast_to(np.asarray(opts.atol, dtype=float), (2 * n,)).copy()
-    return _Setup(model, prof, opts, t_end, atol, omega_max, np.array(eps_stop), disks, params)
+    return params, eps_stop, disks
 
 
 def _given_state(setup: _Setup, state0) -> np.ndarray:

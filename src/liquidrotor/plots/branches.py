@@ -11,7 +11,7 @@ import numpy as np
 
 from .style import MARKERS, mark_truncation, marker, refresh_legend, runs_of, scales_of, subplots
 
-__all__ = ["plot_branch", "plot_codim2", "runs_of"]
+__all__ = ["plot_branch", "plot_codim2", "plot_record", "runs_of"]
 
 
 #: Statuses of a two-parameter curve that end it before its natural end (box, 1:1, 1:2).
@@ -79,6 +79,67 @@ def plot_branch(branch, ax=None, label=None, style=None, measure="max_disk",
         kinds.append("end")
     ax.set_xlabel(sc.speed_label() if speed else f"{branch.parameter} [-]")
     ax.set_ylabel(sc.length_label(title) if is_length else f"{title} [-]")
+    ax.grid(alpha=0.3)
+    refresh_legend(ax, kinds, lines)
+    return fig
+
+
+def plot_record(branch, key, title, scale=1.0, xlabel=None, ax=None, label=None, style=None):
+    """A recorded quantity of a branch against its parameter (a problem's own record).
+
+    Parameters
+    ----------
+    branch : Branch
+        A branch whose points record ``key``.
+    key : str
+        The recorded name drawn.
+    title : str
+        The vertical axis' label (with its unit).
+    scale : float, optional
+        Factor on the recorded values (e.g. 1e6: m to µm).
+    xlabel : str, optional
+        The horizontal axis' label (default the parameter's name).
+    ax : matplotlib Axes, optional
+        Draw into it.
+    label : str, optional
+        Legend name of the curve.
+    style : dict, optional
+        Line properties; ``color`` is used.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    if ax is None:
+        fig, ax = subplots(figsize=(6.4, 4.5))
+    else:
+        fig = ax.figure
+    color = dict(style or {}).get("color", "C0")
+    x = np.asarray(branch.param, dtype=float)
+    y = scale * np.array([q.record.get(key, np.nan) for q in branch.points], dtype=float)
+    st = np.asarray(branch.stable, dtype=bool)
+    lines = set()
+    if not x.size:
+        ax.text(0.5, 0.5, f"{label or 'branch'}: no points ({branch.status.replace('_', ' ')})",
+                transform=ax.transAxes, ha="center", va="center", color=color)  # fmt: skip
+    for a, b in runs_of(st) if st.size else ():
+        sl = slice(a, min(b + 1, x.size))
+        ax.plot(x[sl], y[sl], ls="-" if st[a] else "--", color=color, label="_nolegend_")
+        lines.add("stable" if st[a] else "unstable")
+    if label:
+        ax.plot([], [], color=color, label=label)
+    kinds = []
+    for bif in branch.bifurcations:
+        v = bif.record.get(key)
+        yv = scale * v if v is not None else (float(np.interp(bif.param, x, y)) if x.size > 1
+                                              else float(y[0]))  # fmt: skip
+        marker(ax, bif.kind if bif.kind in MARKERS else "LP", bif.param, yv, color=color)
+        kinds.append(bif.kind if bif.kind in MARKERS else "LP")
+    if x.size and branch.status != "completed":
+        mark_truncation(ax, x[-1], y[-1], branch.status, branch.message)
+        kinds.append("end")
+    ax.set_xlabel(xlabel or branch.parameter)
+    ax.set_ylabel(title)
     ax.grid(alpha=0.3)
     refresh_legend(ax, kinds, lines)
     return fig
