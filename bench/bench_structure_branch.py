@@ -68,7 +68,7 @@ def section_states() -> None:
                                  speeds=(40.0, 40.0))  # fmt: skip
         z = prob.guess(40.0)
         ns = prob.choose_steps(40.0, z)
-        shooting_residual(prob, z[None, :], 40.0, 16)  # compile / warm up
+        shooting_residual(prob, z[None, :], 40.0, ns)  # compile / warm up
         tm = median(lambda p=prob, z=z, ns=ns: shooting_residual(p, z[None, :], 40.0, ns))
         M = shooting_residual(prob, z[None, :], 40.0, ns)[1][0]
 

@@ -53,17 +53,7 @@ def plot_branch(branch, ax=None, label=None, style=None, measure="max_disk",
     title, is_length = _MEASURES[measure]
     y = getattr(branch, measure)
     y = sc.length(y) if is_length else np.asarray(y)
-    st = np.asarray(branch.stable, dtype=bool)
-    lines = set()
-    if not x.size:  # an empty branch is drawn as a note on an empty axis
-        ax.text(0.5, 0.5, f"{label or 'branch'}: no points ({branch.status.replace('_', ' ')})",
-                transform=ax.transAxes, ha="center", va="center", color=color)  # fmt: skip
-    for a, b in runs_of(st) if st.size else ():
-        sl = slice(a, min(b + 1, x.size))
-        ax.plot(x[sl], y[sl], ls="-" if st[a] else "--", color=color, label="_nolegend_")
-        lines.add("stable" if st[a] else "unstable")
-    if label:
-        ax.plot([], [], color=color, label=label)
+    lines = _curve(ax, branch, x, y, color, label)
     kinds = []
     for bif in branch.bifurcations:
         bx = sc.speed(bif.param) if speed else bif.param
@@ -117,17 +107,7 @@ def plot_record(branch, key, title, scale=1.0, xlabel=None, ax=None, label=None,
     color = dict(style or {}).get("color", "C0")
     x = np.asarray(branch.param, dtype=float)
     y = scale * np.array([q.record.get(key, np.nan) for q in branch.points], dtype=float)
-    st = np.asarray(branch.stable, dtype=bool)
-    lines = set()
-    if not x.size:
-        ax.text(0.5, 0.5, f"{label or 'branch'}: no points ({branch.status.replace('_', ' ')})",
-                transform=ax.transAxes, ha="center", va="center", color=color)  # fmt: skip
-    for a, b in runs_of(st) if st.size else ():
-        sl = slice(a, min(b + 1, x.size))
-        ax.plot(x[sl], y[sl], ls="-" if st[a] else "--", color=color, label="_nolegend_")
-        lines.add("stable" if st[a] else "unstable")
-    if label:
-        ax.plot([], [], color=color, label=label)
+    lines = _curve(ax, branch, x, y, color, label)
     kinds = []
     for bif in branch.bifurcations:
         v = bif.record.get(key)
@@ -143,6 +123,23 @@ def plot_record(branch, key, title, scale=1.0, xlabel=None, ax=None, label=None,
     ax.grid(alpha=0.3)
     refresh_legend(ax, kinds, lines)
     return fig
+
+
+def _curve(ax, branch, x, y, color, label) -> set:
+    """The branch's line, solid where stable and dashed where not (an empty branch: a note);
+    the line styles drawn."""
+    st = np.asarray(branch.stable, dtype=bool)
+    lines = set()
+    if not x.size:  # an empty branch is drawn as a note on an empty axis
+        ax.text(0.5, 0.5, f"{label or 'branch'}: no points ({branch.status.replace('_', ' ')})",
+                transform=ax.transAxes, ha="center", va="center", color=color)  # fmt: skip
+    for a, b in runs_of(st) if st.size else ():
+        sl = slice(a, min(b + 1, x.size))
+        ax.plot(x[sl], y[sl], ls="-" if st[a] else "--", color=color, label="_nolegend_")
+        lines.add("stable" if st[a] else "unstable")
+    if label:
+        ax.plot([], [], color=color, label=label)
+    return lines
 
 
 def _measure_at(bif, branch, measure, y, sc):
