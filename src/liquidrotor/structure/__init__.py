@@ -11,8 +11,9 @@ mode tracking. Nonlinear film bearings (:class:`FilmBearingStation`, any bearing
 its own geometry) enter the statics (:func:`equilibrium`, one Newton problem on all dofs) and
 are linearised at that equilibrium for the linear views (:func:`linearised`,
 :func:`stability_margin`, :func:`unbalance_response`, :func:`critical_speed_map`);
-:func:`draw` draws the rotor. Units are SI, speeds rad/s (or pint quantities). The axes are
-the package's: x down, y horizontal, spin from x towards y.
+:func:`draw` draws the rotor. Element parameters are named by paths (``bearing.2.kxx``,
+``disk.bowl.m``): :func:`get`, :func:`replace` and :func:`paths`. Units are SI, speeds rad/s
+(or pint quantities). The axes are the package's: x down, y horizontal, spin from x towards y.
 """
 
 from .assembly import NODE_DOFS, PLANAR_DOFS, SUPPORT_DOFS, Matrices, Node, Structure
@@ -24,6 +25,7 @@ from .linearise import linearised
 from .masses import Disk, PointMass
 from .material import STEEL, Material
 from .modes import Modes, modes
+from .paths import get, paths, replace
 from .planar import Damper, RingFilling, Spring
 from .reduction import ReducedModel, ReductionReport, reduce_structure
 from .shaft import SHEAR_COEFFICIENTS, ShaftElement, shear_coefficient
@@ -66,10 +68,13 @@ __all__ = [
     "critical_speed_map",
     "draw",
     "equilibrium",
+    "get",
     "gravity_load",
     "linearised",
     "modes",
+    "paths",
     "reduce_structure",
+    "replace",
     "shear_coefficient",
     "stability_margin",
     "unbalance_response",
