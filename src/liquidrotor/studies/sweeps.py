@@ -35,6 +35,25 @@ A sweep is described by :class:`SweepSpec` or a TOML file::
     [options]                              # passed to the analysis
     omega_min = 0.5
     omega_max = 10.0
+
+A general rotor (a :class:`~liquidrotor.structure.Structure`: a structure file, or the object
+itself through the API) is swept over its element parameters named by paths
+(:mod:`liquidrotor.structure.paths`), with values in SI or with units; its analyses are those
+of :mod:`liquidrotor.studies.structure_quantities` (``onset`` in Hz, ``modes``), and it has one
+variant, ``structure``::
+
+    [sweep]
+    analysis = "onset"
+    rotor = "bowl_rotor.toml"
+    store = "results/clearance.zarr"
+
+    [parameters]
+    film.0.C = ["80 um", "100 um", "120 um"]   # dotted keys: a path per parameter
+    "disk.bowl.m" = { start = 10.0, stop = 30.0, num = 5 }
+
+    [options]
+    f_min = 10.0                           # Hz
+    f_max = 150.0
 """
 
 from __future__ import annotations
@@ -54,16 +73,21 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import xarray as xr
 
-from ..analyses.quantities import QUANTITIES, get_quantity
+from ..analyses.quantities import QUANTITIES, Quantity, get_quantity
 from ..errors import ParameterError, check_keys
 from ..io import prepare_output_dir, read_toml
 from ..model.parameters import VARIANTS, Dimensional, Dimensionless, numeric_fields
 
-__all__ = ["SweepSpec", "evaluate_batch", "evaluate_point", "load_spec", "sweep"]
+if TYPE_CHECKING:
+    from ..structure import Structure
+
+__all__ = ["STRUCTURE_VARIANT", "SweepSpec", "evaluate_batch", "evaluate_point", "load_spec",
+           "sweep"]
 
 log = logging.getLogger(__name__)
 
@@ -75,6 +99,52 @@ MAX_POINTS = 1_000_000
 #: Most values one parameter may take.
 MAX_VALUES = 100_000
 _MODES = ("grid", "list", "random")
+#: The one variant of a general rotor (the structure as it is given).
+STRUCTURE_VARIANT = "structure"
+
+
+def _is_structure(rotor) -> bool:
+    """Whether ``rotor`` is a general rotor (without importing the structure package first)."""
+    if isinstance(rotor, str):
+        return False
+    from ..structure import Structure
+
+    return isinstance(rotor, Structure)
+
+
+def _quantity(analysis: str, general: bool) -> Quantity:
+    """The named quantity of the paper's rotor or, ``general``, of a general rotor."""
+    if general:
+        from .structure_quantities import get_structure_quantity
+
+        return get_structure_quantity(analysis)
+    return get_quantity(analysis)
+
+
+def _si_values(base, path: str, spec):
+    """A general rotor's parameter: its path checked, its values (or range ends) in SI."""
+    from ..structure.paths import get, value
+    from ..units import is_quantity
+
+    try:
+        get(base, path)
+    except ParameterError as exc:
+        raise ParameterError(f"parameters: {exc}") from None
+
+    def si(where: str, v):
+        if isinstance(v, bool) or not (isinstance(v, int | float | str) or is_quantity(v)):
+            return v  # refused by _values with its own message
+        try:
+            return value(base, path, v)
+        except ParameterError as exc:
+            msg = str(exc).removeprefix(f"{path}: ")
+            raise ParameterError(f"parameters.{path}{where}: {msg}") from None
+
+    if isinstance(spec, dict):
+        return {k: si(f".{k}", v) if k in ("start", "stop") else v for k, v in spec.items()}
+    if isinstance(spec, list | tuple):
+        return [si(f"[{i}]", v) for i, v in enumerate(spec)]
+    return spec
 
 
 @dataclass(frozen=True)
@@ -85,17 +155,24 @@ class SweepSpec:
     ----------
     analysis : str
         A quantity of :mod:`liquidrotor.analyses.quantities` (``onset``,
-        ``first_bifurcation``, ``runup_onset``, ``fixed_frequency``).
+        ``first_bifurcation``, ``runup_onset``, ``fixed_frequency``), or for a general rotor
+        of :mod:`liquidrotor.studies.structure_quantities` (``onset``, ``modes``).
     parameters : dict
         name -> list of values, or {start, stop, num, scale} ("lin" or "log").
-        Names are Dimensionless fields or ``mass_ratio`` (m_R / m_D of the dimensional rotor).
+        Names are Dimensionless fields or ``mass_ratio`` (m_R / m_D of the dimensional rotor),
+        or, for a general rotor, element paths.
     mode : str
         ``grid`` (outer product), ``list`` (equal-length lists zipped) or ``random``
         (``samples`` uniform draws within each parameter's [min, max], log-uniform for "log").
-    variants : tuple of str
-        Names of :data:`liquidrotor.VARIANTS` to evaluate.
-    rotor : str
-        "paper" (the built-in default) or a rotor TOML path.
+    variants : tuple of str, optional
+        Names of :data:`liquidrotor.VARIANTS` to evaluate (default: all of them); a general
+        rotor has the one variant ``"structure"`` (its default).
+    rotor : str or Structure
+        "paper" (the built-in default), a rotor TOML path (the paper's rotor or a general
+        rotor's tables), or a :class:`~liquidrotor.structure.Structure`. The parameters of a
+        general rotor are element paths (``film.0.C``, ``disk.bowl.m``;
+        :mod:`liquidrotor.structure.paths`) with values in SI or with units (``"80 um"``,
+        converted to SI in the spec and the store).
     store : str
         Zarr directory of the results.
     options : dict
@@ -107,12 +184,13 @@ class SweepSpec:
     Raises
     ------
     ParameterError
-        For an unknown quantity, option, parameter or variant (with a suggestion), a value of the
-        wrong type, or a sweep of more than ``MAX_POINTS`` points; and, checked against the
-        rotor before anything runs: a missing or bad rotor file, a variant the rotor does not
-        have or listed twice, a parameter value the rotor refuses (every point of a sweep of
-        up to ``CHECK_ALL_POINTS`` points, a sample and the extremes of a larger one), options
-        the analysis refuses (a speed range, scan size, kind, index, or run-up size).
+        For an unknown quantity, option, parameter, element path or variant (with a suggestion),
+        a value of the wrong type, or a sweep of more than ``MAX_POINTS`` points; and, checked
+        against the rotor before anything runs: a missing or bad rotor file, a variant the
+        rotor does not have or listed twice, a parameter value the rotor refuses (every point
+        of a sweep of up to ``CHECK_ALL_POINTS`` points, a sample and the extremes of a larger
+        one), options the analysis refuses (a speed range, scan size, kind, index, or run-up
+        size).
 
     Examples
     --------
@@ -125,8 +203,8 @@ class SweepSpec:
     analysis: str
     parameters: dict
     mode: str = "grid"
-    variants: tuple = VARIANTS
-    rotor: str = "paper"
+    variants: tuple | None = None
+    rotor: str | Structure = "paper"
     store: str = "results/sweep.zarr"
     options: dict = field(default_factory=dict)
     samples: int = 16
@@ -135,27 +213,24 @@ class SweepSpec:
     def __post_init__(self) -> None:
         if not isinstance(self.analysis, str):
             raise ParameterError(f"analysis must be a quantity name, got {self.analysis!r}")
-        quantity = get_quantity(self.analysis)
+        for name in ("mode", "store"):
+            if not isinstance(getattr(self, name), str):
+                raise ParameterError(f"{name} must be text, got {getattr(self, name)!r}")
+        general = _is_structure(self.rotor)
+        if not general and not isinstance(self.rotor, str):
+            raise ParameterError(f"rotor must be 'paper', a rotor file's path or a Structure, "
+                                 f"got {type(self.rotor).__name__}")  # fmt: skip
+        if not general and self.rotor != "paper":  # a file: read to tell its kind
+            general = _is_structure(_base_rotor(self.rotor))
+        quantity = _quantity(self.analysis, general)
         if not isinstance(self.options, dict):
             raise ParameterError(f"options must be a table, got {self.options!r}")
         quantity.check_options(self.options)
-        for name in ("mode", "rotor", "store"):
-            if not isinstance(getattr(self, name), str):
-                raise ParameterError(f"{name} must be text, got {getattr(self, name)!r}")
         if self.mode not in _MODES:
             raise ParameterError(f"mode must be one of {_MODES}, got {self.mode!r}")
         if not isinstance(self.parameters, dict) or not self.parameters:
             raise ParameterError("parameters: give at least one parameter to sweep (a table)")
-        if isinstance(self.variants, str) or not isinstance(self.variants, list | tuple):
-            raise ParameterError(f"variants must be a list of names, got {self.variants!r}")
-        object.__setattr__(self, "variants", tuple(self.variants))
-        if not self.variants:
-            raise ParameterError("variants: give at least one variant")
-        for k, v in enumerate(self.variants):
-            if not isinstance(v, str) or v not in VARIANTS:
-                raise ParameterError(f"variants: {v!r} is not one of {VARIANTS}")
-            if v in self.variants[:k]:
-                raise ParameterError(f"variants: {v!r} is listed twice")
+        self._check_variants(general)
         if not self.store.strip() or Path(self.store).name in ("", ".", ".."):
             raise ParameterError(
                 f"store must name the sweep's Zarr folder (e.g. 'results/sweep.zarr'), "
@@ -165,7 +240,13 @@ class SweepSpec:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= 2**63 - 1:
                 raise ParameterError(f"{name} must be a non-negative integer, got {v!r}")
-        check_keys("parameters", self.parameters, [*numeric_fields(Dimensionless), "mass_ratio"])
+        if general:  # element paths, their values in SI
+            base = _base_rotor(self.rotor)
+            object.__setattr__(self, "parameters", {
+                k: _si_values(base, k, v) for k, v in self.parameters.items()})  # fmt: skip
+        else:
+            check_keys("parameters", self.parameters,
+                       [*numeric_fields(Dimensionless), "mass_ratio"])  # fmt: skip
         sizes = [len(_values(k, v)) for k, v in self.parameters.items()]  # validates each
         if self.mode == "list" and len(set(sizes)) != 1:
             raise ParameterError("mode 'list' needs parameter lists of equal length")
@@ -178,6 +259,41 @@ class SweepSpec:
                 "split it or use mode = 'random'"
             )
         _check_against_rotor(self)
+
+    def _check_variants(self, general: bool) -> None:
+        """The variants: the paper's names, or the general rotor's one (``structure``)."""
+        known = (STRUCTURE_VARIANT,) if general else VARIANTS
+        if self.variants is None:
+            object.__setattr__(self, "variants", known)
+        if isinstance(self.variants, str) or not isinstance(self.variants, list | tuple):
+            raise ParameterError(f"variants must be a list of names, got {self.variants!r}")
+        object.__setattr__(self, "variants", tuple(self.variants))
+        if not self.variants:
+            raise ParameterError("variants: give at least one variant")
+        for k, v in enumerate(self.variants):
+            if not isinstance(v, str) or v not in known:
+                if general:
+                    raise ParameterError(f"variants: a general rotor has the one variant "
+                                         f"{STRUCTURE_VARIANT!r}: leave variants out, "
+                                         f"got {v!r}")  # fmt: skip
+                raise ParameterError(f"variants: {v!r} is not one of {VARIANTS}")
+            if v in self.variants[:k]:
+                raise ParameterError(f"variants: {v!r} is listed twice")
+
+    @property
+    def quantity(self) -> Quantity:
+        """The quantity the sweep evaluates (of the paper's rotor or of a general rotor).
+
+        Returns
+        -------
+        Quantity
+
+        Examples
+        --------
+        >>> SweepSpec("onset", {"sigma": [1.0]}, variants=["empty"]).quantity.outputs
+        {'onset_omega_bar': '1', 'whirl_ratio': '1'}
+        """
+        return _quantity(self.analysis, _is_structure(_base_rotor(self.rotor)))
 
     @property
     def size(self) -> int:
@@ -308,15 +424,37 @@ def load_spec(path: str | os.PathLike) -> SweepSpec:
     check_keys(f"{path}: [sweep]", top, allowed, ["analysis"])
     try:
         return SweepSpec(
-            parameters=data.get("parameters", {}), options=data.get("options", {}), **top
+            parameters=_flat(data.get("parameters", {})), options=data.get("options", {}), **top
         )
     except ParameterError as exc:
         raise ParameterError(f"{path}: {exc}") from None
 
 
+_RANGE_KEYS = frozenset(("start", "stop", "num", "scale"))
+
+
+def _flat(parameters, prefix: str = ""):
+    """The ``[parameters]`` table with TOML's dotted keys joined again: ``film.0.C = [...]``
+    parses as nested tables {film: {0: {C: [...]}}}, the path ``film.0.C``. A table whose keys
+    are a range's (start, stop, num, scale) is a value."""
+    if not isinstance(parameters, dict):
+        return parameters
+    out = {}
+    for k, v in parameters.items():
+        name = f"{prefix}{k}"
+        if isinstance(v, dict) and v and not set(v) <= _RANGE_KEYS:
+            out.update(_flat(v, f"{name}."))
+        else:
+            out[name] = v
+    return out
+
+
 # ------------------------------------------------------------------ one point
-def _base_rotor(spec_rotor: str):
-    """The sweep's rotor: the default one, or a rotor file (read once per file version)."""
+def _base_rotor(spec_rotor):
+    """The sweep's rotor: the default one, a rotor file (read once per file version), or the
+    general rotor given as an object."""
+    if not isinstance(spec_rotor, str):
+        return spec_rotor  # a Structure (SweepSpec checked it)
     if spec_rotor == "paper":
         return _rotor_of("paper", 0.0)
     path = Path(spec_rotor)
@@ -367,6 +505,9 @@ def _check_against_rotor(spec: SweepSpec) -> None:
     the parameter values through the rotor's own validation and the options through the
     analysis' own checks; ParameterError naming the key otherwise."""
     base = _base_rotor(spec.rotor)
+    if _is_structure(base):
+        _check_against_structure(spec, base)
+        return
     quantity = QUANTITIES[spec.analysis]
     for v in spec.variants:
         try:
@@ -391,6 +532,20 @@ def _check_against_rotor(spec: SweepSpec) -> None:
                 at = ", ".join(f"{k} = {float(x):g}" for k, x in params.items())
                 raise ParameterError(f"parameters: at {at} ({variant}): {exc}") from None
     _check_options(spec, base)
+
+
+def _check_against_structure(spec: SweepSpec, base) -> None:
+    """A general rotor's spec: every point's structure built (its paths replaced, validated)
+    and the options checked by the quantity against the rotor."""
+    from ..structure.paths import replace
+
+    for params in _points_to_check(spec):
+        try:
+            replace(base, params)
+        except ParameterError as exc:
+            at = ", ".join(f"{k} = {float(x):g}" for k, x in params.items())
+            raise ParameterError(f"parameters: at {at}: {exc}") from None
+    spec.quantity.check(base, spec.options)
 
 
 def _points_to_check(spec: SweepSpec) -> list[dict]:
@@ -475,12 +630,13 @@ def evaluate_point(analysis: str, rotor: str, variant: str, params: dict, option
     ----------
     analysis : str
         A quantity name.
-    rotor : str
-        "paper" or a rotor TOML path.
+    rotor : str or Structure
+        "paper", a rotor TOML path, or a general rotor.
     variant : str
-        One of :data:`liquidrotor.VARIANTS`.
+        One of :data:`liquidrotor.VARIANTS` (a general rotor's is ``"structure"``).
     params : dict
-        Parameter values of the point (Dimensionless fields, ``mass_ratio``).
+        Parameter values of the point (Dimensionless fields, ``mass_ratio``; element paths of
+        a general rotor, values in SI).
     options : dict
         Options of the quantity.
 
@@ -497,8 +653,16 @@ def evaluate_point(analysis: str, rotor: str, variant: str, params: dict, option
     """
     t0 = time.perf_counter()
     try:
+        base = _base_rotor(rotor)
+        if _is_structure(base):
+            from ..structure.paths import replace
+
+            out = _quantity(analysis, True).evaluate(replace(base, params), options)
+            out["error"] = ""
+            out["seconds"] = time.perf_counter() - t0
+            return out
         quantity = get_quantity(analysis)
-        p, q = _apply(_base_rotor(rotor), variant, params)
+        p, q = _apply(base, variant, params)
         if quantity.dimensional and params and set(params) - {"mass_ratio"}:
             raise ValueError(f"{analysis} sweeps dimensional rotors: use mass_ratio only")
         out = quantity.evaluate(p if quantity.dimensional else q, options)
@@ -519,7 +683,8 @@ def _fingerprint(spec: SweepSpec, coords: dict) -> dict:
     from .._version import __version__
     from ..io import rotor_to_dict
 
-    quantity = QUANTITIES[spec.analysis]
+    quantity = spec.quantity
+    base = _base_rotor(spec.rotor)
     return {
         "store_format": STORE_FORMAT,
         "analysis": spec.analysis,
@@ -529,14 +694,35 @@ def _fingerprint(spec: SweepSpec, coords: dict) -> dict:
         "mode": spec.mode,
         "coordinates": {k: np.asarray(v).tolist() for k, v in coords.items()},
         "options": quantity.check_options(spec.options),
-        "rotor": rotor_to_dict(_base_rotor(spec.rotor)),
+        "rotor": _structure_dict(base) if _is_structure(base) else rotor_to_dict(base),
         "samples": spec.samples,
         "seed": spec.seed,
     }
 
 
+def _structure_dict(obj):
+    """A general rotor as plain data for the fingerprint: every field of every element (the
+    bearing models and materials too), each dataclass named by its class; floats by repr."""
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        return {"class": type(obj).__name__,
+                **{f.name: _structure_dict(getattr(obj, f.name))
+                   for f in dataclasses.fields(obj)}}  # fmt: skip
+    if isinstance(obj, list | tuple):
+        return [_structure_dict(v) for v in obj]
+    if isinstance(obj, dict):
+        return {str(k): _structure_dict(v) for k, v in obj.items()}
+    if isinstance(obj, np.ndarray):
+        return _structure_dict(obj.tolist())
+    if isinstance(obj, float | np.floating):
+        return repr(float(obj))
+    if obj is None or isinstance(obj, bool | int | str):
+        return obj
+    return repr(obj)
+
+
 #: The layers a sweep's quantities are computed by (an edit in any of them changes results).
-ANALYSIS_LAYERS = ("analyses", "bearings", "continuation", "integrate", "model", "units.py")
+ANALYSIS_LAYERS = ("analyses", "bearings", "continuation", "integrate", "model", "structure",
+                   "studies/structure_quantities.py", "units.py")
 
 
 @functools.cache
@@ -607,7 +793,7 @@ def _open_store(spec: SweepSpec, coords: dict, n_points: int, resume: bool):
     root.create_array("seconds", shape=shape, dtype="f8", fill_value=0.0)
     # text as variable-length UTF-8 (zarr v3 has a specification for it, not for fixed <U)
     root.create_array("error", shape=shape, dtype=str, fill_value="")
-    for name, unit in QUANTITIES[spec.analysis].outputs.items():
+    for name, unit in spec.quantity.outputs.items():
         dt, fill = (str, "") if unit == "" else ("f8", math.nan)
         root.create_array(name, shape=shape, dtype=dt, fill_value=fill)
     for k, v in coords.items():
@@ -642,7 +828,7 @@ def _to_dataset(spec: SweepSpec, root, coords: dict, points: list) -> xr.Dataset
     if spec.mode != "grid":
         for k in spec.parameters:
             ds[k] = ("sample", np.asarray(coords[k]))
-    outputs = QUANTITIES[spec.analysis].outputs
+    outputs = spec.quantity.outputs
     units = {k: u for k, u in outputs.items() if u} | {"seconds": "s"}
     for name in (*outputs, "status", "error", "seconds"):
         values = np.asarray(root[name][...])
@@ -652,7 +838,8 @@ def _to_dataset(spec: SweepSpec, root, coords: dict, points: list) -> xr.Dataset
         if name in units:
             ds[name].attrs["units"] = units[name]
     ds["status"].attrs["flag_meanings"] = "0 missing, 1 done, 2 failed"
-    ds.attrs.update(analysis=spec.analysis, mode=spec.mode, rotor=spec.rotor, store=spec.store)
+    rotor = spec.rotor if isinstance(spec.rotor, str) else "a Structure given to the sweep"
+    ds.attrs.update(analysis=spec.analysis, mode=spec.mode, rotor=rotor, store=spec.store)
     return ds
 
 
@@ -884,7 +1071,7 @@ def _compute(client, cluster, spec: SweepSpec, root, points: list, progress) -> 
     try:
         if progress is not None:
             progress(done, failed, total, computed)
-        outputs = tuple(QUANTITIES[spec.analysis].outputs)
+        outputs = tuple(spec.quantity.outputs)
         writer = _Writer(root, (*outputs, "error", "seconds"))
         futs, where = _submit(client, spec, points, todo)
         # results travel in batches (one round trip for all that finished meanwhile)
