@@ -280,6 +280,8 @@ def get(structure: Structure, path: str) -> float | tuple:
 films (0..1)
     """
     t = _resolve(structure, path)
+    if isinstance(t.element, Material) and t.field == "poisson":
+        return t.element.nu  # also of a material given by its shear modulus
     return getattr(t.element, t.field)
 
 
@@ -403,7 +405,7 @@ def paths(structure: Structure) -> tuple[str, ...]:
     -------
     tuple of str
         ``<table>.<index>.<field>`` (nodes and materials by name), in the order of the tables
-        and of the elements.
+        and of the elements; of a material the one of G_s and poisson it was given by.
 
     Raises
     ------
@@ -418,8 +420,8 @@ def paths(structure: Structure) -> tuple[str, ...]:
     >>> [p for p in paths(s) if p.startswith(("node", "shaft"))]
     ['node.a.z', 'node.b.z', 'shaft.0.d_out', 'shaft.0.d_in', 'shaft.0.d_out_right', \
 'shaft.0.d_in_right']
-    >>> len(paths(s))
-    26
+    >>> len(paths(s))  # 2 nodes, E rho G_s of steel, 4 diameters, 2 x 8 coefficients
+    25
     """
     if not isinstance(structure, Structure):
         raise ParameterError(f"expected a Structure, got {type(structure).__name__}")
@@ -427,5 +429,8 @@ def paths(structure: Structure) -> tuple[str, ...]:
     for t in _TABLE_LIST:
         for i, e in enumerate(_elements(structure, t)):
             label = e.name if t.name in ("node", "material") else str(i)
-            out += [f"{t.name}.{label}.{f}" for f in t.units]
+            given = [f for f in t.units if getattr(e, f) is not None]
+            if isinstance(e, Material) and e.poisson is not None:
+                given.remove("G_s")  # derived from E and poisson
+            out += [f"{t.name}.{label}.{f}" for f in given]
     return tuple(out)
