@@ -4,6 +4,7 @@ Directives (each renders reST from :mod:`lrdocs_tables` or :mod:`lrdocs_results`
 
 * ``.. lr-rotor-keys:: TABLE`` - the keys of one table of a rotor or fill file;
 * ``.. lr-sweep-keys::`` and ``.. lr-sweep-analyses::`` - the sweep spec;
+* ``.. lr-structure-paths::`` - the element paths of a general rotor's parameters;
 * ``.. lr-result-file:: PATTERN`` - a result file type, produced by running the command;
 * ``.. lr-validation::`` - the tests, what each checks, from their docstrings;
 * ``.. lr-api-check::`` - fails the build when a name of ``liquidrotor.__all__`` has no entry
@@ -74,7 +75,13 @@ class SweepAnalyses(_RstDirective):
         shown = [{**r, "analysis": f"``{r['analysis']}``"} for r in analyses]
         cols = [("analysis", "analysis"), ("description", "what"), ("options", "options"),
                 ("outputs", "outputs (unit)"), ("rotor", "rotor")]  # fmt: skip
-        return tables.list_table(shown, cols, (14, 30, 26, 22, 8))
+        return tables.list_table(shown, cols, (14, 28, 26, 22, 10))
+
+
+class StructurePaths(_RstDirective):
+    def lines(self):
+        cols = [("table", "table"), ("element", "element"), ("fields", "numeric fields (unit)")]
+        return tables.list_table(tables.structure_path_rows(), cols, (22, 22, 56))
 
 
 class ResultFile(_RstDirective):
@@ -306,6 +313,7 @@ def setup(app):
     app.add_directive("lr-rotor-keys", RotorKeys)
     app.add_directive("lr-sweep-keys", SweepKeys)
     app.add_directive("lr-sweep-analyses", SweepAnalyses)
+    app.add_directive("lr-structure-paths", StructurePaths)
     app.add_directive("lr-result-file", ResultFile)
     app.add_directive("lr-validation", Validation)
     app.add_directive("lr-api-check", ApiCheck)

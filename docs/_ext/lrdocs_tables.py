@@ -30,6 +30,7 @@ __all__ = [
     "missing_api_entries",
     "numpydoc_parameters",
     "rotor_file_rows",
+    "structure_path_rows",
     "sweep_spec_rows",
     "validation_rows",
 ]
@@ -330,7 +331,9 @@ def sweep_spec_rows() -> tuple[list[dict], list[dict]]:
     keys = []
     for f in dataclasses.fields(SweepSpec):
         table = f.name if f.name in ("parameters", "options") else "sweep"
-        if f.default is not dataclasses.MISSING:
+        if f.default is None:
+            default = "the rotor's (description)"
+        elif f.default is not dataclasses.MISSING:
             value = list(f.default) if isinstance(f.default, tuple) else f.default
             default = f"``{value!r}``".replace("'", '"')
         elif f.default_factory is not dataclasses.MISSING:
@@ -341,17 +344,39 @@ def sweep_spec_rows() -> tuple[list[dict], list[dict]]:
             raise KeyError(f"SweepSpec.{f.name} has no description in the docstring")
         keys.append({"table": table, "key": f.name, "default": default,
                      "description": params[f.name][1]})  # fmt: skip
+    from liquidrotor.studies.structure_quantities import STRUCTURE_QUANTITIES
+
     analyses = []
-    for name, q in QUANTITIES.items():
+    registries = [(q, "general") for q in STRUCTURE_QUANTITIES.values()]
+    for q, rotor in [(q, None) for q in QUANTITIES.values()] + registries:
+        name = q.name
         analyses.append({
             "analysis": name,
             "description": (q.__class__.__doc__ or "").strip().splitlines()[0],
             "options": ", ".join(f"``{k} = {v!r}``".replace("'", '"').replace("None", "none")
                                  for k, v in q.options.items()) or "none",
             "outputs": ", ".join(f"``{k}`` ({u or 'text'})" for k, u in q.outputs.items()),
-            "rotor": "Dimensional" if q.dimensional else "either",
+            "rotor": rotor or ("paper's, Dimensional" if q.dimensional else "paper's"),
         })  # fmt: skip
     return keys, analyses
+
+
+def structure_path_rows() -> list[dict]:
+    """The tables of a general rotor's element paths: names, elements, numeric fields, units."""
+    from liquidrotor.structure.paths import TABLES
+
+    names = {"node": "its name", "material": "its name", "shaft": "``<left>-<right>``",
+             "support": "its name", "point_mass": "its node", "spring": "its tag",
+             "liquid": "its node or name"}  # fmt: skip
+    rows = []
+    for t in TABLES.values():
+        fields = ", ".join(f"``{k}`` ({u.replace('**', '^').replace('*', ' ') or '1'})"
+                           for k, u in t.units.items())  # fmt: skip
+        rows.append({"table": f"``{t.name}``" + (f" / ``{t.attr}``" if t.attr and t.attr != t.name
+                                                 else ""),
+                     "element": f"index or {names.get(t.name, 'its node or tag')}",
+                     "fields": fields})  # fmt: skip
+    return rows
 
 
 # ------------------------------------------------------------------ the tests
