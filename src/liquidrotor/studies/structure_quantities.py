@@ -22,6 +22,7 @@ where the rotor is stable over the range or unstable from its lowest speed.
 
 from __future__ import annotations
 
+import abc
 import difflib
 import math
 from typing import ClassVar
@@ -44,6 +45,87 @@ class StructureQuantity(Quantity):
     >>> sorted(get_structure_quantity("onset").outputs)
     ['min_log_dec', 'onset_hz', 'whirl_ratio']
     """
+
+    @abc.abstractmethod
+    def compute(self, rotor, **options):
+        """The underlying analysis of a general rotor.
+
+        Parameters
+        ----------
+        rotor : Structure
+            The rotor of one point of a sweep.
+        **options
+            The quantity's options, checked and completed (:meth:`check_options`).
+
+        Returns
+        -------
+        object
+            The analysis' result (a stability margin, modes).
+        """
+
+    @abc.abstractmethod
+    def extract(self, result, **options) -> dict[str, float | str]:
+        """The outputs read off a result of :meth:`compute`.
+
+        Parameters
+        ----------
+        result : object
+            What :meth:`compute` returned.
+        **options
+            The quantity's options.
+
+        Returns
+        -------
+        dict
+            Output name -> value (NaN where the number does not exist in the range).
+        """
+
+    def evaluate(self, rotor, options: dict | None = None) -> dict[str, float | str]:
+        """Every output of the quantity for a general rotor.
+
+        Parameters
+        ----------
+        rotor : Structure
+            The rotor.
+        options : dict, optional
+            The quantity's options (defaults for those left out).
+
+        Returns
+        -------
+        dict
+            Output name -> value.
+
+        Raises
+        ------
+        ParameterError
+            For an unknown option or a value of the wrong type.
+        """
+        return super().evaluate(rotor, options)
+
+    def value(self, rotor, options: dict | None = None, output: str | None = None) -> float:
+        """One numeric output of the quantity for a general rotor.
+
+        Parameters
+        ----------
+        rotor : Structure
+            The rotor.
+        options : dict, optional
+            The quantity's options.
+        output : str, optional
+            The output's name (default the first).
+
+        Returns
+        -------
+        float
+
+        Raises
+        ------
+        ParameterError
+            For an output that is not a number of this quantity.
+        ValueError
+            When the number does not exist for this rotor in the range.
+        """
+        return super().value(rotor, options, output)
 
     def check(self, structure, options: dict) -> dict:
         """The options with defaults, checked against the rotor without running the analysis.

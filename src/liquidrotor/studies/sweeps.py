@@ -121,6 +121,11 @@ def _quantity(analysis: str, general: bool) -> Quantity:
     return get_quantity(analysis)
 
 
+def _spec_quantity(spec: SweepSpec) -> Quantity:
+    """The quantity a sweep evaluates (of the paper's rotor or of a general rotor)."""
+    return _quantity(spec.analysis, _is_structure(_base_rotor(spec.rotor)))
+
+
 def _si_values(base, path: str, spec):
     """A general rotor's parameter: its path checked, its values (or range ends) in SI."""
     from ..structure.paths import get, value
@@ -279,21 +284,6 @@ class SweepSpec:
                 raise ParameterError(f"variants: {v!r} is not one of {VARIANTS}")
             if v in self.variants[:k]:
                 raise ParameterError(f"variants: {v!r} is listed twice")
-
-    @property
-    def quantity(self) -> Quantity:
-        """The quantity the sweep evaluates (of the paper's rotor or of a general rotor).
-
-        Returns
-        -------
-        Quantity
-
-        Examples
-        --------
-        >>> SweepSpec("onset", {"sigma": [1.0]}, variants=["empty"]).quantity.outputs
-        {'onset_omega_bar': '1', 'whirl_ratio': '1'}
-        """
-        return _quantity(self.analysis, _is_structure(_base_rotor(self.rotor)))
 
     @property
     def size(self) -> int:
@@ -545,7 +535,7 @@ def _check_against_structure(spec: SweepSpec, base) -> None:
         except ParameterError as exc:
             at = ", ".join(f"{k} = {float(x):g}" for k, x in params.items())
             raise ParameterError(f"parameters: at {at}: {exc}") from None
-    spec.quantity.check(base, spec.options)
+    _spec_quantity(spec).check(base, spec.options)
 
 
 def _points_to_check(spec: SweepSpec) -> list[dict]:
@@ -683,7 +673,7 @@ def _fingerprint(spec: SweepSpec, coords: dict) -> dict:
     from .._version import __version__
     from ..io import rotor_to_dict
 
-    quantity = spec.quantity
+    quantity = _spec_quantity(spec)
     base = _base_rotor(spec.rotor)
     return {
         "store_format": STORE_FORMAT,
@@ -793,7 +783,7 @@ def _open_store(spec: SweepSpec, coords: dict, n_points: int, resume: bool):
     root.create_array("seconds", shape=shape, dtype="f8", fill_value=0.0)
     # text as variable-length UTF-8 (zarr v3 has a specification for it, not for fixed <U)
     root.create_array("error", shape=shape, dtype=str, fill_value="")
-    for name, unit in spec.quantity.outputs.items():
+    for name, unit in _spec_quantity(spec).outputs.items():
         dt, fill = (str, "") if unit == "" else ("f8", math.nan)
         root.create_array(name, shape=shape, dtype=dt, fill_value=fill)
     for k, v in coords.items():
@@ -828,7 +818,7 @@ def _to_dataset(spec: SweepSpec, root, coords: dict, points: list) -> xr.Dataset
     if spec.mode != "grid":
         for k in spec.parameters:
             ds[k] = ("sample", np.asarray(coords[k]))
-    outputs = spec.quantity.outputs
+    outputs = _spec_quantity(spec).outputs
     units = {k: u for k, u in outputs.items() if u} | {"seconds": "s"}
     for name in (*outputs, "status", "error", "seconds"):
         values = np.asarray(root[name][...])
@@ -1071,7 +1061,7 @@ def _compute(client, cluster, spec: SweepSpec, root, points: list, progress) -> 
     try:
         if progress is not None:
             progress(done, failed, total, computed)
-        outputs = tuple(spec.quantity.outputs)
+        outputs = tuple(_spec_quantity(spec).outputs)
         writer = _Writer(root, (*outputs, "error", "seconds"))
         futs, where = _submit(client, spec, points, todo)
         # results travel in batches (one round trip for all that finished meanwhile)
