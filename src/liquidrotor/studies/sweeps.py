@@ -69,6 +69,7 @@ import math
 import os
 import shutil
 import stat
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -105,11 +106,8 @@ STRUCTURE_VARIANT = "structure"
 
 def _is_structure(rotor) -> bool:
     """Whether ``rotor`` is a general rotor (without importing the structure package first)."""
-    if isinstance(rotor, str):
-        return False
-    from ..structure import Structure
-
-    return isinstance(rotor, Structure)
+    assembly = sys.modules.get("liquidrotor.structure.assembly")  # no Structure without it
+    return assembly is not None and isinstance(rotor, assembly.Structure)
 
 
 def _quantity(analysis: str, general: bool) -> Quantity:
