@@ -187,10 +187,22 @@ def test_imbalance_and_half_rotor(paper):
     assert s.mass == pytest.approx(paper.m, rel=1e-15)
 
 
-def test_a_dimensionless_rotor_is_refused(paper):
-    with pytest.raises(ParameterError, match="Dimensional"):
-        structure_of(paper.to_dimensionless())
-    with pytest.raises(ParameterError, match="Dimensional"):
+def test_a_dimensionless_rotor_gets_its_structure_in_table_1_units(paper):
+    """In units of m, C and sqrt(C/g) the structure's entries are Table 1's groups."""
+    q = paper.to_dimensionless()
+    s = structure_of(q)
+    M, C, G, K = s.matrices(3.0)  # the speed is omega_bar
+    assert M[0, 0] == q.m_B and M[2, 2] == q.m_D and M[4, 4] == q.m_R
+    assert C[2, 2] == pytest.approx(q.d_a + q.d_xi, rel=1e-15)
+    assert C[2, 3] == pytest.approx(-q.d_zeta, rel=1e-15)  # the ring's skew "G" term
+    assert K[0, 0] == q.k_D and K[4, 4] == pytest.approx(q.k_R + 3.0 * q.d_zeta, rel=1e-15)
+    assert K[4, 5] == pytest.approx(3.0 * q.d_xi, rel=1e-15)  # circulatory: F_x = -d_xi w y
+    assert s.films[0].scale == pytest.approx(q.sigma, rel=1e-15)  # film force S_m f
+    linear = q.replace(bearing=lr.LinearBearing(K=[[4.0, 0], [0, 4.0]], units="dimensionless"))
+    with pytest.raises(ParameterError, match="Dimensionless rotor on a linear bearing"):
+        structure_of(linear)
+    assert lr.matrices(linear).K0[2, 2] == q.k_D + q.k_R  # its matrices need no film
+    with pytest.raises(ParameterError, match="Dimensional or Dimensionless"):
         structure_of("rotor")
 
 

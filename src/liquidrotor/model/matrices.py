@@ -5,7 +5,11 @@ Coordinates x = [x_B, y_B, x_D, y_D, x_R, y_R] (empty rotor: the first four). Eq
     M x'' + (D + G) x' + (K + Z) x = f(t, x, x'),   K + Z = K0 + omega K1 + omega^2 K2,
 
 with the ring coupling blocks of :mod:`.ring` (K2: the speed-dependent ring spring k_R2 of
-the variant fitted to the continuous liquid model; zero in the paper's model).
+the variant fitted to the continuous liquid model; zero in the paper's model). The matrices are
+those of the rotor's structure (:func:`~liquidrotor.model.paper_structure.structure_of`): the
+journal and disk masses, the shaft spring, the external damper and the
+:class:`~liquidrotor.structure.RingFilling`, assembled by
+:class:`~liquidrotor.structure.Structure`.
 """
 
 from __future__ import annotations
@@ -14,8 +18,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..structure.statics import gravity_load
+from .paper_structure import _structure
 from .parameters import Dimensional, Dimensionless
-from .ring import ring_blocks
 
 __all__ = ["DOFS", "Matrices", "matrices"]
 
@@ -108,31 +113,31 @@ class Matrices:
         return omega * 0.5 * (self.K1 - self.K1.T)
 
 
-def _assemble(m_B, m_D, m_R, k_D, k_R, d_a, d_xi, d_zeta, g, k_R2=0.0) -> Matrices:
-    n = 6 if m_R > 0.0 else 4
-    M = np.diag([m_B, m_B, m_D, m_D, m_R, m_R][:n])
-    D = np.zeros((n, n))
-    G = np.zeros((n, n))
-    K0 = np.zeros((n, n))
-    K1 = np.zeros((n, n))
-    K2 = np.zeros((n, n))
-    shaft = k_D * np.kron(np.array([[1.0, -1.0], [-1.0, 1.0]]), np.eye(2))
-    K0[:4, :4] += shaft
-    D[2, 2] += d_a
-    D[3, 3] += d_a
-    if n == 6:
-        blocks = ring_blocks(k_R, d_xi, d_zeta, k_R2)
-        D[2:, 2:] += blocks["D"]
-        G[2:, 2:] += blocks["G"]
-        K0[2:, 2:] += blocks["K0"]
-        K1[2:, 2:] += blocks["K1"]
-        K2[2:, 2:] += blocks["K2"]
-    grav = g * np.array([m_B, 0.0, m_D, 0.0, m_R, 0.0][:n])
-    return Matrices(M, D, G, K0, K1, grav, DOFS[:n], K2)
+def _from_structure(p: Dimensional | Dimensionless) -> Matrices:
+    """The record of :func:`matrices` from the rotor's structure (no assembly of its own).
+
+    The structure's damping C holds the paper's D as its symmetric part and G (the ring's
+    constant skew d_zeta term) as its skew part; the two occupy different entries, so the
+    split is exact. The stiffness comes as the polynomial K0 + omega K1 + omega^2 K2
+    (:meth:`~liquidrotor.structure.Structure.stiffness_terms`), the gravity as g M r.
+    """
+    s = _structure(p, film=False)
+    mats = s.matrices(0.0)
+    C = mats.C
+    D = 0.5 * (C + C.T)
+    G = 0.5 * (C - C.T)
+    K0, K1, K2 = s.stiffness_terms()
+    g = p.g if isinstance(p, Dimensional) else 1.0
+    return Matrices(mats.M, D, G, K0, K1, gravity_load(s, "across", g), DOFS[: s.n_dof], K2)
 
 
 def matrices(p: Dimensional | Dimensionless) -> Matrices:
     """The MDGKZ matrices of a rotor: eqs. (12)-(14) for :class:`Dimensional`, (16)-(18) otherwise.
+
+    They are the matrices of the rotor's structure
+    (:func:`~liquidrotor.model.paper_structure.structure_of`, in SI units or Table 1's), split
+    as the paper writes them: D and G the symmetric and skew parts of the damping, K0, K1, K2
+    the stiffness's terms in the speed.
 
     For a dimensionless rotor the entries are Table 1's groups and the
     equation reads M omega_bar^2 x'' + (D + G) omega_bar x' + (K0 + K1 omega_bar + K2 omega_bar^2) x
@@ -159,21 +164,6 @@ def matrices(p: Dimensional | Dimensionless) -> Matrices:
     >>> float(mats.M.trace()) == 2.0  # the groups m_i / m sum to one, each appears twice
     True
     """
-    if isinstance(p, Dimensional):
-        return _assemble(
-            p.m_B, p.m_D, p.m_R, p.k_D, p.k_R or 0.0, p.d_a, p.d_xi, p.d_zeta, p.g, p.k_R2 or 0.0
-        )
-    if isinstance(p, Dimensionless):
-        return _assemble(
-            p.m_B,
-            p.m_D,
-            p.m_R,
-            p.k_D,
-            p.k_R or 0.0,
-            p.d_a,
-            p.d_xi or 0.0,
-            p.d_zeta or 0.0,
-            1.0,
-            p.k_R2 or 0.0,
-        )
+    if isinstance(p, Dimensional | Dimensionless):
+        return _from_structure(p)
     raise TypeError(f"expected Dimensional or Dimensionless, got {type(p).__name__}")

@@ -24,9 +24,25 @@ bearings each carrying half of it; :class:`Dimensional` describes one half (m = 
 on one bearing, which carries m g). The structure is that half: one bearing station, under
 the rotor's own gravity ``rotor.g`` (pass ``g=rotor.g`` to the structure's statics and linear
 views, whose default is standard gravity).
+
+A :class:`~liquidrotor.model.parameters.Dimensionless` rotor gets the same structure in the
+units of Table 1: mass m, length C and time sqrt(C/g) (speeds are omega_bar, g = 1), so that
+every entry of its matrices is a dimensionless group (m_B, k_D, d_a, ...) and the matrices are
+those of eqs. (16)-(18). Its ring has the unit contact line (R = 1/(2 pi), L = 1), so that xi
+and zeta are d_xi and d_zeta themselves; the ring's radius and inertia do not enter the
+translations. Its film station has R = C = 1 and B = B/R (0.5 for a short bearing, whose
+force does not depend on it) with eta = 2 sigma / B^3, so that the station's force scale is
+sigma and its force S_m f; a model with coefficients of its own (linear, contact) has them in
+Table 1's units already and no geometry to carry (:func:`structure_of` refuses it there).
+:func:`~liquidrotor.model.matrices.matrices` takes the paper's M, D, G, K0, K1, K2 from this
+structure (:meth:`~liquidrotor.structure.Structure.matrices` and
+:meth:`~liquidrotor.structure.Structure.stiffness_terms`): the paper's rotor has no assembly of
+its own.
 """
 
 from __future__ import annotations
+
+import math
 
 from ..errors import ParameterError
 from ..structure import Damper, Disk, FilmBearingStation, PointMass, RingFilling, Spring, Structure
@@ -34,28 +50,33 @@ from .parameters import Dimensional, Dimensionless
 
 __all__ = ["structure_of"]
 
+#: The ring radius of the unit contact line, 2 pi R = 1 exactly in floating point.
+_UNIT_LINE_R = 1.0 / (2.0 * math.pi)
 
-def structure_of(rotor: Dimensional) -> Structure:
-    """The planar structure of the paper's (half) rotor, in SI units.
+
+def structure_of(rotor: Dimensional | Dimensionless) -> Structure:
+    """The planar structure of the paper's (half) rotor, in SI units or Table 1's.
 
     Parameters
     ----------
-    rotor : Dimensional
-        The rotor in SI units (its bearing model, geometry, masses, springs, damping,
-        imbalance and ring).
+    rotor : Dimensional or Dimensionless
+        The rotor: in SI units (its bearing model, geometry, masses, springs, damping,
+        imbalance and ring), or its groups (the structure in units of m, C and sqrt(C/g):
+        module docstring).
 
     Returns
     -------
     Structure
         Planar (x, y per node): journal point mass with the film bearing station, shaft
         spring, disk with imbalance and external damper, and the ring when filled (module
-        docstring). Gravity is the rotor's ``g``, to be passed to the statics.
+        docstring). Gravity is the rotor's ``g`` (1 in Table 1's units), to be passed to the
+        statics.
 
     Raises
     ------
     ParameterError
-        For a :class:`Dimensionless` rotor (it has no clearance or gravity to give SI
-        units) or anything that is not a rotor.
+        For anything that is not a rotor, or a Dimensionless rotor on a bearing model with
+        coefficients of its own (linear, contact: no geometry in Table 1's units).
 
     Examples
     --------
@@ -66,32 +87,55 @@ def structure_of(rotor: Dimensional) -> Structure:
     ('journal.x', 'journal.y', 'disk.x', 'disk.y', 'ring.x', 'ring.y')
     >>> round(s.mass, 6) == round(lr.presets.paper().m, 6)  # the half rotor's mass
     True
+    >>> round(structure_of(lr.presets.paper().to_dimensionless()).mass, 12)  # units of m
+    1.0
     """
-    if isinstance(rotor, Dimensionless):
-        raise ParameterError(
-            "structure_of: rotor must be a Dimensional rotor (SI units); a "
-            "Dimensionless one has no clearance C or gravity g to scale by"
-        )
-    if not isinstance(rotor, Dimensional):
-        raise ParameterError(f"structure_of: rotor must be a Dimensional rotor, "
-                             f"got {type(rotor).__name__}")  # fmt: skip
-    p = rotor
-    rings = ()
-    if p.is_filled:
-        rings = (RingFilling("disk", m=p.m_R, k=p.k_R, xi=p.xi, zeta=p.zeta, R=p.R_R, J=p.J_R,
-                             k2=p.k_R2 or 0.0, name="ring"),)  # fmt: skip
+    return _structure(rotor, film=True)
+
+
+def _structure(rotor: Dimensional | Dimensionless, film: bool) -> Structure:
+    """The structure of :func:`structure_of`; without the film station for ``film=False``."""
+    if isinstance(rotor, Dimensional):
+        p = rotor
+        ring = dict(m=p.m_R, k=p.k_R, xi=p.xi, zeta=p.zeta, R=p.R_R, J=p.J_R, k2=p.k_R2 or 0.0)
+        disk = dict(m=p.m_D, k=p.k_D, c=p.d_a, imbalance=p.m_e * p.e_D)
+        station = dict(R=p.R_B, B=p.B_B, C=p.C, eta=p.eta_B) if film else None
+        masses = (p.m_B, p.is_filled)
+    elif isinstance(rotor, Dimensionless):
+        q = rotor
+        ring = dict(m=q.m_R, k=q.k_R, xi=q.d_xi, zeta=q.d_zeta, R=_UNIT_LINE_R, J=0.0,
+                    k2=q.k_R2 or 0.0)  # fmt: skip
+        disk = dict(m=q.m_D, k=q.k_D, c=q.d_a, imbalance=q.m_e * q.rho)
+        station = _table1_station(q) if film else None
+        masses = (q.m_B, q.is_filled)
+    else:
+        raise ParameterError(f"structure_of: rotor must be a Dimensional or Dimensionless "
+                             f"rotor, got {type(rotor).__name__}")  # fmt: skip
+    m_B, filled = masses
+    rings = (RingFilling("disk", name="ring", **ring),) if filled else ()
+    films = ()
+    if station is not None:
+        films = (FilmBearingStation("journal", rotor.bearing, tag="bearing", **station),)
     return Structure(
         {"journal": 0.0, "disk": 0.5},
         (),
-        disks=(Disk("disk", m=p.m_D, Id=0.0, Ip=0.0, imbalance=p.m_e * p.e_D),),
-        point_masses=(PointMass("journal", p.m_B),),
-        films=(
-            FilmBearingStation(
-                "journal", p.bearing, R=p.R_B, B=p.B_B, C=p.C, eta=p.eta_B, tag="bearing"
-            ),
-        ),
-        springs=(Spring("journal", "disk", k=p.k_D, tag="shaft"),),
-        dampers=(Damper("disk", c=p.d_a),),
+        disks=(Disk("disk", m=disk["m"], Id=0.0, Ip=0.0, imbalance=disk["imbalance"]),),
+        point_masses=(PointMass("journal", m_B),),
+        films=films,
+        springs=(Spring("journal", "disk", k=disk["k"], tag="shaft"),),
+        dampers=(Damper("disk", c=disk["c"]),),
         rings=rings,
         planar=True,
     )
+
+
+def _table1_station(q: Dimensionless) -> dict:
+    """R, B, C, eta of the film station in Table 1's units: force scale sigma (module doc)."""
+    b = q.bearing
+    if b.dimensional_parameters:
+        raise ParameterError(
+            f"structure_of: a Dimensionless rotor on a {b.model} bearing (coefficients of its "
+            "own) has no film geometry in Table 1's units; give the Dimensional rotor"
+        )
+    B = getattr(b, "B_over_R", None) or 0.5
+    return dict(R=1.0, B=B, C=1.0, eta=2.0 * q.sigma / B**3)

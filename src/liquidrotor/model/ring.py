@@ -9,7 +9,8 @@ integrated over the contact line L = 2 pi R_R. Written in the rotating
 relative velocity this gives the interaction force on the ring, eq. (10)
 (ERRATA.md no. 5: the disk receives -F_F). In the coordinates
 x = [x_B, y_B, x_D, y_D, x_R, y_R] its contributions are the blocks of eqs.
-(13)-(14) acting on the relative coordinates (disk, ring):
+(13)-(14) acting on the relative coordinates (disk, ring), assembled from
+:class:`~liquidrotor.structure.RingFilling` (its ``damping`` and ``stiffness_terms``):
 
     D:  d_xi  [[ I, -I], [-I,  I]]        (symmetric)
     G:  d_zeta[[ J, -J], [-J,  J]]        J = [[0, -1], [1, 0]] (skew)
@@ -32,44 +33,7 @@ import numpy as np
 
 from .continuum import LiquidBlocks
 
-__all__ = ["RingParameters", "ring_blocks", "ring_force", "ring_liquid_blocks"]
-
-_I = np.eye(2)
-_J = np.array([[0.0, -1.0], [1.0, 0.0]])
-_PAIR = np.array([[1.0, -1.0], [-1.0, 1.0]])
-
-
-def ring_blocks(k_R: float, d_xi: float, d_zeta: float, k_R2: float = 0.0) -> dict[str, np.ndarray]:
-    """4x4 blocks on (x_D, y_D, x_R, y_R) of the ring coupling.
-
-    Parameters
-    ----------
-    k_R : float
-        Ring spring stiffness (N/m, or k_R C/(m g) in Table 1's units).
-    d_xi, d_zeta : float
-        xi L and zeta L (N s/m, or Table 1's groups).
-
-    Returns
-    -------
-    dict
-        ``D`` (d_xi), ``G`` (d_zeta), ``K0`` (k_R), ``K1`` (the part of K + Z
-        proportional to the rotor speed: d_zeta on the diagonal from k~, d_xi
-        skew from Z) and ``K2`` (k_R2, the speed-dependent spring of the fitted variant), so
-        that K + Z = K0 + omega K1 + omega^2 K2 (eqs. 14 and 18 with k_R -> k_R + k_R2 omega^2).
-
-    Examples
-    --------
-    >>> b = ring_blocks(100.0, 2.0, 0.5)
-    >>> b["K0"][0].tolist(), b["G"][0].tolist()
-    ([100.0, 0.0, -100.0, -0.0], [0.0, -0.5, -0.0, 0.5])
-    """
-    return {
-        "D": d_xi * np.kron(_PAIR, _I),
-        "G": d_zeta * np.kron(_PAIR, _J),
-        "K0": k_R * np.kron(_PAIR, _I),
-        "K1": d_zeta * np.kron(_PAIR, _I) - d_xi * np.kron(_PAIR, _J),
-        "K2": k_R2 * np.kron(_PAIR, _I),
-    }
+__all__ = ["RingParameters", "ring_force", "ring_liquid_blocks"]
 
 
 def ring_force(k_R, xi, zeta, L, r_rel, v_rel, omega) -> np.ndarray:

@@ -403,8 +403,9 @@ class Structure:
             out.append(("M", self._node_dofs(r.name), np.diag([r.m, r.m])))
         return tuple(out)
 
-    def _blocks(self, speed: float):
-        """(matrix, rows, values) of every part: the static ones, then the bearings at a speed."""
+    def _blocks(self, speed: float, rings: bool = True):
+        """(matrix, rows, values) of every part: the static ones, then the bearings at a speed
+        (and the rings at it, unless ``rings`` is False)."""
         out = list(self._static_blocks)
         for b in self.bearings:
             K, C = b.at(speed)
@@ -414,7 +415,7 @@ class Structure:
                 K = np.block([[K, -K], [-K, K]])
                 C = np.block([[C, -C], [-C, C]])
             out += [("K", idx, K), ("C", idx, C)]
-        for r in self.rings:
+        for r in self.rings if rings else ():
             C, K = r.blocks(speed)
             idx = np.concatenate([self._node_dofs(r.node)[:2], self._node_dofs(r.name)])
             out += [("K", idx, K), ("C", idx, C)]
@@ -461,6 +462,56 @@ class Structure:
                     A[np.ix_(idx, idx)] += val
                 out.append(A)
         return Matrices(*out)
+
+    def stiffness_terms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The stiffness as a polynomial in the speed, K(Omega) = K0 + Omega K1 + Omega^2 K2.
+
+        The shaft, springs, supports and constant bearings make K0; the liquid rings add
+        their spring to K0, their speed-proportional terms (the circulatory d_xi and the
+        d_zeta stiffness) to K1 and their speed-squared spring to K2
+        (:meth:`RingFilling.stiffness_terms`). Each part is added in the order of
+        :meth:`matrices`, so K0 is ``matrices(0.0).K`` entry by entry.
+
+        Returns
+        -------
+        K0, K1, K2 : numpy.ndarray
+            Dense, square of size :attr:`n_dof`: N/m, N s/m, kg.
+
+        Raises
+        ------
+        ParameterError
+            For a bearing whose coefficients are tables against the speed (no polynomial:
+            take :meth:`matrices` at each speed), naming it.
+
+        Examples
+        --------
+        >>> from liquidrotor.structure import Structure, PointMass, RingFilling, Spring
+        >>> s = Structure({"a": 0.0, "b": 1.0}, (), point_masses=[PointMass("a", 1.0),
+        ...               PointMass("b", 1.0)], springs=[Spring("a", "b", k=4.0)],
+        ...               rings=[RingFilling("b", m=0.5, k=2.0, xi=0.0, zeta=0.3,
+        ...                                  R=0.5 / 3.141592653589793)], planar=True)
+        >>> K0, K1, K2 = s.stiffness_terms()
+        >>> float(K0[2, 2]), round(float(K1[2, 2]), 12), float(K2.max())
+        (6.0, 0.3, 0.0)
+        """
+        for i, b in enumerate(self.bearings):
+            if b.is_table:
+                raise ParameterError(f"Structure: bearings[{i}] ({b.tag}) has coefficients "
+                                     "against the speed: its stiffness is no polynomial in "
+                                     "the speed (take matrices(speed))")  # fmt: skip
+        n = self.n_dof
+        K0, K1, K2 = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+        for key, idx, val in self._blocks(0.0, rings=False):
+            if key == "K":
+                K0[np.ix_(idx, idx)] += val
+        for r in self.rings:
+            idx = np.ix_(*(2 * (np.concatenate([self._node_dofs(r.node)[:2],
+                                                self._node_dofs(r.name)]),)))  # fmt: skip
+            k0, k1, k2 = r.stiffness_terms()
+            K0[idx] += k0
+            K1[idx] += k1
+            K2[idx] += k2
+        return K0, K1, K2
 
     def shaft_nodes(self) -> tuple[str, ...]:
         """Shaft node names by position (the nodes of mode shapes and drawings).

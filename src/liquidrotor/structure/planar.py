@@ -272,8 +272,41 @@ class RingFilling:
         (1.0, 10.0, 100.0)
         """
         w = float(speed)
+        K0, K1, K2 = self.stiffness_terms()
+        return self.damping(), K0 + w * K1 + w * w * K2
+
+    def damping(self) -> np.ndarray:
+        """The damping on (x_disk, y_disk, x_ring, y_ring): d_xi P x I + d_zeta P x J.
+
+        Returns
+        -------
+        numpy.ndarray
+            4 x 4, N s/m (symmetric part d_xi, skew part d_zeta: the paper's D and G).
+
+        Examples
+        --------
+        >>> r = RingFilling("disk", m=1.0, k=1.0, xi=2.0, zeta=1.0, R=0.5 / 3.141592653589793)
+        >>> r.damping()[0].tolist()
+        [2.0, -1.0, -2.0, 1.0]
+        """
         P, S = np.kron(_PAIR, _I), np.kron(_PAIR, _J)
-        d_xi, d_zeta = self.d_xi, self.d_zeta
-        C = d_xi * P + d_zeta * S
-        K = self.k * P + w * (d_zeta * P - d_xi * S) + w * w * (self.k2 * P)
-        return C, K
+        return self.d_xi * P + self.d_zeta * S
+
+    def stiffness_terms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The stiffness as a polynomial in the speed: K(Omega) = K0 + Omega K1 + Omega^2 K2.
+
+        Returns
+        -------
+        K0, K1, K2 : numpy.ndarray
+            4 x 4 each on (x_disk, y_disk, x_ring, y_ring): the spring k_R P x I (N/m), the
+            speed-proportional d_zeta P x I - d_xi P x J (N s/m; the paper's K1) and the
+            speed-squared spring k2 P x I (kg).
+
+        Examples
+        --------
+        >>> r = RingFilling("disk", m=1.0, k=5.0, xi=2.0, zeta=1.0, R=0.5 / 3.141592653589793)
+        >>> [float(K[0, 0]) for K in r.stiffness_terms()], float(r.stiffness_terms()[1][0, 1])
+        ([5.0, 1.0, 0.0], 2.0)
+        """
+        P, S = np.kron(_PAIR, _I), np.kron(_PAIR, _J)
+        return self.k * P, self.d_zeta * P - self.d_xi * S, self.k2 * P
