@@ -191,7 +191,7 @@ def test_a_dimensionless_rotor_gets_its_structure_in_table_1_units(paper):
     """In units of m, C and sqrt(C/g) the structure's entries are Table 1's groups."""
     q = paper.to_dimensionless()
     s = structure_of(q)
-    M, C, G, K = s.matrices(3.0)  # the speed is omega_bar
+    M, C, _, K = s.matrices(3.0)  # the speed is omega_bar
     assert M[0, 0] == q.m_B and M[2, 2] == q.m_D and M[4, 4] == q.m_R
     assert C[2, 2] == pytest.approx(q.d_a + q.d_xi, rel=1e-15)
     assert C[2, 3] == pytest.approx(-q.d_zeta, rel=1e-15)  # the ring's skew "G" term
@@ -283,3 +283,161 @@ def test_planar_dofs_and_ring_dofs():
     s = _planar(rings=[RingFilling("b", m=0.5, k=1.0, xi=0.0, zeta=0.0, R=0.1)])
     assert s.dofs == ("a.x", "a.y", "b.x", "b.y", "ring_b.x", "ring_b.y")
     assert s.mass == pytest.approx(2.5)
+
+
+# ------------------------------------------------------------------ one path
+def test_the_papers_functions_run_through_the_structure(paper, monkeypatch):
+    """The matrices of every paper analysis are assembled by Structure (spied on)."""
+    calls = {"matrices": 0, "stiffness_terms": 0}
+    for name in calls:
+        original = getattr(Structure, name)
+
+        def spy(self, *a, _f=original, _n=name, **kw):
+            calls[_n] += 1
+            return _f(self, *a, **kw)
+
+        monkeypatch.setattr(Structure, name, spy)
+    views = {
+        "matrices": lambda: lr.matrices(paper),
+        "fixed_bearing_frequencies": lambda: lr.fixed_bearing_frequencies(paper),
+        "equilibrium": lambda: lr.equilibrium(paper, 3.0),
+        "linear_eigenvalues": lambda: lr.linear_eigenvalues(paper, 3.0),
+        "campbell": lambda: lr.campbell(paper, [2.0, 3.0]),
+        "stability_margin": lambda: lr.stability_margin(paper, 3.0),
+        "unbalance_response": lambda: lr.unbalance_response(paper, [3.0]),
+        "runup system": lambda: lr.DimensionalSystem(paper),
+    }
+    for what, call in views.items():
+        before = dict(calls)
+        call()
+        assert calls["matrices"] > before["matrices"], what
+        assert calls["stiffness_terms"] > before["stiffness_terms"], what
+
+
+def test_no_module_keeps_a_laval_assembly():
+    """Outside the structure package nothing writes the rotor's stiffness into a matrix.
+
+    A private assembly shows as Kronecker blocks of eqs. (13)-(14), a diagonal mass matrix of
+    the Laval masses, or the shaft stiffness k_D put into matrix entries.
+    """
+    import re
+    from pathlib import Path
+
+    root = Path(lr.__file__).parent
+    patterns = [re.compile(r"np\.kron\("), re.compile(r"np\.diag\(\[\s*\w*\.?m_B\b"),
+                re.compile(r"^\s*\w+\[[^\]]+\](\s*,\s*\w+\[[^\]]+\])*\s*[-+]?=.*\bk_D\b"),
+                re.compile(r"\bring_blocks\b")]  # fmt: skip
+    found = set()
+    for path in root.rglob("*.py"):
+        rel = path.relative_to(root).as_posix()
+        if rel.startswith("structure/"):
+            continue
+        for line in path.read_text().splitlines():
+            if any(p.search(line) for p in patterns):
+                found.add(rel)
+    # analyses/liquid.py still writes the Laval rows of its descriptor system by hand; the
+    # liquid models' assembly moves onto the structure separately (drop it from here then)
+    assert found <= {"analyses/liquid.py"}, sorted(found)
+
+
+def test_paper_rotor_options_of_general_rotors_are_refused(paper):
+    with pytest.raises(ParameterError, match="campbell: n_modes apply only to a general rotor"):
+        lr.campbell(paper, [2.0], n_modes=3)
+    with pytest.raises(ParameterError, match="equilibrium: g apply only"):
+        lr.equilibrium(paper, 3.0, g=9.81)
+
+
+# ------------------------------------------------------------------ the top level on any rotor
+def _jeffcott(m=12.0, k=3.0e6, c=0.0, me=None):
+    """One node with a mass on isotropic springs (and dampers): the Jeffcott rotor."""
+    from liquidrotor.structure import BearingElement
+
+    return Structure({"a": 0.0}, (), point_masses=[PointMass("a", m)],
+                     bearings=[BearingElement("a", kxx=k, cxx=c)], planar=True)  # fmt: skip
+
+
+def test_top_level_campbell_of_a_jeffcott_rotor_is_the_closed_form():
+    m, k, c = 12.0, 3.0e6, 240.0
+    wn = math.sqrt(k / m)
+    zeta = c / (2.0 * math.sqrt(k * m))
+    cd = lr.campbell(_jeffcott(m, k, c), lr.Q_([0.0, 3000.0, 6000.0], "rpm"), n_modes=2)
+    np.testing.assert_allclose(cd.frequency * 2 * np.pi, wn * math.sqrt(1 - zeta**2),
+                               rtol=1e-12)  # fmt: skip
+    np.testing.assert_allclose(cd.log_dec, 2 * np.pi * zeta / math.sqrt(1 - zeta**2), rtol=1e-9)
+    sm = lr.stability_margin(_jeffcott(m, k, c), [100.0, 200.0])
+    assert sm.status == "stable" and sm.onset is None
+    np.testing.assert_allclose(sm.log_dec, 2 * np.pi * zeta / math.sqrt(1 - zeta**2), rtol=1e-9)
+    with pytest.raises(ParameterError, match="without a threshold"):
+        lr.stability_margin(_jeffcott(m, k, c), [100.0, 200.0], threshold=0.2)
+
+
+def test_top_level_unbalance_response_of_a_jeffcott_rotor_is_the_closed_form():
+    from liquidrotor.structure import Imbalance
+
+    m, k, c, me = 12.0, 3.0e6, 240.0, 1.0e-4
+    w = np.array([100.0, 500.0, 800.0])
+    r = lr.unbalance_response(_jeffcott(m, k, c), w, imbalances=[Imbalance("a", me)])
+    X = me * w**2 / (k - m * w**2 + 1j * c * w)  # force me w^2 e^{i w t} along x
+    np.testing.assert_allclose(r.at("a.x"), X, rtol=1e-12)
+    np.testing.assert_allclose(r.at("a.y"), -1j * X, rtol=1e-12)  # forward circle
+    with pytest.raises(ParameterError, match="linear response only"):
+        lr.unbalance_response(_jeffcott(), w, method="nonlinear")
+
+
+def _short_bearing_eps(load, eta, speed, R, B, C):
+    """Ocvirk's short bearing: eps of a load W = eta w R B^3/(4 C^2) eps sqrt(pi^2 (1 - eps^2)
+    + 16 eps^2) / (1 - eps^2)^2 (Guembel condition), by bisection."""
+    from scipy.optimize import brentq
+
+    s = eta * speed * R * B**3 / (4 * C**2)
+
+    def excess(e):
+        return s * e * math.sqrt(math.pi**2 * (1 - e * e) + 16 * e * e) / (1 - e * e) ** 2 - load
+
+    return brentq(excess, 1e-12, 1 - 1e-9, xtol=1e-15, rtol=1e-15)
+
+
+def test_top_level_equilibrium_and_coefficients_of_a_rotor_on_two_short_bearings():
+    """A symmetric rotor on two short bearings: each carries half the weight (Ocvirk's eps and
+    attitude); the coefficients are the finite-difference slopes of the film force."""
+    b = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
+    s = Structure({"A": 0.0, "M": 0.3, "B": 0.6},
+                  [ShaftElement("A", "M", d_out=0.1), ShaftElement("M", "B", d_out=0.1)],
+                  disks=[Disk("M", m=30.0, Id=0.2, Ip=0.4)],
+                  films=[FilmBearingStation("A", **b), FilmBearingStation("B", **b)])  # fmt: skip
+    speed = 3000 * math.pi / 30
+    eq = lr.equilibrium(s, lr.Q_(3000, "rpm"))
+    W = s.mass * 9.80665
+    eps = _short_bearing_eps(W / 2, b["eta"], speed, b["R"], b["B"], b["C"])
+    np.testing.assert_allclose(eq.eps, eps, rtol=1e-9)
+    phi = math.degrees(math.atan(math.pi * math.sqrt(1 - eps**2) / (4 * eps)))
+    np.testing.assert_allclose(eq.attitude, phi, rtol=1e-8)
+    assert eq.load[:, 0].sum() == pytest.approx(W, rel=1e-10)
+    sc = lr.bearing_coefficients(s, [speed, 1.5 * speed])
+    assert sc.status == "ok" and sc.stations == ("film@A", "film@B")
+    st = s.films[0]
+    x, y = eq.position[0]
+    h = 1e-7 * st.C
+    for j, (dx, dy) in enumerate(((h, 0.0), (0.0, h))):
+        fp = np.array(st.force(x + dx, y + dy, speed=speed))
+        fm = np.array(st.force(x - dx, y - dy, speed=speed))
+        np.testing.assert_allclose(sc.K[0, 0][:, j], -(fp - fm) / (2 * h), rtol=1e-6)
+    for j, (du, dv) in enumerate(((h, 0.0), (0.0, h))):
+        fp = np.array(st.force(x, y, du, dv, speed=speed))
+        fm = np.array(st.force(x, y, -du, -dv, speed=speed))
+        np.testing.assert_allclose(sc.C[0, 0][:, j], -(fp - fm) / (2 * h), rtol=1e-6,
+                                   atol=1e-9 * np.abs(sc.C[0, 0]).max())  # fmt: skip
+    ds = sc.to_dataset()
+    assert ds["kxy"].dims == ("speed", "station") and ds["cyy"].attrs["units"] == "N s/m"
+    assert float(ds["kxy"][0, 1]) == sc.coefficient("film@B", "kxy")[0]
+    assert len(sc.table()) == 4 and len(sc.plot().axes) == 2
+    with pytest.raises(ParameterError, match="no film stations"):
+        lr.bearing_coefficients(_jeffcott(), 100.0)
+
+
+def test_papers_bearing_coefficients_through_its_structure(paper):
+    """The paper's one bearing as a structure's film station: the same eight coefficients."""
+    ref = lr.bearing_coefficients(paper, 3.0)
+    sc = lr.bearing_coefficients(structure_of(paper), paper.rad_s(3.0), g=paper.g)
+    np.testing.assert_allclose(sc.K[0, 0], ref.K, rtol=0, atol=1e-8 * np.abs(ref.K).max())
+    np.testing.assert_allclose(sc.C[0, 0], ref.D, rtol=0, atol=1e-8 * np.abs(ref.D).max())

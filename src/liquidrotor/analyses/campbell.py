@@ -27,7 +27,9 @@ from ..errors import ParameterError
 from ..io import rotor_attrs
 from ..limits import check_scan
 from ..model.parameters import Dimensional, Dimensionless
+from ..structure import Structure
 from ..units import rotor_scales, speed_to_omega_bar, with_si_speeds
+from .linear import paper_only
 from .modal import linearise, modes_of
 
 __all__ = ["Campbell", "StabilityMargin", "campbell", "stability_margin"]
@@ -195,25 +197,31 @@ class Campbell:
         return plot_campbell(self, units=units, speed=speed, ax=ax, threshold=threshold, **kw)
 
 
-def campbell(p: Dimensional | Dimensionless, speeds) -> Campbell:
+def campbell(p: Dimensional | Dimensionless | Structure, speeds, **options):
     """The Campbell diagram of the linearised rotor over a speed scan.
 
     Every mode of the rotor linearised at its static equilibrium (journal masses on the
     linearised film, disk, ring: eqs. (15a)-(18) at rho = 0), its damped natural frequency,
-    log decrement and whirl direction (forward: with the rotor).
+    log decrement and whirl direction (forward: with the rotor). A general rotor
+    (:class:`~liquidrotor.structure.Structure`) gets its lowest modes tracked by shape
+    (:func:`liquidrotor.structure.campbell`).
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless or Structure
         The rotor.
     speeds : array_like or pint.Quantity
-        Speeds (> 0): omega_bar numbers, or a quantity array in Hz, rpm or rad/s.
+        Speeds (> 0): omega_bar numbers, or a quantity array in Hz, rpm or rad/s; for a
+        Structure plain numbers are rad/s.
+    **options
+        For a Structure only: ``n_modes``, ``method``, ``gravity``, ``g`` of
+        :func:`liquidrotor.structure.campbell`.
 
     Returns
     -------
-    Campbell
+    Campbell or CampbellDiagram
         ``status`` "completed" (or "unstable" when a mode grows somewhere in the scan, with
-        the speeds in ``message``).
+        the speeds in ``message``); a CampbellDiagram for a Structure.
 
     Raises
     ------
@@ -229,6 +237,11 @@ def campbell(p: Dimensional | Dimensionless, speeds) -> Campbell:
     >>> cd.n_modes.tolist(), cd.status
     ([3, 3, 3, 3], 'unstable')
     """
+    if isinstance(p, Structure):
+        from ..structure import campbell as structure_campbell
+
+        return structure_campbell(p, speeds, **options)
+    paper_only("campbell", options)
     w = _speeds(p, speeds)
     rows = [modes_of(linearise(p, wk)) for wk in w]
     n_slot = max(1, max(m.frequency.size for m in rows))
@@ -298,27 +311,39 @@ class StabilityMargin:
     status: str = "completed"
 
 
-def stability_margin(p: Dimensional | Dimensionless, speed, threshold: float = 0.1):
+def stability_margin(p: Dimensional | Dimensionless | Structure, speed, threshold: float = 0.1,
+                     **options):  # fmt: skip
     """Stability margin at an operating speed: the least damped mode's log decrement.
+
+    A general rotor (:class:`~liquidrotor.structure.Structure`) is scanned over speeds for
+    the onset of instability instead (:func:`liquidrotor.structure.stability_margin`: the
+    least damped mode's log dec at each speed, the onset located between them).
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless or Structure
         The rotor.
     speed : float or pint.Quantity
-        The operating speed (omega_bar, or Hz, rpm, rad/s).
+        The operating speed (omega_bar, or Hz, rpm, rad/s); for a Structure two or more
+        increasing speeds (plain numbers rad/s) to scan.
     threshold : float
         Log decrement the margin is compared with (default 0.1, the screening level used by
         many specifications such as API 684; stated as an option, not a compliance claim).
+        The paper's rotor only.
+    **options
+        For a Structure only: ``gravity``, ``g``, ``n_modes`` of
+        :func:`liquidrotor.structure.stability_margin`.
 
     Returns
     -------
     StabilityMargin
+        The structure's :class:`liquidrotor.structure.StabilityMargin` for a Structure.
 
     Raises
     ------
     ParameterError
-        For a threshold that is not finite or a speed <= 0.
+        For a threshold that is not finite or a speed <= 0; for a Structure, a threshold
+        other than the default (its scan has none).
 
     Examples
     --------
@@ -327,6 +352,14 @@ def stability_margin(p: Dimensional | Dimensionless, speed, threshold: float = 0
     >>> m.stable, m.meets_threshold, m.whirl
     (True, True, 'forward')
     """
+    if isinstance(p, Structure):
+        from ..structure import stability_margin as structure_margin
+
+        if threshold != 0.1:
+            raise ParameterError("stability_margin: a general rotor's margin is a scan over "
+                                 "speeds (log dec and onset) without a threshold")  # fmt: skip
+        return structure_margin(p, speed, **options)
+    paper_only("stability_margin", options)
     thr = float(threshold)
     if not math.isfinite(thr):
         raise ParameterError(f"threshold must be a finite log decrement, got {threshold!r}")

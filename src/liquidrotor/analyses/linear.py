@@ -23,6 +23,7 @@ from ..limits import check_scan
 from ..model.matrices import matrices
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
+from ..structure import Structure
 from ..units import rotor_scales, speed_to_omega_bar, with_si_speeds
 
 log = logging.getLogger(__name__)
@@ -37,6 +38,14 @@ __all__ = [
     "fixed_bearing_frequencies",
     "linear_eigenvalues",
 ]
+
+
+def paper_only(where: str, options: dict) -> None:
+    """Refuse the options that only a general rotor's (:class:`Structure`) version takes."""
+    if options:
+        raise ParameterError(f"{where}: {', '.join(sorted(options))} apply only to a general "
+                             "rotor (a liquidrotor.structure.Structure), not to the paper's "
+                             "rotor")  # fmt: skip
 
 
 def _check_speed(name: str, w, rotor=None) -> float:
@@ -108,7 +117,7 @@ class Equilibrium:
         return np.concatenate([self.x, np.zeros_like(self.x)])
 
 
-def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium:
+def equilibrium(p: Dimensional | Dimensionless | Structure, omega_bar: float, **options):
     """Static equilibrium of the balanced rotor (rho = 0) at omega_bar.
 
     The bearing carries the whole weight, S_m f(x_B, y_B, 0, 0) = (-1, 0): the journal
@@ -116,16 +125,24 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
     form, the attitude from atan2(f_t, f_r)); the shaft and ring deflections follow from the
     linear rows of eq. (15a) (the ring lags behind under the circulatory terms).
 
+    A general rotor (:class:`~liquidrotor.structure.Structure`) is solved by
+    :func:`liquidrotor.structure.equilibrium` (one Newton problem with every film station).
+
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless or Structure
         The rotor; its imbalance is ignored.
     omega_bar : float or pint.Quantity
-        Speed omega sqrt(C/g) (> 0), or a speed in Hz, rpm, rad/s for a Dimensional rotor.
+        Speed omega sqrt(C/g) (> 0), or a speed in Hz, rpm, rad/s for a Dimensional rotor;
+        for a Structure the speed in rad/s (plain number) or a quantity.
+    **options
+        For a Structure only: ``gravity``, ``g``, ``start``, ``tol`` of
+        :func:`liquidrotor.structure.equilibrium`.
 
     Returns
     -------
-    Equilibrium
+    Equilibrium or StaticEquilibrium
+        The latter (per station position, eps, attitude, load, coefficients) for a Structure.
 
     Raises
     ------
@@ -142,7 +159,16 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
     >>> eq = equilibrium(presets.paper(), 3.0)
     >>> round(eq.eps, 4), round(eq.S_m, 3), eq.x.shape  # eccentricity, sigma omega_bar
     (0.0617, 10.225, (6,))
+    >>> from liquidrotor.model import structure_of  # the same rotor as a structure
+    >>> r = presets.paper()
+    >>> round(float(equilibrium(structure_of(r), r.rad_s(3.0), g=r.g).eps[0]), 4)
+    0.0617
     """
+    if isinstance(p, Structure):
+        from ..structure import equilibrium as structure_equilibrium
+
+        return structure_equilibrium(p, omega_bar, **options)
+    paper_only("equilibrium", options)
     q = as_dimensionless(p)
     w = _check_speed("omega_bar", omega_bar, p)
     S_m = q.S_m(w)
@@ -459,22 +485,30 @@ class BearingCoefficients:
     D: np.ndarray | None
 
 
-def bearing_coefficients(p: Dimensional | Dimensionless, omega_bar: float) -> BearingCoefficients:
+def bearing_coefficients(p: Dimensional | Dimensionless | Structure, omega_bar: float,
+                         **options):  # fmt: skip
     """Linearised stiffness and damping of one bearing at the balanced rotor's equilibrium.
 
     The Jacobian of the bearing force (eq. 8, or the rotor's bearing model) at the static
-    journal position of :func:`equilibrium`, with zero journal velocity.
+    journal position of :func:`equilibrium`, with zero journal velocity. A general rotor
+    (:class:`~liquidrotor.structure.Structure`) gives the eight coefficients of every film
+    station at its equilibrium (:func:`liquidrotor.structure.station_coefficients`).
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless or Structure
         The rotor.
     omega_bar : float or pint.Quantity
-        Speed omega sqrt(C/g), or a speed in Hz, rpm, rad/s for a Dimensional rotor.
+        Speed omega sqrt(C/g), or a speed in Hz, rpm, rad/s for a Dimensional rotor; for a
+        Structure one or more speeds in rad/s (plain numbers) or a quantity.
+    **options
+        For a Structure only: ``gravity`` and ``g`` of the equilibrium.
 
     Returns
     -------
-    BearingCoefficients
+    BearingCoefficients or StationCoefficients
+        The latter (per speed and station K and C, ``to_dataset``, ``plot``, ``table``) for a
+        Structure.
 
     Raises
     ------
@@ -489,6 +523,11 @@ def bearing_coefficients(p: Dimensional | Dimensionless, omega_bar: float) -> Be
     array([[  2.35,  29.86],
            [-29.16,   4.61]])
     """
+    if isinstance(p, Structure):
+        from ..structure import station_coefficients
+
+        return station_coefficients(p, omega_bar, **options)
+    paper_only("bearing_coefficients", options)
     q = as_dimensionless(p)
     if not q.bearing.has_film:
         raise ParameterError(

@@ -38,8 +38,10 @@ from ..limits import check_scan
 from ..model.matrices import DOFS
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
+from ..structure import Structure
 from ..units import length_to_m, rotor_scales, speed_to_omega_bar, with_si_speeds
 from . import postprocess
+from .linear import paper_only
 from .modal import linearise, modes_of
 
 __all__ = ["UnbalanceResponse", "order_tracking", "unbalance_response"]
@@ -335,20 +337,24 @@ def unbalance_response(
     e_D=None,
     branch=None,
     samples: int = 128,
-) -> UnbalanceResponse:
+    **options,
+):
     """Amplitude and phase of the 1x response to the rotor's imbalance against speed.
 
     Linear: the response of the rotor linearised at its static equilibrium (eqs. 15a-18 with
     the film's coefficients); nonlinear: the first harmonic of each orbit of the periodic
-    branch (exact).
+    branch (exact). A general rotor (:class:`~liquidrotor.structure.Structure`) gets the
+    linear response to its disks' imbalances, or to the ``imbalances`` given
+    (:func:`liquidrotor.structure.unbalance_response`).
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless or Structure
         The rotor (it must have an imbalance, or ``e_D`` gives one).
     speeds : array_like or pint.Quantity
         Speeds (> 0) as omega_bar or a quantity array (Hz, rpm, rad/s). ``"nonlinear"`` uses
-        their range and returns the branch's own points.
+        their range and returns the branch's own points. For a Structure plain numbers are
+        rad/s.
     method : {"linear", "nonlinear"}
         Linearised (default) or from the periodic branch.
     e_D : float or pint.Quantity, optional
@@ -359,15 +365,22 @@ def unbalance_response(
         when computed already.
     samples : int
         Samples per period of the orbit integral (``"nonlinear"``).
+    **options
+        For a Structure only: ``imbalances``, ``gravity``, ``g`` of
+        :func:`liquidrotor.structure.unbalance_response`.
 
     Returns
     -------
     UnbalanceResponse
+        The structure's :class:`liquidrotor.structure.UnbalanceResponse` (complex amplitudes
+        of every dof, m) for a Structure.
 
     Raises
     ------
     ParameterError
-        For an unknown method, samples < 16, a rotor without imbalance or bad speeds.
+        For an unknown method, samples < 16, a rotor without imbalance or bad speeds; for a
+        Structure, a method other than "linear" or ``e_D`` / ``branch`` (give
+        ``imbalances``).
 
     Examples
     --------
@@ -378,6 +391,15 @@ def unbalance_response(
     >>> round(float(r.phase_lag("x_D")[0]), 1)
     90.0
     """
+    if isinstance(p, Structure):
+        from ..structure import unbalance_response as structure_response
+
+        if method != "linear" or e_D is not None or branch is not None:
+            raise ParameterError("unbalance_response: a general rotor has the linear response "
+                                 "only (method='linear'); give its imbalances with "
+                                 "imbalances=[Imbalance(node, m e, phase)]")  # fmt: skip
+        return structure_response(p, speeds, **options)
+    paper_only("unbalance_response", options)
     if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 16:

@@ -10,13 +10,15 @@ assembles mass, damping, gyroscopic and stiffness matrices with named degrees of
 mode tracking. Nonlinear film bearings (:class:`FilmBearingStation`, any bearing model with
 its own geometry) enter the statics (:func:`equilibrium`, one Newton problem on all dofs) and
 are linearised at that equilibrium for the linear views (:func:`linearised`,
-:func:`stability_margin`, :func:`unbalance_response`, :func:`critical_speed_map`);
+:func:`stability_margin`, :func:`unbalance_response`, :func:`critical_speed_map`,
+:func:`station_coefficients`);
 :func:`draw` draws the rotor. Units are SI, speeds rad/s (or pint quantities). The axes are
 the package's: x down, y horizontal, spin from x towards y.
 """
 
 from .assembly import NODE_DOFS, PLANAR_DOFS, SUPPORT_DOFS, Matrices, Node, Structure
 from .campbell import CampbellDiagram, campbell
+from .coefficients import StationCoefficients, station_coefficients
 from .critical_map import CriticalSpeedMap, critical_speed_map
 from .drawing import draw
 from .film import FilmBearingStation
@@ -59,6 +61,7 @@ __all__ = [
     "Spring",
     "StabilityMargin",
     "StaticEquilibrium",
+    "StationCoefficients",
     "Structure",
     "Support",
     "UnbalanceResponse",
@@ -72,5 +75,6 @@ __all__ = [
     "reduce_structure",
     "shear_coefficient",
     "stability_margin",
+    "station_coefficients",
     "unbalance_response",
 ]
