@@ -21,6 +21,7 @@ from ..errors import ParameterError
 from ..io import rotor_attrs
 from ..limits import check_scan
 from ..model.matrices import matrices
+from ..model.paper_structure import structure_of
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
 from ..structure import Structure
@@ -61,7 +62,9 @@ def fixed_bearing_frequencies(p: Dimensional | Dimensionless) -> np.ndarray:
 
     The journal is held at the bearing centre; what remains is the disk on the
     shaft spring k_D and, when filled, the ring on k_R (one direction; the other
-    is identical). Empty: omega_bar^2 = k_D / m_D in Table 1's groups.
+    is identical). Empty: omega_bar^2 = k_D / m_D in Table 1's groups. The matrices are the
+    rotor's structure's (:func:`~liquidrotor.model.paper_structure.structure_of` in Table 1's
+    units) without the journal's dofs.
 
     Parameters
     ----------
@@ -80,12 +83,10 @@ def fixed_bearing_frequencies(p: Dimensional | Dimensionless) -> np.ndarray:
     >>> fixed_bearing_frequencies(p).round(2)
     array([4.52])
     """
-    q = as_dimensionless(p)
-    mats = matrices(q)
-    idx = [2, 4] if q.is_filled else [2]
-    K = mats.K0[np.ix_(idx, idx)]
-    M = mats.M[np.ix_(idx, idx)]
-    w2 = scipy.linalg.eigh(K, M, eigvals_only=True)
+    s = structure_of(as_dimensionless(p))
+    M, _, _, K = s.matrices(0.0)
+    idx = [s.dof_index(d) for d in s.dofs if d.endswith(".x") and not d.startswith("journal.")]
+    w2 = scipy.linalg.eigh(K[np.ix_(idx, idx)], M[np.ix_(idx, idx)], eigvals_only=True)
     return np.sqrt(np.sort(w2))
 
 

@@ -26,9 +26,9 @@ fraction from 0 to 1, each step started from the last). When even a small step c
 taken the film cannot carry the load (e.g. at zero speed, where a film carries no static
 load): :class:`~liquidrotor.errors.BearingContactError` names the station closest to the wall.
 
-The top-level :func:`liquidrotor.equilibrium` stays the paper rotor's (one bearing carrying a
-known share of the weight); once the paper's rotor is built as a :class:`Structure` it can
-dispatch here on the type of its argument.
+The top-level :func:`liquidrotor.equilibrium` dispatches here for a :class:`Structure`; for the
+paper's rotor (one bearing carrying the weight) it keeps the bearing model's closed-form static
+journal position, which this Newton solution reproduces to round-off.
 """
 
 from __future__ import annotations
