@@ -311,7 +311,8 @@ def test_the_papers_functions_run_through_the_structure(paper, monkeypatch):
         before = dict(calls)
         call()
         assert calls["matrices"] > before["matrices"], what
-        assert calls["stiffness_terms"] > before["stiffness_terms"], what
+        if what != "fixed_bearing_frequencies":  # which needs no speed: matrices(0) alone
+            assert calls["stiffness_terms"] > before["stiffness_terms"], what
 
 
 def test_no_module_keeps_a_laval_assembly():

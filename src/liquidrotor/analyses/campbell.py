@@ -27,7 +27,10 @@ from ..errors import ParameterError
 from ..io import rotor_attrs
 from ..limits import check_scan
 from ..model.parameters import Dimensional, Dimensionless
-from ..structure import Structure
+from ..structure import CampbellDiagram, Structure
+from ..structure import StabilityMargin as StructureMargin
+from ..structure import campbell as structure_campbell
+from ..structure import stability_margin as structure_margin
 from ..units import rotor_scales, speed_to_omega_bar, with_si_speeds
 from .linear import paper_only
 from .modal import linearise, modes_of
@@ -197,7 +200,8 @@ class Campbell:
         return plot_campbell(self, units=units, speed=speed, ax=ax, threshold=threshold, **kw)
 
 
-def campbell(p: Dimensional | Dimensionless | Structure, speeds, **options):
+def campbell(p: Dimensional | Dimensionless | Structure, speeds,
+             **options) -> Campbell | CampbellDiagram:  # fmt: skip
     """The Campbell diagram of the linearised rotor over a speed scan.
 
     Every mode of the rotor linearised at its static equilibrium (journal masses on the
@@ -238,8 +242,6 @@ def campbell(p: Dimensional | Dimensionless | Structure, speeds, **options):
     ([3, 3, 3, 3], 'unstable')
     """
     if isinstance(p, Structure):
-        from ..structure import campbell as structure_campbell
-
         return structure_campbell(p, speeds, **options)
     paper_only("campbell", options)
     w = _speeds(p, speeds)
@@ -312,7 +314,7 @@ class StabilityMargin:
 
 
 def stability_margin(p: Dimensional | Dimensionless | Structure, speed, threshold: float = 0.1,
-                     **options):  # fmt: skip
+                     **options) -> StabilityMargin | StructureMargin:  # fmt: skip
     """Stability margin at an operating speed: the least damped mode's log decrement.
 
     A general rotor (:class:`~liquidrotor.structure.Structure`) is scanned over speeds for
@@ -353,8 +355,6 @@ def stability_margin(p: Dimensional | Dimensionless | Structure, speed, threshol
     (True, True, 'forward')
     """
     if isinstance(p, Structure):
-        from ..structure import stability_margin as structure_margin
-
         if threshold != 0.1:
             raise ParameterError("stability_margin: a general rotor's margin is a scan over "
                                  "speeds (log dec and onset) without a threshold")  # fmt: skip

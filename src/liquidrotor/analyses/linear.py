@@ -24,7 +24,8 @@ from ..model.matrices import matrices
 from ..model.paper_structure import structure_of
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
-from ..structure import Structure
+from ..structure import StaticEquilibrium, StationCoefficients, Structure, station_coefficients
+from ..structure import equilibrium as structure_equilibrium
 from ..units import rotor_scales, speed_to_omega_bar, with_si_speeds
 
 log = logging.getLogger(__name__)
@@ -118,7 +119,8 @@ class Equilibrium:
         return np.concatenate([self.x, np.zeros_like(self.x)])
 
 
-def equilibrium(p: Dimensional | Dimensionless | Structure, omega_bar: float, **options):
+def equilibrium(p: Dimensional | Dimensionless | Structure, omega_bar: float,
+                **options) -> Equilibrium | StaticEquilibrium:  # fmt: skip
     """Static equilibrium of the balanced rotor (rho = 0) at omega_bar.
 
     The bearing carries the whole weight, S_m f(x_B, y_B, 0, 0) = (-1, 0): the journal
@@ -166,8 +168,6 @@ def equilibrium(p: Dimensional | Dimensionless | Structure, omega_bar: float, **
     0.0617
     """
     if isinstance(p, Structure):
-        from ..structure import equilibrium as structure_equilibrium
-
         return structure_equilibrium(p, omega_bar, **options)
     paper_only("equilibrium", options)
     q = as_dimensionless(p)
@@ -487,7 +487,7 @@ class BearingCoefficients:
 
 
 def bearing_coefficients(p: Dimensional | Dimensionless | Structure, omega_bar: float,
-                         **options):  # fmt: skip
+                         **options) -> BearingCoefficients | StationCoefficients:  # fmt: skip
     """Linearised stiffness and damping of one bearing at the balanced rotor's equilibrium.
 
     The Jacobian of the bearing force (eq. 8, or the rotor's bearing model) at the static
@@ -525,8 +525,6 @@ def bearing_coefficients(p: Dimensional | Dimensionless | Structure, omega_bar: 
            [-29.16,   4.61]])
     """
     if isinstance(p, Structure):
-        from ..structure import station_coefficients
-
         return station_coefficients(p, omega_bar, **options)
     paper_only("bearing_coefficients", options)
     q = as_dimensionless(p)

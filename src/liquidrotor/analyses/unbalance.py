@@ -39,6 +39,8 @@ from ..model.matrices import DOFS
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
 from ..structure import Structure
+from ..structure import UnbalanceResponse as StructureResponse
+from ..structure import unbalance_response as structure_response
 from ..units import length_to_m, rotor_scales, speed_to_omega_bar, with_si_speeds
 from . import postprocess
 from .linear import paper_only
@@ -338,7 +340,7 @@ def unbalance_response(
     branch=None,
     samples: int = 128,
     **options,
-):
+) -> UnbalanceResponse | StructureResponse:
     """Amplitude and phase of the 1x response to the rotor's imbalance against speed.
 
     Linear: the response of the rotor linearised at its static equilibrium (eqs. 15a-18 with
@@ -392,8 +394,6 @@ def unbalance_response(
     90.0
     """
     if isinstance(p, Structure):
-        from ..structure import unbalance_response as structure_response
-
         if method != "linear" or e_D is not None or branch is not None:
             raise ParameterError("unbalance_response: a general rotor has the linear response "
                                  "only (method='linear'); give its imbalances with "

@@ -100,11 +100,9 @@ class StationCoefficients:
         Examples
         --------
         >>> import liquidrotor as lr
-        >>> from liquidrotor.model import structure_of
-        >>> from liquidrotor.structure.coefficients import station_coefficients
         >>> r = lr.presets.paper()
-        >>> sc = station_coefficients(structure_of(r), r.rad_s(3.0), g=r.g)
-        >>> float((sc.coefficient("bearing", "kxy") / 1e6).round(2)[0])
+        >>> sc = lr.bearing_coefficients(lr.model.structure_of(r), r.rad_s(3.0), g=r.g)
+        >>> float((sc.coefficient("bearing", "kxy") / 1e6).round(2)[0])  # MN/m
         29.86
         """
         if station not in self.stations:
@@ -127,10 +125,8 @@ class StationCoefficients:
         Examples
         --------
         >>> import liquidrotor as lr
-        >>> from liquidrotor.model import structure_of
-        >>> from liquidrotor.structure.coefficients import station_coefficients
-        >>> r = lr.presets.paper()
-        >>> row = station_coefficients(structure_of(r), r.rad_s(3.0), g=r.g).table()[0]
+        >>> p = lr.presets.paper()
+        >>> row = lr.bearing_coefficients(lr.model.structure_of(p), 3000.0, g=p.g).table()[0]
         >>> row["station"], sorted(row)[:3]
         ('bearing', ['cxx', 'cxy', 'cyx'])
         """
@@ -154,10 +150,8 @@ class StationCoefficients:
         Examples
         --------
         >>> import liquidrotor as lr
-        >>> from liquidrotor.model import structure_of
-        >>> from liquidrotor.structure.coefficients import station_coefficients
-        >>> r = lr.presets.paper()
-        >>> ds = station_coefficients(structure_of(r), r.rad_s(3.0), g=r.g).to_dataset()
+        >>> s = lr.model.structure_of(lr.presets.paper())
+        >>> ds = lr.bearing_coefficients(s, lr.Q_([300.0, 400.0], "Hz")).to_dataset()
         >>> ds["kxy"].dims, ds["kxy"].attrs["units"]
         (('speed', 'station'), 'N/m')
         """
@@ -190,12 +184,10 @@ class StationCoefficients:
 
         Examples
         --------
-        >>> import numpy as np, liquidrotor as lr
-        >>> from liquidrotor.model import structure_of
-        >>> from liquidrotor.structure.coefficients import station_coefficients
-        >>> r = lr.presets.paper()
-        >>> sc = station_coefficients(structure_of(r), r.rad_s(np.array([2.0, 3.0])), g=r.g)
-        >>> len(sc.plot().axes)
+        >>> import liquidrotor as lr
+        >>> fig = lr.bearing_coefficients(lr.model.structure_of(lr.presets.paper()),
+        ...                               [2000.0, 3000.0]).plot()
+        >>> len(fig.axes)
         2
         """
         from ..plots.style import subplots
