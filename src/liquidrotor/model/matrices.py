@@ -128,7 +128,8 @@ def _from_structure(p: Dimensional | Dimensionless) -> Matrices:
     G = 0.5 * (C - C.T)
     K0, K1, K2 = s.stiffness_terms()
     g = p.g if isinstance(p, Dimensional) else 1.0
-    return Matrices(mats.M, D, G, K0, K1, gravity_load(s, "across", g), DOFS[: s.n_dof], K2)
+    return Matrices(mats.M, D, G, K0, K1, gravity_load(s, "across", g, M=mats.M),
+                    DOFS[: s.n_dof], K2)  # fmt: skip
 
 
 def matrices(p: Dimensional | Dimensionless) -> Matrices:

@@ -459,7 +459,7 @@ class Structure:
             else:
                 A = np.zeros((n, n))
                 for idx, val in parts[key]:
-                    A[np.ix_(idx, idx)] += val
+                    A[idx[:, None], idx] += val  # as np.ix_(idx, idx), without its checks
                 out.append(A)
         return Matrices(*out)
 
@@ -503,10 +503,10 @@ class Structure:
         K0, K1, K2 = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
         for key, idx, val in self._blocks(0.0, rings=False):
             if key == "K":
-                K0[np.ix_(idx, idx)] += val
+                K0[idx[:, None], idx] += val
         for r in self.rings:
-            idx = np.ix_(*(2 * (np.concatenate([self._node_dofs(r.node)[:2],
-                                                self._node_dofs(r.name)]),)))  # fmt: skip
+            rows = np.concatenate([self._node_dofs(r.node)[:2], self._node_dofs(r.name)])
+            idx = rows[:, None], rows
             k0, k1, k2 = r.stiffness_terms()
             K0[idx] += k0
             K1[idx] += k1

@@ -47,6 +47,9 @@ __all__ = ["Damper", "RingFilling", "Spring"]
 _I = np.eye(2)
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])
 _PAIR = np.array([[1.0, -1.0], [-1.0, 1.0]])
+#: P x I and P x J on (x_a, y_a, x_b, y_b): the relative translation and its rotation.
+_P = np.kron(_PAIR, _I)
+_S = np.kron(_PAIR, _J)
 
 
 def _tag(owner: str, tag, default: str) -> str:
@@ -119,8 +122,7 @@ class Spring:
         >>> float(K.sum()), float(C[0, 0])
         (0.0, 0.5)
         """
-        P = np.kron(_PAIR, _I)
-        return self.k * P, self.c * P
+        return self.k * _P, self.c * _P
 
 
 @dataclass(frozen=True)
@@ -289,8 +291,7 @@ class RingFilling:
         >>> r.damping()[0].tolist()
         [2.0, -1.0, -2.0, 1.0]
         """
-        P, S = np.kron(_PAIR, _I), np.kron(_PAIR, _J)
-        return self.d_xi * P + self.d_zeta * S
+        return self.d_xi * _P + self.d_zeta * _S
 
     def stiffness_terms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The stiffness as a polynomial in the speed: K(Omega) = K0 + Omega K1 + Omega^2 K2.
@@ -308,5 +309,4 @@ class RingFilling:
         >>> [float(K[0, 0]) for K in r.stiffness_terms()], float(r.stiffness_terms()[1][0, 1])
         ([5.0, 1.0, 0.0], 2.0)
         """
-        P, S = np.kron(_PAIR, _I), np.kron(_PAIR, _J)
-        return self.k * P, self.d_zeta * P - self.d_xi * S, self.k2 * P
+        return self.k * _P, self.d_zeta * _P - self.d_xi * _S, self.k2 * _P

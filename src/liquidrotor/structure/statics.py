@@ -51,8 +51,8 @@ G_STANDARD = 9.80665
 _MAX_NEWTON = 60
 
 
-def gravity_load(structure: Structure, gravity: str = "across", g: float = G_STANDARD
-                 ) -> np.ndarray:  # fmt: skip
+def gravity_load(structure: Structure, gravity: str = "across", g: float = G_STANDARD,
+                 M: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
     """The gravity load vector g M r on the structure's dofs, N (N m on rotations).
 
     Parameters
@@ -63,6 +63,8 @@ def gravity_load(structure: Structure, gravity: str = "across", g: float = G_STA
         Across the axis along +x (horizontal rotor), along the axis (no lateral load), off.
     g : float, optional
         Gravity, m/s^2 (> 0).
+    M : numpy.ndarray, optional
+        The structure's mass matrix when assembled already (``matrices().M``).
 
     Returns
     -------
@@ -93,7 +95,7 @@ def gravity_load(structure: Structure, gravity: str = "across", g: float = G_STA
     if gravity != "across":
         return np.zeros(n)
     r = np.array([1.0 if d.endswith(".x") else 0.0 for d in structure.dofs])
-    return g * (structure.matrices(0.0).M @ r)
+    return g * ((structure.matrices(0.0).M if M is None else M) @ r)
 
 
 def _selector(structure: Structure, st) -> np.ndarray:
