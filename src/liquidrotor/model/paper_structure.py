@@ -97,33 +97,31 @@ def _structure(rotor: Dimensional | Dimensionless, film: bool) -> Structure:
     """The structure of :func:`structure_of`; without the film station for ``film=False``."""
     if isinstance(rotor, Dimensional):
         p = rotor
-        ring = dict(m=p.m_R, k=p.k_R, xi=p.xi, zeta=p.zeta, R=p.R_R, J=p.J_R, k2=p.k_R2 or 0.0)
-        disk = dict(m=p.m_D, k=p.k_D, c=p.d_a, imbalance=p.m_e * p.e_D)
+        m_B, m_D, k_D, d_a, imbalance = p.m_B, p.m_D, p.k_D, p.d_a, p.m_e * p.e_D
+        ring = dict(m=p.m_R, k=p.k_R, xi=p.xi, zeta=p.zeta, R=p.R_R, J=p.J_R)
         station = dict(R=p.R_B, B=p.B_B, C=p.C, eta=p.eta_B) if film else None
-        masses = (p.m_B, p.is_filled)
     elif isinstance(rotor, Dimensionless):
         q = rotor
-        ring = dict(m=q.m_R, k=q.k_R, xi=q.d_xi, zeta=q.d_zeta, R=_UNIT_LINE_R, J=0.0,
-                    k2=q.k_R2 or 0.0)  # fmt: skip
-        disk = dict(m=q.m_D, k=q.k_D, c=q.d_a, imbalance=q.m_e * q.rho)
+        m_B, m_D, k_D, d_a, imbalance = q.m_B, q.m_D, q.k_D, q.d_a, q.m_e * q.rho
+        ring = dict(m=q.m_R, k=q.k_R, xi=q.d_xi, zeta=q.d_zeta, R=_UNIT_LINE_R, J=0.0)
         station = _table1_station(q) if film else None
-        masses = (q.m_B, q.is_filled)
     else:
         raise ParameterError(f"structure_of: rotor must be a Dimensional or Dimensionless "
                              f"rotor, got {type(rotor).__name__}")  # fmt: skip
-    m_B, filled = masses
-    rings = (RingFilling("disk", name="ring", **ring),) if filled else ()
+    rings = ()
+    if rotor.is_filled:
+        rings = (RingFilling("disk", name="ring", k2=rotor.k_R2 or 0.0, **ring),)
     films = ()
     if station is not None:
         films = (FilmBearingStation("journal", rotor.bearing, tag="bearing", **station),)
     return Structure(
         {"journal": 0.0, "disk": 0.5},
         (),
-        disks=(Disk("disk", m=disk["m"], Id=0.0, Ip=0.0, imbalance=disk["imbalance"]),),
+        disks=(Disk("disk", m=m_D, Id=0.0, Ip=0.0, imbalance=imbalance),),
         point_masses=(PointMass("journal", m_B),),
         films=films,
-        springs=(Spring("journal", "disk", k=disk["k"], tag="shaft"),),
-        dampers=(Damper("disk", c=disk["c"]),),
+        springs=(Spring("journal", "disk", k=k_D, tag="shaft"),),
+        dampers=(Damper("disk", c=d_a),),
         rings=rings,
         planar=True,
     )
