@@ -21,8 +21,11 @@ from ..errors import ParameterError
 from ..io import rotor_attrs
 from ..limits import check_scan
 from ..model.matrices import matrices
+from ..model.paper_structure import structure_of
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
+from ..structure import StaticEquilibrium, StationCoefficients, Structure, station_coefficients
+from ..structure import equilibrium as structure_equilibrium
 from ..units import rotor_scales, speed_to_omega_bar, with_si_speeds
 
 log = logging.getLogger(__name__)
@@ -39,6 +42,14 @@ __all__ = [
 ]
 
 
+def paper_only(where: str, options: dict) -> None:
+    """Refuse the options that only a general rotor's (:class:`Structure`) version takes."""
+    if options:
+        raise ParameterError(f"{where}: {', '.join(sorted(options))} apply only to a general "
+                             "rotor (a liquidrotor.structure.Structure), not to the paper's "
+                             "rotor")  # fmt: skip
+
+
 def _check_speed(name: str, w, rotor=None) -> float:
     """omega_bar > 0 of a number or (with the rotor's C and g) of a Hz, rpm, rad/s quantity."""
     w = float(speed_to_omega_bar(w, *rotor_scales(rotor), name))
@@ -52,7 +63,9 @@ def fixed_bearing_frequencies(p: Dimensional | Dimensionless) -> np.ndarray:
 
     The journal is held at the bearing centre; what remains is the disk on the
     shaft spring k_D and, when filled, the ring on k_R (one direction; the other
-    is identical). Empty: omega_bar^2 = k_D / m_D in Table 1's groups.
+    is identical). Empty: omega_bar^2 = k_D / m_D in Table 1's groups. The matrices are the
+    rotor's structure's (:func:`~liquidrotor.model.paper_structure.structure_of` in Table 1's
+    units) without the journal's dofs.
 
     Parameters
     ----------
@@ -71,12 +84,10 @@ def fixed_bearing_frequencies(p: Dimensional | Dimensionless) -> np.ndarray:
     >>> fixed_bearing_frequencies(p).round(2)
     array([4.52])
     """
-    q = as_dimensionless(p)
-    mats = matrices(q)
-    idx = [2, 4] if q.is_filled else [2]
-    K = mats.K0[np.ix_(idx, idx)]
-    M = mats.M[np.ix_(idx, idx)]
-    w2 = scipy.linalg.eigh(K, M, eigvals_only=True)
+    s = structure_of(as_dimensionless(p))
+    M, _, _, K = s.matrices(0.0)
+    idx = [s.dof_index(d) for d in s.dofs if d.endswith(".x") and not d.startswith("journal.")]
+    w2 = scipy.linalg.eigh(K[np.ix_(idx, idx)], M[np.ix_(idx, idx)], eigvals_only=True)
     return np.sqrt(np.sort(w2))
 
 
@@ -108,7 +119,8 @@ class Equilibrium:
         return np.concatenate([self.x, np.zeros_like(self.x)])
 
 
-def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium:
+def equilibrium(p: Dimensional | Dimensionless | Structure, omega_bar: float,
+                **options) -> Equilibrium | StaticEquilibrium:  # fmt: skip
     """Static equilibrium of the balanced rotor (rho = 0) at omega_bar.
 
     The bearing carries the whole weight, S_m f(x_B, y_B, 0, 0) = (-1, 0): the journal
@@ -116,16 +128,24 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
     form, the attitude from atan2(f_t, f_r)); the shaft and ring deflections follow from the
     linear rows of eq. (15a) (the ring lags behind under the circulatory terms).
 
+    A general rotor (:class:`~liquidrotor.structure.Structure`) is solved by
+    :func:`liquidrotor.structure.equilibrium` (one Newton problem with every film station).
+
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless or Structure
         The rotor; its imbalance is ignored.
     omega_bar : float or pint.Quantity
-        Speed omega sqrt(C/g) (> 0), or a speed in Hz, rpm, rad/s for a Dimensional rotor.
+        Speed omega sqrt(C/g) (> 0), or a speed in Hz, rpm, rad/s for a Dimensional rotor;
+        for a Structure the speed in rad/s (plain number) or a quantity.
+    **options
+        For a Structure only: ``gravity``, ``g``, ``start``, ``tol`` of
+        :func:`liquidrotor.structure.equilibrium`.
 
     Returns
     -------
-    Equilibrium
+    Equilibrium or StaticEquilibrium
+        The latter (per station position, eps, attitude, load, coefficients) for a Structure.
 
     Raises
     ------
@@ -142,7 +162,14 @@ def equilibrium(p: Dimensional | Dimensionless, omega_bar: float) -> Equilibrium
     >>> eq = equilibrium(presets.paper(), 3.0)
     >>> round(eq.eps, 4), round(eq.S_m, 3), eq.x.shape  # eccentricity, sigma omega_bar
     (0.0617, 10.225, (6,))
+    >>> from liquidrotor.model import structure_of  # the same rotor as a structure
+    >>> r = presets.paper()
+    >>> round(float(equilibrium(structure_of(r), r.rad_s(3.0), g=r.g).eps[0]), 4)
+    0.0617
     """
+    if isinstance(p, Structure):
+        return structure_equilibrium(p, omega_bar, **options)
+    paper_only("equilibrium", options)
     q = as_dimensionless(p)
     w = _check_speed("omega_bar", omega_bar, p)
     S_m = q.S_m(w)
@@ -465,22 +492,30 @@ class BearingCoefficients:
     D: np.ndarray | None
 
 
-def bearing_coefficients(p: Dimensional | Dimensionless, omega_bar: float) -> BearingCoefficients:
+def bearing_coefficients(p: Dimensional | Dimensionless | Structure, omega_bar: float,
+                         **options) -> BearingCoefficients | StationCoefficients:  # fmt: skip
     """Linearised stiffness and damping of one bearing at the balanced rotor's equilibrium.
 
     The Jacobian of the bearing force (eq. 8, or the rotor's bearing model) at the static
-    journal position of :func:`equilibrium`, with zero journal velocity.
+    journal position of :func:`equilibrium`, with zero journal velocity. A general rotor
+    (:class:`~liquidrotor.structure.Structure`) gives the eight coefficients of every film
+    station at its equilibrium (:func:`liquidrotor.structure.station_coefficients`).
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless or Structure
         The rotor.
     omega_bar : float or pint.Quantity
-        Speed omega sqrt(C/g), or a speed in Hz, rpm, rad/s for a Dimensional rotor.
+        Speed omega sqrt(C/g), or a speed in Hz, rpm, rad/s for a Dimensional rotor; for a
+        Structure one or more speeds in rad/s (plain numbers) or a quantity.
+    **options
+        For a Structure only: ``gravity`` and ``g`` of the equilibrium.
 
     Returns
     -------
-    BearingCoefficients
+    BearingCoefficients or StationCoefficients
+        The latter (per speed and station K and C, ``to_dataset``, ``plot``, ``table``) for a
+        Structure.
 
     Raises
     ------
@@ -495,6 +530,9 @@ def bearing_coefficients(p: Dimensional | Dimensionless, omega_bar: float) -> Be
     array([[  2.35,  29.86],
            [-29.16,   4.61]])
     """
+    if isinstance(p, Structure):
+        return station_coefficients(p, omega_bar, **options)
+    paper_only("bearing_coefficients", options)
     q = as_dimensionless(p)
     if not q.bearing.has_film:
         raise ParameterError(
