@@ -29,7 +29,7 @@ import scipy.optimize
 
 import liquidrotor as lr
 from liquidrotor.analyses.structure_stability import structure_balanced_stability
-from liquidrotor.structure import Imbalance, gravity_load, reduce_structure
+from liquidrotor.structure import Imbalance, get, gravity_load, reduce_structure, replace
 from test_structure_hopf import friswell_on_short_bearings
 
 NODES = ("n0", "n2", "n4", "n6")
@@ -98,3 +98,28 @@ def test_ns_point_of_the_imbalance_response_tends_to_the_hopf_onset(friswell_red
     assert 0.0 < d2 < d1 and d1 / d2 == pytest.approx(4.0, rel=0.05)  # f_H + c e^2
     assert abs(d2) < 1e-7 * f_h
     assert (4.0 * ns[1] - ns[0]) / 3.0 == pytest.approx(f_h, rel=2e-9)
+
+
+@pytest.mark.parametrize("path", ["film.0.C", "shaft.n2-n3.d_out"])
+def test_ns_curve_in_speed_and_an_element_parameter(friswell_reduced, path):
+    """The NS curve in (f, a film's clearance) and (f, a shaft element's diameter, which
+    changes the reduction's interior modes, a pair of equal frequencies among them): its
+    last point against the NS point of a one-parameter continuation in speed of the rotor
+    rebuilt and reduced at that value."""
+    s, red = friswell_reduced
+    imb = [Imbalance("n4", 2e-5)]
+    br = lr.continue_periodic(red, 34.4, 34.8, imbalances=imb, ds_max=0.15)
+    v0 = get(s, path)
+    curve = lr.continue_ns_curve(red, 34.0, 36.0, parameter=path, imbalances=imb, branch=br,
+                                 parameter_range=(0.95 * v0, 1.05 * v0), both_directions=False,
+                                 max_points=4, ds=0.01, ds_max=0.02)  # fmt: skip
+    assert curve.names == ("f", path) and curve.kind == "NS"
+    assert curve.status == "max_points" and len(curve.l1) == 4, curve.message
+    assert curve.l2[0] == v0 and np.all(np.diff(curve.l2) > 0.0)  # SI, towards larger values
+    assert curve.attrs["parameter_units"] == "m"
+    for f, v in zip(curve.l1[-1:], curve.l2[-1:], strict=True):
+        at = reduce_structure(replace(s, {path: v}), NODES, n_modes=2,
+                              boundary="translations")  # fmt: skip
+        one = lr.continue_periodic(at, f - 0.05, f + 0.05, imbalances=imb, ds_max=0.04)
+        (b,) = [b for b in one.bifurcations if b.kind == "NS"]
+        assert b.param == pytest.approx(f, rel=1e-6)

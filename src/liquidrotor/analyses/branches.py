@@ -155,14 +155,20 @@ def continue_ns_curve(
     Runs :func:`~liquidrotor.continuation.continue_periodic` over [omega_min, omega_max],
     takes its ``which``-th point of ``kind`` ("NS", "PD", "LP", or "first" for whatever
     comes first) and continues it in both directions inside omega_min..omega_max and
-    ``second_range`` (default a decade around the rotor's value). Fig. 4 right.
+    ``second_range`` (default a decade around the rotor's value). Fig. 4 right. A
+    finite-element rotor (:class:`~liquidrotor.structure.Structure` or
+    :class:`~liquidrotor.structure.ReducedModel`) runs through
+    :func:`~liquidrotor.analyses.structure_bifurcations.continue_ns_curve_structure`: speeds
+    in Hz, ``parameter="film.0.C"`` (any element path; ``second`` is read as one too),
+    ``parameter_range`` (or ``second_range``) in SI or with units, ``imbalances=[...]``.
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
+    p : Dimensional, Dimensionless, Structure or ReducedModel
         The rotor (with its imbalance).
     omega_min, omega_max : float or pint.Quantity
-        Speed range of the branch and of the curve (omega_bar, or Hz, rpm, rad/s).
+        Speed range of the branch and of the curve (omega_bar, or Hz, rpm, rad/s; a
+        structure's plain numbers are Hz).
     second : str, optional
         The second parameter, a :class:`~liquidrotor.Dimensionless` field (default sigma).
     second_range : tuple of float, optional
@@ -201,6 +207,15 @@ def continue_ns_curve(
     >>> curve.kind, curve.names, len(curve.l1)
     ('PD', ('omega_bar', 'sigma'), 3)
     """
+    from ..structure import ReducedModel, Structure
+
+    if isinstance(p, (Structure, ReducedModel)):  # a finite-element rotor: f in Hz, paths
+        from .structure_bifurcations import continue_ns_curve_structure
+
+        return continue_ns_curve_structure(
+            p, omega_min, omega_max, parameter=kw.pop("parameter", second),
+            parameter_range=kw.pop("parameter_range", second_range), kind=kind, which=which,
+            nsteps=nsteps, both_directions=both_directions, branch=branch, **kw)  # fmt: skip
     omega_min, omega_max = omega_bar_range(p, omega_min, omega_max)  # Hz, rpm quantities too
     q = p.to_dimensionless()
     v2 = float(getattr(q, second))
@@ -222,16 +237,41 @@ def continue_ns_curve(
     if not both_directions:
         return c1
     c2 = continue_bifurcation_curve(prob, bif, v2, box, nsteps=ns, direction=-1, **kw)
-    out = Codim2Curve(kind, prob.names)
-    out.l1 = c2.l1[::-1] + c1.l1[1:]
-    out.l2 = c2.l2[::-1] + c1.l2[1:]
-    out.angle = c2.angle[::-1] + c1.angle[1:]
-    out.states = c2.states[::-1] + c1.states[1:]
-    out.events = c2.events[::-1] + c1.events
-    out.status = f"{c2.status} / {c1.status}"
-    out.message = f"one end: {c2.message}; other end: {c1.message}"
-    out.monodromy_evaluations = c1.monodromy_evaluations + c2.monodromy_evaluations
+    out = joined(c2, c1)
     out.attrs.update(rotor_attrs(p))
+    return out
+
+
+def joined(back: Codim2Curve, ahead: Codim2Curve) -> Codim2Curve:
+    """One curve of the two continued from a point: ``back`` reversed, then ``ahead``.
+
+    Parameters
+    ----------
+    back, ahead : Codim2Curve
+        The curves continued from the same point in the directions -1 and +1.
+
+    Returns
+    -------
+    Codim2Curve
+        ``status`` "<back's> / <ahead's>", the events in the order along the curve.
+
+    Examples
+    --------
+    >>> a = Codim2Curve("NS", ("f", "v"), l1=[1.0, 2.0], l2=[0.0, 0.1], status="completed")
+    >>> b = Codim2Curve("NS", ("f", "v"), l1=[1.0, 0.5], l2=[0.0, -0.1], status="ended")
+    >>> c = joined(b, a)
+    >>> c.l1, c.status
+    ([0.5, 1.0, 2.0], 'ended / completed')
+    """
+    out = Codim2Curve(ahead.kind, ahead.names)
+    out.l1 = back.l1[::-1] + ahead.l1[1:]
+    out.l2 = back.l2[::-1] + ahead.l2[1:]
+    out.angle = back.angle[::-1] + ahead.angle[1:]
+    out.states = back.states[::-1] + ahead.states[1:]
+    out.events = back.events[::-1] + ahead.events
+    out.status = f"{back.status} / {ahead.status}"
+    out.message = f"one end: {back.message}; other end: {ahead.message}"
+    out.monodromy_evaluations = ahead.monodromy_evaluations + back.monodromy_evaluations
     return out
 
 

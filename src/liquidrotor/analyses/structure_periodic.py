@@ -196,6 +196,15 @@ def _linear_guess(setup: _Setup, om: float) -> np.ndarray:
     return np.concatenate([(q0 + u.real) / L, (-om * u.imag) / (om * L)])
 
 
+def _args(setup: _Setup, f_hz: float) -> tuple:
+    """The right-hand side's arguments at the speed f (Hz): the record at the constant
+    profile, the length scale, Omega and a work vector."""
+    om = 2 * math.pi * float(f_hz)
+    coefs = np.zeros((5, 1))
+    coefs[3, 0] = om
+    return (setup.params._replace(coefs=coefs), setup.lscale, om, np.empty(2 * setup.model.n))
+
+
 def structure_problem(
     rotor: Structure | ReducedModel,
     imbalances: Sequence[Imbalance] = (),
@@ -248,13 +257,9 @@ def structure_problem(
     """
     setup = _setup(rotor, imbalances, gravity, g, reduction, *speeds)
     n = 2 * setup.model.n
-    p0 = setup.params
 
     def make(f_hz):
-        om = 2 * math.pi * float(f_hz)
-        coefs = np.zeros((5, 1))
-        coefs[3, 0] = om
-        return (p0._replace(coefs=coefs), setup.lscale, om, np.empty(n))
+        return _args(setup, f_hz)
 
     def guess(f_hz):
         return _linear_guess(setup, 2 * math.pi * float(f_hz))
@@ -328,7 +333,7 @@ def find_periodic_orbit_structure(
     >>> s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.1)],
     ...               films=[FilmBearingStation("A", **b), FilmBearingStation("B", **b)])
     >>> orb = lr.find_periodic_orbit(s, 30.0, imbalances=[Imbalance("A", 1e-5)])
-    >>> orb.stable, 0.0 < orb.record["eps_A"] < 1.0
+    >>> orb.stable, 0.0 < orb.record["eps_film@A"] < 1.0
     (True, True)
     """
     f = _speed(speed, "speed")
