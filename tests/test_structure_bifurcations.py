@@ -123,3 +123,21 @@ def test_ns_curve_in_speed_and_an_element_parameter(friswell_reduced, path):
         one = lr.continue_periodic(at, f - 0.05, f + 0.05, imbalances=imb, ds_max=0.04)
         (b,) = [b for b in one.bifurcations if b.kind == "NS"]
         assert b.param == pytest.approx(f, rel=1e-6)
+
+
+def test_analyses_not_yet_on_a_structure_refuse_it_by_name(friswell_reduced):
+    s, red = friswell_reduced
+    from liquidrotor.analyses.torus import torus_section
+
+    calls = {"continue_whirl_cycle": lambda r: lr.continue_whirl_cycle(r),
+             "hysteresis": lambda r: lr.hysteresis(r, 30.0, 40.0),
+             "torus_section": lambda r: torus_section(r, 35.0),
+             "continue_period_doubled": lambda r: lr.continue_period_doubled(r, None)}
+    for name, call in calls.items():
+        for rotor in (s, red):
+            with pytest.raises(lr.ParameterError, match=f"{name}.*not supported yet"):
+                call(rotor)
+    with pytest.raises(lr.ParameterError, match=r"film\.0\.CC"):
+        lr.continue_ns_curve(red, 34.0, 35.0, parameter="film.0.CC")
+    with pytest.raises(lr.ParameterError, match="parameter_range"):
+        lr.continue_ns_curve(red, 34.0, 35.0, parameter="film.0.C", parameter_range=(2e-4, 3e-4))

@@ -37,6 +37,15 @@ from .periodic import (
 __all__ = ["continue_ns_curve", "continue_period_doubled", "continue_periodic", "rotor_problem2"]
 
 
+def _refuse_structure(p, what: str, instead: str) -> None:
+    """ParameterError for a finite-element rotor in an analysis that takes only the paper's."""
+    from ..structure import ReducedModel, Structure
+
+    if isinstance(p, (Structure, ReducedModel)):
+        raise ParameterError(f"{what} of a finite-element rotor ({type(p).__name__}) is not "
+                             f"supported yet (only the paper's rotor); {instead}")  # fmt: skip
+
+
 def continue_periodic(
     p: Dimensional | Dimensionless,
     omega_min: float,
@@ -309,6 +318,8 @@ def continue_period_doubled(
     ------
     ShootingError
         If ``branch`` has no PD point or the first doubled orbit is not found.
+    ParameterError
+        For a finite-element rotor (not supported yet).
 
     Examples
     --------
@@ -319,6 +330,9 @@ def continue_period_doubled(
     >>> round(d.points[0].period / 3.14159265, 3), d.points[0].param > br.bifurcations[0].param
     (4.0, True)
     """
+    _refuse_structure(p, "continue_period_doubled (PD branch switching)",
+                      "a structure's PD points are located and continued in two parameters "
+                      "by continue_periodic and continue_ns_curve(kind='PD')")  # fmt: skip
     if bif is None:
         pds = [b for b in branch.bifurcations if b.kind == "PD"]
         if not pds:

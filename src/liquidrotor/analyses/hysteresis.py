@@ -44,7 +44,7 @@ from ..errors import ParameterError
 from ..model.parameters import Dimensional
 from ..model.profiles import SpeedProfile
 from ..units import check_scalar, is_quantity, rate_to_hz_s, speed_to_hz
-from .branches import continue_periodic
+from .branches import _refuse_structure, continue_periodic
 from .linear import balanced_stability
 from .runup import runup
 from .whirl import continue_whirl_cycle
@@ -464,6 +464,7 @@ def hysteresis(
     ParameterError
         For a speed range, rate, hold or tolerance that is not a finite number in range
         (quantities in Hz, rpm, Hz/s, s are converted).
+        Also for a finite-element rotor (not supported yet).
 
     Examples
     --------
@@ -473,6 +474,8 @@ def hysteresis(
     >>> h.status, h.jump_up is None
     ('completed', True)
     """
+    _refuse_structure(rotor, "hysteresis", "run it up and down with runup(structure, "
+                      "profile=...) and compare with balanced_stability(structure, ...)")
     f_min, f_max = (check_scalar(speed_to_hz(f, n) if is_quantity(f) else f, n, lo=0.0,
                                  lo_open=True, unit="Hz")
                     for n, f in (("f_min", f_min), ("f_max", f_max)))  # fmt: skip

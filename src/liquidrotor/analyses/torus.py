@@ -30,6 +30,7 @@ from ..continuation.kinds import critical_pair
 from ..continuation.normal_forms import eigen_triplet
 from ..continuation.shooting import ShootingError, simulate_periods
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
+from .branches import _refuse_structure
 from .periodic import find_periodic_orbit, rotor_problem
 
 __all__ = ["TorusSection", "section_of_orbit", "torus_section"]
@@ -194,6 +195,8 @@ def torus_section(
     ------
     ShootingError
         If the periodic orbit at omega_bar is not found.
+    ParameterError
+        For a finite-element rotor (not supported yet: use :func:`section_of_orbit`).
 
     Examples
     --------
@@ -203,6 +206,8 @@ def torus_section(
     >>> sec.kind, round(sec.rotation_number, 2)
     ('quasi-periodic', 0.49)
     """
+    _refuse_structure(p, "torus_section", "section_of_orbit(structure_problem(...), orbit, "
+                      "f) takes a structure's forced problem and orbit")  # fmt: skip
     q = as_dimensionless(p)
     w = float(omega_bar)
     orb = find_periodic_orbit(q, w, orbit_guess)

@@ -31,6 +31,7 @@ from ..continuation.shooting import ShootingError
 from ..io import rotor_attrs
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
+from .branches import _refuse_structure
 from .hopf import hopf_point
 from .linear import balanced_stability
 from .periodic import OUTSIDE, rotor_flow_radau, rotor_rhs, system_args
@@ -93,6 +94,8 @@ def continue_whirl_cycle(
     ------
     ShootingError
         If the rotor has no Hopf onset in the range or the first cycle cannot be found.
+    ParameterError
+        For a finite-element rotor (not supported yet).
 
     Examples
     --------
@@ -101,6 +104,8 @@ def continue_whirl_cycle(
     >>> round(br.points[0].period / (2 * 3.14159), 1), br.status  # period ~ 2 revolutions
     (2.0, 'max_points')
     """
+    _refuse_structure(p, "continue_whirl_cycle (the whirl limit cycle)",
+                      "its Hopf onset and criticality are balanced_stability(structure, ...)")
     q = as_dimensionless(p).replace(rho=0.0)
     if omega_hopf is None:
         st = balanced_stability(q, 0.5, 10.0, n=60)
