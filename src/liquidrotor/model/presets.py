@@ -34,7 +34,8 @@ a copy).
 Example general rotors ship as files of element tables too (:data:`EXAMPLES`,
 :func:`example_toml`; ``liquidrotor example`` lists them, and every command that takes a
 rotor file takes ``example:<name>``): Friswell et al.'s Example 5.9.1 on its springs and on
-two short journal bearings.
+two short journal bearings, and an overhung centrifuge bowl partly filled with water on two
+plain journal bearings (the centrifuge tutorial's machine).
 """
 
 from __future__ import annotations
@@ -137,6 +138,8 @@ EXAMPLES = {
                  "in six Timoshenko elements, bearings of 1 MN/m"),
     "friswell-journal": ("friswell_journal.toml", "the same rotor on two short journal "
                          "bearings (D 100 mm, L 30 mm, c 0.1 mm, 0.1 Pa s)"),
+    "centrifuge": ("centrifuge.toml", "an overhung centrifuge bowl (300 mm, 6 kg of water) on "
+                   "two plain journal bearings (D 50 mm, L 20 mm, c 40 um, ISO VG 32)"),
 }
 
 
@@ -146,7 +149,7 @@ def example_toml(name: str):
     Parameters
     ----------
     name : str
-        A key of :data:`EXAMPLES` ("friswell", "friswell-journal").
+        A key of :data:`EXAMPLES` ("friswell", "friswell-journal", "centrifuge").
 
     Returns
     -------
