@@ -32,6 +32,7 @@ Craig-Bampton reduction of the spindle; the scans use 40 speeds.
 # the free surface stands at half the radius, the bowl three quarters full.
 import dataclasses
 
+import matplotlib.pyplot as plt
 import numpy as np
 
 import liquidrotor as lr
@@ -63,9 +64,11 @@ print(f"sum of the loads {eq.load[:, 0].sum():.1f} N = weight {eq.weight:.1f} N"
 # The damped natural frequencies of the six lowest modes from 500 to 6000 rpm, with their
 # whirl direction and log decrement; the bearings are linearised at the equilibrium at each
 # speed. The water counts here as a rigid mass turning with the bowl (the Campbell diagram
-# does not know its surface waves; they come below). The bowl's rocking modes split strongly
-# with speed (the bowl is short: Ip > Id); the forward one crosses 1x near 2300 rpm, but the
-# film damps it. The least damped mode loses its damping where 0.5x meets it.
+# does not know its surface waves; they come below). The two modes that rise with the speed
+# and have log decs above 2 are the journals floating in their films. The bowl's rocking
+# modes near 40 Hz split with speed (a short bowl: Ip > Id): the backward one falls, the
+# forward one rises slowly and crosses 1x near 2500 rpm, a well damped critical speed. Its log
+# dec falls to zero as 0.5x approaches it: that is the oil whirl.
 rpm = np.linspace(500.0, 6000.0, 40)
 cd = campbell(machine, lr.Q_(rpm, "rpm"), n_modes=6)
 print(cd.status, "-", cd.message)
@@ -84,15 +87,18 @@ fig_onset = st.plot(title="Centrifuge: balanced rotor, least damped mode")
 
 # %%
 # The onset lies inside the test range: at 5400 rpm the bearings drive a forward whirl of the
-# bowl's rocking mode at about half the speed. Criticality: supercritical, so the whirl grows
-# gently from the onset instead of jumping to the clearance.
+# bowl's rocking mode at about half the speed. Criticality: supercritical, so a small stable
+# whirl grows from the onset (no jump, no hysteresis); it grows quickly with the speed.
 #
 # A run-up through the onset
 # --------------------------
 # From 4800 to 6600 rpm in 3 s with a bowl imbalance of balance grade G 6.3 at 4000 rpm
 # (m e = 29 kg x 15 µm = 4.4e-4 kg m). The spindle is reduced (Craig-Bampton: the bearings'
 # and disks' nodes kept physical, fixed-interface modes up to 3x the top speed); the
-# reduction reports its eigenvalues against the full model's.
+# reduction reports its eigenvalues against the full model's. This spindle's fixed-interface
+# modes all lie above the cut-off, so the reduced model keeps the 16 dofs of its four
+# stations: 32 states instead of 48. In the ramp the whirl needs time to grow: it appears
+# near 5700 rpm, and by 6000 rpm both journals orbit close to their clearance.
 ds = lr.runup(machine, t_end=3.0, f0=80.0, rate=10.0, fs_out=1024.0,
               imbalances=[Imbalance("bowl", 4.4e-4)], reduction={})
 print(ds.attrs["status"], "-", ds.attrs["message"])
@@ -105,8 +111,6 @@ fig_orbit = lr.plots.plot_station_orbit(ds, "bearing B", revs=12)
 # %%
 # The spectrum of bearing B's journal over the last second shows what the envelopes open on:
 # a line at about half the speed beside the synchronous one (the imbalance).
-import matplotlib.pyplot as plt  # noqa: E402
-
 t = ds.t.values
 last = t >= t[-1] - 1.0
 x = ds["x"].sel(station="bearing B").values[last]
@@ -121,8 +125,9 @@ band = (order > 0.3) & (order < 0.8)
 peak = order[band][np.argmax(spec[band])]
 ax.axvline(peak, color="C3", ls=":", lw=0.9)
 ax.annotate(f"{peak:.2f}x", (peak, 1e6 * spec[band].max()), fontsize=8)
+sync = spec[np.argmin(abs(order - 1))]
 print(f"subsynchronous peak at {peak:.2f}x the speed: "
-      f"{1e6 * spec[band].max():.2f} µm against {1e6 * spec[np.argmin(abs(order - 1))]:.2f} µm at 1x")
+      f"{1e6 * spec[band].max():.2f} µm against {1e6 * sync:.2f} µm at 1x")
 
 # %%
 # What the water does, and how full the bowl is
@@ -186,14 +191,15 @@ for delta, m_, a, b in rows:
 # The water's band starts above the bowl's rocking mode and runs into the oil whirl: at the
 # shipped fill the machine is unstable from about 3400 rpm, below its operating speed. Less
 # water does not help: a thin layer (filling ratio 0.8, 0.9) is unstable from lower speeds
-# still. A nearly full bowl (0.2) is stable up to about 4100 rpm, and a bowl filled to the
-# brim has no free surface and no band at all.
+# still (2400, 2150 rpm). A nearly full bowl (0.2) is stable up to about 4100 rpm. More water
+# also lowers the oil whirl onset a little (the heavier bowl loads its rocking mode).
 #
 # What to change
 # --------------
 # Each remedy is one change of the file's parameters by its path (``film.0.C``: the first
 # film station's clearance; ``node.B.z``: the position of bearing B), measured by the oil
-# whirl onset and by the first unstable speed with the water at the shipped fill.
+# whirl onset and by the first unstable speed with the water at the shipped fill. (Bearings
+# 30 mm long have L/D 0.6: the short-bearing theory is stretched there, and says so.)
 both = ("film.0", "film.1")
 REMEDIES = {
     "as shipped": {},
@@ -227,14 +233,14 @@ for name, onset, lo in table:
 # -----------
 # * **Oil whirl** begins at about 5100 rpm, inside the test range. The bearing changes that
 #   raise it above 5400 rpm: a smaller clearance (30 µm: about 5800 rpm), longer bearings
-#   (30 mm: about 5600 rpm), a thicker oil (VG 68: about 5500 rpm) and above all bearing B
-#   moved towards the bowl (about 7100 rpm). Shorter bearings (15 mm) make it worse (about
-#   4300 rpm): the higher load does not compensate for the weaker film's damping here.
+#   (30 mm: about 5600 rpm), a thicker oil (VG 68: about 5500 rpm); moving bearing B 50 mm
+#   towards the bowl does most (about 7100 rpm). Shorter bearings (15 mm) make it worse
+#   (about 4300 rpm, the whirl no longer at half the speed).
 # * **The water** is the harder problem: its band follows the bowl's rocking mode and starts
-#   near 3400 rpm at the shipped fill. The bearing changes barely move it; stiffening the
-#   overhang (45 mm) and moving bearing B outboard lift it to about 4500 rpm, and a fuller
-#   bowl (filling ratio 0.2) lifts it further, so that the machine runs at its 4000 rpm with a
-#   margin. None of these makes the test at 5400 rpm stable with water in the bowl: test it
-#   with the bowl empty or brim-full, or fit radial baffles (which make the water turn with
-#   the bowl; the model's rigid water, the dashed line above).
+#   near 3400 rpm at the shipped fill, below the operating speed. The bearing changes barely
+#   move it (3300-3600 rpm). The overhang does: bearing B outboard lifts it to about
+#   4300 rpm, with a 45 mm overhang to about 4500 rpm, so that the machine runs at 4000 rpm.
+# * **Stable at 5400 rpm** with water in the bowl takes the redesign and the fill together:
+#   bearing B outboard, a 45 mm overhang and the bowl filled to ratio 0.2 keep the machine
+#   stable to about 6100 rpm (water) and 7600 rpm (oil whirl). Less water is the wrong way.
 # * The tables above are the computed numbers; the words here round them.
