@@ -19,7 +19,9 @@ Bernhard, *Vibrations of rotors partially filled with liquids in hydrodynamicall
 journal bearings*.
 
 Shortened where it is expensive: the run-up covers **3 s** (about 280 revolutions) on a
-Craig-Bampton reduction of the spindle; the scans use 40 speeds.
+Craig-Bampton reduction of the spindle; the scans use 40 speeds (24 for the onsets of the
+studies). The script takes a couple of minutes, longer than the other tutorials: the first
+run-up of a finite-element rotor compiles its engine, and the studies scan 15 rotors.
 """
 
 # %%
