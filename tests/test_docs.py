@@ -173,7 +173,7 @@ SHORTEN: dict[str, list[tuple[str, str]]] = {
     "plot_09_contact.py": [("t_end=2.0", "t_end=0.1")],
     "plot_10_centrifuge.py": [("6000.0, 40)", "6000.0, 5)"),
                               ('9000, "rpm"), n=40)', '9000, "rpm"), n=8)'),
-                              ("t_end=3.0, f0=80.0, rate=10.0", "t_end=1.2, f0=92.0, rate=10.0"),
+                              ("t_end=3.0, f0=80.0", "t_end=0.3, f0=80.0"),
                               ("rotor, n=40,", "rotor, n=10,"), ("n=12, model", "n=3, model"),
                               ("(0.2, 0.35, 0.5, 0.65, 0.8, 0.9)", "(0.2, 0.9)"), ("n=24)", "n=8)"),
                               ("REMEDIES.items():", "list(REMEDIES.items())[::4]:")],
