@@ -444,23 +444,54 @@ class Structure:
         """
         n = self.n_dof
         parts: dict[str, list] = {"M": [], "C": [], "G": [], "K": []}
-        for key, idx, val in self._blocks(float(speed)):
+        for key, idx, val in self._blocks(float(speed))[len(self._static_blocks):]:
             parts[key].append((idx, val))
+        static = self._static_sums(sparse)
         out = []
         for key in ("M", "C", "G", "K"):
             if sparse:
-                rows = [np.repeat(i, i.size) for i, _ in parts[key]]
-                cols = [np.tile(i, i.size) for i, _ in parts[key]]
-                vals = [v.ravel() for _, v in parts[key]]
-                cat = (lambda a: np.concatenate(a)) if vals else (lambda a: np.zeros(0))
-                out.append(sps.coo_matrix((cat(vals), (cat(rows), cat(cols))),
-                                          shape=(n, n)).tocsr())  # fmt: skip
+                r0, c0, v0 = static[key]
+                rows = [r0] + [np.repeat(i, i.size) for i, _ in parts[key]]
+                cols = [c0] + [np.tile(i, i.size) for i, _ in parts[key]]
+                vals = [v0] + [v.ravel() for _, v in parts[key]]
+                out.append(sps.coo_matrix((np.concatenate(vals), (np.concatenate(rows),
+                                           np.concatenate(cols))), shape=(n, n)).tocsr())
             else:
-                A = np.zeros((n, n))
+                A = static[key].copy()
                 for idx, val in parts[key]:
                     A[np.ix_(idx, idx)] += val
                 out.append(A)
         return Matrices(*out)
+
+    def _static_sums(self, sparse: bool) -> dict:
+        """The speed-independent blocks summed once per structure: dense arrays, or COO parts.
+
+        The static blocks come first in :meth:`_blocks`, so adding the speed-dependent ones to
+        this sum adds in the same order as summing all blocks at every speed (bitwise equal).
+        """
+        cache = self.__dict__.setdefault("_static_sums_cache", {})
+        if sparse not in cache:
+            n = self.n_dof
+            parts: dict[str, list] = {"M": [], "C": [], "G": [], "K": []}
+            for key, idx, val in self._static_blocks:
+                parts[key].append((idx, val))
+            out = {}
+            for key, blocks in parts.items():
+                if sparse:
+                    out[key] = (np.concatenate([np.repeat(i, i.size) for i, _ in blocks]
+                                               or [np.zeros(0, int)]),
+                                np.concatenate([np.tile(i, i.size) for i, _ in blocks]
+                                               or [np.zeros(0, int)]),
+                                np.concatenate([v.ravel() for _, v in blocks]
+                                               or [np.zeros(0)]))  # fmt: skip
+                else:
+                    A = np.zeros((n, n))
+                    for idx, val in blocks:
+                        A[np.ix_(idx, idx)] += val
+                    A.flags.writeable = False
+                    out[key] = A
+            cache[sparse] = out
+        return cache[sparse]
 
     def shaft_nodes(self) -> tuple[str, ...]:
         """Shaft node names by position (the nodes of mode shapes and drawings).

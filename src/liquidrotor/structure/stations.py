@@ -16,6 +16,7 @@ mass on springs.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from scipy.interpolate import PchipInterpolator
@@ -162,18 +163,32 @@ class BearingElement:
                 f"BearingElement {self.tag}: speed {w:g} rad/s is outside its table "
                 f"[{self.speeds[0]:g}, {self.speeds[-1]:g}] rad/s"
             )
-        vals = [self._value(k, w) for k in COEFFICIENTS]
-        return np.array(vals[:4]).reshape(2, 2), np.array(vals[4:]).reshape(2, 2)
+        vals = {k: getattr(self, k) for k in COEFFICIENTS}
+        keys, sp, Y, pchip = self._table
+        if keys:
+            w = min(max(w, sp[0]), sp[-1])
+            got = pchip(w) if pchip is not None else [np.interp(w, sp, Y[:, i])
+                                                      for i in range(len(keys))]  # fmt: skip
+            vals.update(zip(keys, (float(v) for v in got), strict=True))
+        v = [vals[k] for k in COEFFICIENTS]
+        return np.array(v[:4]).reshape(2, 2), np.array(v[4:]).reshape(2, 2)
 
-    def _value(self, key: str, w: float) -> float:
-        v = getattr(self, key)
-        if not isinstance(v, tuple):
-            return v
-        sp = np.asarray(self.speeds)
-        w = min(max(w, sp[0]), sp[-1])
-        if self.interpolation == "linear":
-            return float(np.interp(w, sp, v))
-        return float(PchipInterpolator(sp, np.asarray(v))(w))
+    @cached_property
+    def _table(self) -> tuple:
+        """The tabulated keys, speeds, values (speeds x keys) and PCHIP interpolant, built once.
+
+        One PchipInterpolator on the stacked columns gives bitwise the values of one per
+        column (its slopes are computed column by column); building it per call of :meth:`at`
+        cost ~20 ms per station. ``cached_property`` writes the instance's ``__dict__``
+        directly, which a frozen dataclass allows; the fields (eq, hash, repr) are untouched.
+        """
+        keys = tuple(k for k in COEFFICIENTS if isinstance(getattr(self, k), tuple))
+        if not keys:
+            return (), None, None, None
+        sp = np.asarray(self.speeds, dtype=float)
+        Y = np.column_stack([np.asarray(getattr(self, k), dtype=float) for k in keys])
+        pchip = PchipInterpolator(sp, Y) if self.interpolation == "pchip" else None
+        return keys, sp, Y, pchip
 
 
 @dataclass(frozen=True)
