@@ -13,7 +13,9 @@ conical rigid-body mode from a bending mode on a coarse mesh) is
 maximised by an optimal assignment (Hungarian algorithm, ``scipy.optimize.linear_sum_assignment``),
 so that a forward mode that crosses a backward one keeps its line. Tracks are numbered by
 their frequency at the first speed; a few more modes than asked are tracked so that a mode
-entering from above does not steal a line.
+entering from above does not steal a line. A mode born inside the range (a pair of real,
+overdamped eigenvalues turning oscillatory, as heavily damped seal modes do) has no line.
+With the sparse solver each speed's Arnoldi iteration starts from the last speed's modes.
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ..errors import ParameterError
 from .assembly import Structure
-from .modes import EigenQuantities, Modes, solve, speed_rad_s
+from .modes import EigenQuantities, Modes, _one_blas_thread, solve, speed_rad_s
 
 __all__ = ["CampbellDiagram", "campbell"]
 
@@ -186,29 +188,35 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
     mac = np.ones((w.size, n_track))
     shapes = None
     static = None
-    for s, speed in enumerate(w):
-        lin = structure
-        if structure.films:
-            from .linearise import linearised
-            from .statics import G_STANDARD
+    start = None
+    with _one_blas_thread():
+        for s, speed in enumerate(w):
+            lin = structure
+            if structure.films:
+                from .linearise import linearised
+                from .statics import G_STANDARD
 
-            lin, static = linearised(structure, speed, gravity, G_STANDARD if g is None else g,
-                                     static=static)  # fmt: skip
-        m: Modes = solve(lin, speed, min(structure.n_dof, n_track + n_modes), method)
-        cand = m.shapes
-        if shapes is None:
-            take = np.arange(min(n_track, len(m)))
-            got = take
-        else:
-            M = _mac(shapes, cand, mass)
-            got, take = linear_sum_assignment(-M)
-            mac[s, got] = M[got, take]
-        lam[s, got] = m.eigenvalues[take]
-        whirl[s, got] = np.array(m.whirl, dtype=object)[take]
-        if shapes is None:
-            shapes = cand[:, take]
-        else:
-            shapes[:, got] = cand[:, take]
+                lin, static = linearised(structure, speed, gravity,
+                                         G_STANDARD if g is None else g, static=static)  # fmt: skip
+            m: Modes = solve(lin, speed, min(structure.n_dof, n_track + n_modes), method,
+                             start, complete=n_modes)  # fmt: skip
+            cand = m.shapes
+            # the next speed's sparse solution starts from these modes (z = (q, lambda q))
+            start = np.real(np.concatenate([cand.sum(axis=1), cand @ m.eigenvalues]))
+            start = start if np.any(start) else None
+            if shapes is None:
+                take = np.arange(min(n_track, len(m)))
+                got = take
+            else:
+                M = _mac(shapes, cand, mass)
+                got, take = linear_sum_assignment(-M)
+                mac[s, got] = M[got, take]
+            lam[s, got] = m.eigenvalues[take]
+            whirl[s, got] = np.array(m.whirl, dtype=object)[take]
+            if shapes is None:
+                shapes = cand[:, take]
+            else:
+                shapes[:, got] = cand[:, take]
     lam, whirl, mac = lam[:, :n_modes], whirl[:, :n_modes], mac[:, :n_modes]
     films = "; film stations linearised at each speed's equilibrium" if structure.films else ""
     msg = (f"{n_modes} modes tracked over {w.size} speeds from {w[0]:.6g} to {w[-1]:.6g} rad/s; "

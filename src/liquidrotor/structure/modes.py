@@ -24,8 +24,20 @@ into the pure forward and backward members (the extrema of the forward fraction
 
 Dense or sparse: all modes come from a dense eigen-solution of A (LAPACK geev, O((2n)^3));
 ``n_modes`` with ``method="sparse"`` (or "auto" above :data:`SPARSE_ABOVE` degrees of freedom)
-takes the lowest ones by shift-invert Arnoldi (scipy.sparse.linalg.eigs with sigma = 0 on the
-pencil (A, B), B = diag(I, M), sparse LU of A): docs/decisions.md has the measured cross-over.
+takes the lowest ones by shift-invert Arnoldi (ARPACK through scipy.sparse.linalg.eigs) on the
+operator z = (A - sigma B)^{-1} B y, B = diag(I, M), applied through the second-order form
+without building A: with Q = K + sigma D + sigma^2 M (D = C + Omega G, one sparse LU of n x n),
+
+.. math::
+
+    z_1 = -Q^{-1} (M y_2 + (D + \sigma M) y_1), \qquad z_2 = y_1 + \sigma z_1,
+
+whose eigenvalues are 1 / (lambda - sigma) (sigma = 0; a small real shift when K is singular,
+a free rotor). ARPACK returns the k = 2 n_modes + 8 eigenvalues nearest sigma, i.e. inside a
+circle |lambda| < r. A mode of lower frequency than the n_modes-th but outside that circle must
+be damped more than zeta = sqrt(1 - (omega_d / r)^2); k grows until that bound is at least
+:data:`COMPLETE_ZETA` (or the dense solver takes over), so every mode with a damping ratio
+below it is found. docs/decisions.md has the measured alternatives.
 """
 
 from __future__ import annotations
@@ -35,18 +47,19 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg
-import scipy.sparse as sps
 import scipy.sparse.linalg as spla
-from threadpoolctl import threadpool_limits
+from threadpoolctl import ThreadpoolController
 
 from ..errors import ParameterError
 from ..units import is_quantity, speed_to_hz
 from .assembly import Structure
 
-__all__ = ["SPARSE_ABOVE", "WHIRLS", "Modes", "modes"]
+__all__ = ["COMPLETE_ZETA", "SPARSE_ABOVE", "WHIRLS", "Modes", "modes"]
 
 #: ``method="auto"`` uses the sparse solver for ``n_modes`` modes above this many dof.
 SPARSE_ABOVE = 120
+#: The sparse solver finds every mode below the n_modes-th frequency damped less than this.
+COMPLETE_ZETA = 0.99
 #: The whirl directions of a mode.
 WHIRLS = ("forward", "backward", "mixed")
 _CLUSTER = 1e-7  # relative distance of eigenvalues taken as one multiple eigenvalue
@@ -112,32 +125,99 @@ def _first_order(mats, speed: float):
     return A
 
 
-def _eigen(structure: Structure, speed: float, n_modes: int | None, method: str):
+_BLAS: list = []  # one ThreadpoolController (building one costs milliseconds; limiting: 40 us)
+
+
+def _one_blas_thread():
+    """A context in which BLAS/LAPACK run on one thread (they gain nothing here: measured)."""
+    if not _BLAS:
+        _BLAS.append(ThreadpoolController())
+    return _BLAS[0].limit(limits=1, user_api="blas")
+
+
+def _eigen(structure: Structure, speed: float, n_modes: int | None, method: str,
+           start: np.ndarray | None = None, complete: int | None = None):  # fmt: skip
     n = structure.n_dof
     big = n_modes is not None and n > SPARSE_ABOVE and 2 * n_modes + 8 < 2 * n - 2
     sparse = method == "sparse" or (method == "auto" and big)
-    if not sparse:
-        mats = structure.matrices(speed)
-        try:
-            A = _first_order(mats, speed)
-        except np.linalg.LinAlgError:
-            raise ParameterError("modes: the mass matrix is not positive definite (a degree "
-                                 "of freedom without mass)") from None  # fmt: skip
-        with threadpool_limits(1, "blas"):  # geev gains nothing from threads here (measured)
-            return scipy.linalg.eig(A, check_finite=False, overwrite_a=True)
-    if n_modes is None:
+    if sparse and n_modes is None:
         raise ParameterError("modes: method='sparse' needs n_modes (the lowest modes wanted)")
+    if sparse:
+        got = _lowest(structure, speed, n_modes, start, complete or n_modes)
+        if got is not None:
+            return got
+    mats = structure.matrices(speed)
+    try:
+        A = _first_order(mats, speed)
+    except np.linalg.LinAlgError:
+        raise ParameterError("modes: the mass matrix is not positive definite (a degree "
+                             "of freedom without mass)") from None  # fmt: skip
+    with _one_blas_thread():
+        return scipy.linalg.eig(A, check_finite=False, overwrite_a=True)
+
+
+def _complete(lam: np.ndarray, n_modes: int, sigma: float) -> bool:
+    """Whether no mode below the n_modes-th frequency damped less than COMPLETE_ZETA is missing.
+
+    The eigenvalues not returned lie outside |lambda - sigma| < max |lam - sigma|, so their
+    modulus is at least r = max |lam - sigma| - |sigma|.
+    """
+    r = float(np.abs(lam - sigma).max()) - abs(sigma)
+    scale = max(float(np.abs(lam).max()), 1e-300)
+    w = np.sort(lam.imag[lam.imag > _CLUSTER * scale])
+    if w.size < n_modes:
+        return False
+    return w[n_modes - 1] <= r * np.sqrt(1.0 - COMPLETE_ZETA**2)
+
+
+def _backward_error(M, D, K, lam: np.ndarray, X: np.ndarray) -> float:
+    """Largest |(K + lam D + lam^2 M) x| relative to (|K| + |lam| |D| + |lam|^2 |M|) |x|."""
+    nk, nd, nm = (float(abs(A).sum(axis=0).max()) for A in (K, D, M))
+    R = K @ X + (D @ X) * lam + (M @ X) * lam**2
+    scale = (nk + np.abs(lam) * nd + np.abs(lam) ** 2 * nm) * np.abs(X).sum(axis=0)
+    return float(np.max(np.abs(R).sum(axis=0) / np.maximum(scale, 1e-300)))
+
+
+def _lowest(structure: Structure, speed: float, n_modes: int, start: np.ndarray | None,
+            complete: int):  # fmt: skip
+    """The eigenpairs nearest 0 by shift-invert ARPACK (module docstring); None: use dense.
+
+    At least ``n_modes`` modes, of which the lowest ``complete`` are checked to be all there.
+    """
+    n = structure.n_dof
     M, C, G, K = structure.matrices(speed, sparse=True)
-    eye = sps.identity(n, format="csr")
-    A = sps.bmat([[None, eye], [-K, -(C + speed * G)]], format="csc")
-    B = sps.block_diag([eye, M], format="csc")
-    k = min(2 * n_modes + 8, 2 * n - 2)
-    for sigma in (0.0, 1e-3 * np.sqrt(abs(K.diagonal()).max() / M.diagonal().max())):
-        try:
-            return spla.eigs(A, k=k, M=B, sigma=sigma, which="LM")
-        except (RuntimeError, spla.ArpackError):  # singular K (free rotor): shift
-            continue
-    raise ParameterError("modes: the sparse eigen-solution failed; use method='dense'")
+    D = (C + speed * G).tocsr()
+    k = min(2 * n_modes + 8, 2 * n - 2)  # ARPACK: k < 2 n - 1
+    shift = 1e-3 * np.sqrt(abs(K.diagonal()).max() / M.diagonal().max())
+    while True:
+        for sigma in (0.0, shift):
+            try:
+                lu = spla.splu((K + sigma * D + sigma * sigma * M).tocsc())
+            except RuntimeError:  # exactly singular K (a free rotor): shift
+                continue
+            DM = (D + sigma * M).tocsr()
+
+            def op(y, lu=lu, DM=DM, sigma=sigma):
+                z1 = -lu.solve(M @ y[n:] + DM @ y[:n])
+                return np.concatenate([z1, y[:n] + sigma * z1])
+
+            A = spla.LinearOperator((2 * n, 2 * n), matvec=op, dtype=float)
+            try:
+                with _one_blas_thread():
+                    mu, vec = spla.eigs(A, k=k, which="LM", v0=start)
+            except spla.ArpackError:
+                continue
+            lam = sigma + 1.0 / mu
+            if _backward_error(M, D, K, lam, vec[:n]) > 1e-8:
+                continue  # a numerically singular factor (free rotor at sigma = 0): shift
+            if _complete(lam, complete, sigma):
+                return lam, vec
+            break
+        else:
+            raise ParameterError("modes: the sparse eigen-solution failed; use method='dense'")
+        if k == 2 * n - 2:
+            return None  # incomplete even so: the dense solver takes over
+        k = min(2 * k, 2 * n - 2)
 
 
 class EigenQuantities:
@@ -317,9 +397,16 @@ def _normalise(S: np.ndarray, ix: np.ndarray, iy: np.ndarray) -> np.ndarray:
 
 
 def solve(structure: Structure, speed: float, n_modes: int | None = None,
-          method: str = "auto") -> Modes:  # fmt: skip
-    """:func:`modes` with the speed in rad/s and checked arguments (the Campbell loop's call)."""
-    lam, vec = _eigen(structure, speed, n_modes, method)
+          method: str = "auto", start: np.ndarray | None = None,
+          complete: int | None = None) -> Modes:  # fmt: skip
+    """:func:`modes` with the speed in rad/s and checked arguments (the Campbell loop's call).
+
+    ``start`` is a starting vector (2 n_dof, real) for the sparse solver: the Campbell loop
+    passes the last speed's modes, which ARPACK then needs fewer restarts to refine.
+    ``complete``: how many of the lowest modes the sparse solver must show to be all there
+    (default ``n_modes``; the Campbell loop asks more candidates than it reports).
+    """
+    lam, vec = _eigen(structure, speed, n_modes, method, start, complete)
     n = structure.n_dof
     ix, iy = _translations(structure)
     scale = max(float(np.abs(lam).max()), 1e-300) if lam.size else 1.0

@@ -1,0 +1,152 @@
+"""The lowest modes of a large rotor by the sparse solver, and its Campbell diagram, checked
+against an independent dense eigen-solution written here.
+
+* ROSS's compressor example (224 lateral dof, 14 speed-dependent bearing and seal tables):
+  at several speeds of the tables, every lateral mode below twice the top speed is found by
+  ``modes(..., n_modes=k)`` (shift-invert Arnoldi) and equals the dense solution of the
+  first-order system A z = lambda z, A = [[0, I], [-M^-1 K, -M^-1 (C + Omega G)]], built from
+  the assembled matrices with numpy and ``scipy.linalg.eig`` in this file, to 1e-9.
+* The Campbell diagram of the compressor over the tables' range: every track is one of the
+  dense eigenvalues at its speed, and every dense mode below twice the top speed is a track,
+  except modes born inside the range from a pair of real (overdamped) eigenvalues: the
+  tracks are the modes at the first speed, and the seals' modes that turn oscillatory with
+  damping ratios above 0.9 on the way have none (as in a dense Campbell diagram).
+* A refined isotropic shaft at rest (double eigenvalues, forward and backward) and a free
+  rotor (singular stiffness: the shifted factorisation) through the sparse solver: the same
+  modes as the dense reference.
+* Bearing tables: the PCHIP interpolant is built once per station, not per call, and gives
+  scipy's PCHIP of each coefficient's table (built here), with the end values held beyond.
+"""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import scipy.interpolate
+import scipy.linalg
+
+import liquidrotor as lr
+from liquidrotor.errors import ParameterError
+from liquidrotor.structure import (
+    BearingElement,
+    Disk,
+    ShaftElement,
+    Structure,
+    campbell,
+    modes,
+    stations,
+)
+
+COMPRESSOR = Path(__file__).parent / "data" / "ross_compressor_example.toml"
+SPEEDS = np.linspace(418.87902047863906, 1151.9173063162575, 50)  # the tables' range, rad/s
+
+
+def dense_modes(structure, speed):
+    """Oscillating eigenvalues (Im > 0, ascending) of the first-order system (scipy eig)."""
+    M, C, G, K = structure.matrices(speed)
+    n = M.shape[0]
+    Minv = np.linalg.inv(M)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ (C + speed * G)]])
+    lam = scipy.linalg.eigvals(A)
+    lam = lam[lam.imag > 1e-7 * np.abs(lam).max()]
+    return lam[np.argsort(lam.imag)]
+
+
+@pytest.fixture(scope="module")
+def compressor():
+    return lr.read_ross(COMPRESSOR)
+
+
+def test_sparse_modes_of_the_compressor_are_all_the_dense_ones_below_twice_the_top(compressor):
+    top = SPEEDS[-1]
+    for speed in (SPEEDS[0], 837.7580409572781, top):
+        ref = dense_modes(compressor, speed)
+        k = int(np.sum(ref.imag < 2.0 * top))
+        assert k >= 4
+        m = modes(compressor, speed, n_modes=k, method="sparse")
+        assert len(m) == k
+        np.testing.assert_allclose(m.eigenvalues, ref[:k], rtol=1e-9)
+        auto = modes(compressor, speed, n_modes=k)  # "auto" takes the sparse solver here
+        np.testing.assert_allclose(auto.eigenvalues, ref[:k], rtol=1e-9)
+
+
+def test_campbell_of_the_compressor_tracks_every_mode_below_twice_the_top(compressor):
+    top = SPEEDS[-1]
+    speeds = SPEEDS[::7]
+    refs = [dense_modes(compressor, w) for w in speeds]
+    k = max(int(np.sum(r.imag < 2.0 * top)) for r in refs)
+    cd = campbell(compressor, speeds, n_modes=k)
+    assert cd.eigenvalues.shape == (speeds.size, k)
+    for s, ref in enumerate(refs):
+        got = cd.eigenvalues[s]
+        assert np.all(np.isfinite(got))
+        # every track is a dense eigenvalue, and every dense mode below 2x top is a track
+        dist = np.abs(got[:, None] - ref[None, :]) / np.abs(ref[None, :])
+        assert np.all(dist.min(axis=1) < 1e-9)
+        below = ref[(ref.imag < 2.0 * top) & (-ref.real / np.abs(ref) < 0.9)]
+        assert np.all(np.abs(below[:, None] - got[None, :]).min(axis=1)
+                      < 1e-9 * np.abs(below))  # fmt: skip
+    assert cd.mac.min() > 0.9
+
+
+def _uniform(n_el, bearings=True):
+    nodes = {f"n{i}": 1.5 * i / n_el for i in range(n_el + 1)}
+    shaft = [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.05) for i in range(n_el)]
+    disks = [Disk("n0", m=5.0, Id=0.02, Ip=0.04), Disk(f"n{n_el // 2}", m=20.0, Id=0.1, Ip=0.2)]
+    beds = [BearingElement("n1", kxx=1e6, cxx=200.0),
+            BearingElement(f"n{n_el - 1}", kxx=1e6, cxx=200.0)] if bearings else []  # fmt: skip
+    return Structure(nodes, shaft, disks, beds)
+
+
+def test_double_eigenvalues_at_rest_through_the_sparse_solver():
+    s = _uniform(40)  # 164 dof: above the sparse threshold
+    ref = dense_modes(s, 0.0)
+    m = modes(s, 0.0, n_modes=6, method="sparse")
+    np.testing.assert_allclose(m.eigenvalues, ref[:6], rtol=1e-9)
+    # the pairs are split into pure backward and forward members
+    assert sorted(m.whirl[:2]) == ["backward", "forward"]
+    np.testing.assert_allclose(np.sort(m.forward[:2]), [0.0, 1.0], atol=1e-6)
+
+
+def test_free_rotor_through_the_sparse_solver():
+    """No bearings: K is singular (rigid-body modes at 0), the solver factorises K shifted.
+
+    The slow precession next to the rigid-body zeros is the dense reference's weak spot (its
+    eigenvalue moves by 4e-8 relative with the round-off of M^-1 K): 1e-6 here.
+    """
+    s = _uniform(40, bearings=False)
+    ref = dense_modes(s, 300.0)
+    m = modes(s, 300.0, n_modes=4, method="sparse")
+    np.testing.assert_allclose(m.eigenvalues, ref[:4], rtol=1e-6)
+    np.testing.assert_allclose(m.eigenvalues[1:], ref[1:4], rtol=1e-9)
+
+
+def test_pchip_table_is_built_once_and_interpolates_each_coefficient(monkeypatch):
+    sp = [100.0, 200.0, 400.0, 700.0]
+    tab = {"kxx": [1e6, 3e6, 3.5e6, 2e6], "kxy": [-1e5, 2e5, 0.0, 4e5],
+           "cyy": [50.0, 80.0, 60.0, 90.0]}  # fmt: skip
+    built = []
+    real = stations.PchipInterpolator
+
+    def counting(*a, **kw):
+        built.append(1)
+        return real(*a, **kw)
+
+    monkeypatch.setattr(stations, "PchipInterpolator", counting)
+    b = BearingElement("n0", speeds=sp, interpolation="pchip", cxx=70.0, **tab)
+    keys = ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy")
+    for w in (50.0, 100.0, 150.0, 333.0, 650.0, 700.0, 900.0):
+        K, C = b.at(w)
+        got = dict(zip(keys, np.concatenate([K.ravel(), C.ravel()]), strict=True))
+        wc = min(max(w, sp[0]), sp[-1])  # the end values hold beyond the table
+        for key, v in tab.items():
+            ref = float(scipy.interpolate.PchipInterpolator(sp, v)(wc))
+            assert got[key] == ref
+        assert (got["kyy"], got["kyx"], got["cxx"], got["cxy"]) == (got["kxx"], 0.0, 70.0, 0.0)
+    assert len(built) == 1  # one interpolant for the station, at its first use
+    strict = BearingElement("n0", kxx=[1e6, 2e6], speeds=[0.0, 10.0], outside="error")
+    with pytest.raises(ParameterError, match="outside its table"):
+        strict.at(10.5)
+    assert strict.at(5.0)[0][0, 0] == pytest.approx(1.5e6, rel=1e-15)
+    assert math.isclose(strict.at(10.0)[0][1, 1], 2e6)
