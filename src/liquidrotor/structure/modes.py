@@ -59,7 +59,7 @@ __all__ = ["COMPLETE_ZETA", "SPARSE_ABOVE", "WHIRLS", "Modes", "modes"]
 #: ``method="auto"`` uses the sparse solver for ``n_modes`` modes above this many dof.
 SPARSE_ABOVE = 120
 #: The sparse solver finds every mode below the n_modes-th frequency damped less than this.
-COMPLETE_ZETA = 0.99
+COMPLETE_ZETA = 0.9
 #: The whirl directions of a mode.
 WHIRLS = ("forward", "backward", "mixed")
 _CLUSTER = 1e-7  # relative distance of eigenvalues taken as one multiple eigenvalue
@@ -191,11 +191,11 @@ def _lowest(structure: Structure, speed: float, n_modes: int, start: np.ndarray 
     shift = 1e-3 * np.sqrt(abs(K.diagonal()).max() / M.diagonal().max())
     while True:
         for sigma in (0.0, shift):
+            Q, DM = (K, D) if sigma == 0.0 else (K + sigma * D + sigma * sigma * M, D + sigma * M)
             try:
-                lu = spla.splu((K + sigma * D + sigma * sigma * M).tocsc())
+                lu = spla.splu(Q.tocsc())
             except RuntimeError:  # exactly singular K (a free rotor): shift
                 continue
-            DM = (D + sigma * M).tocsr()
 
             def op(y, lu=lu, DM=DM, sigma=sigma):
                 z1 = -lu.solve(M @ y[n:] + DM @ y[:n])
