@@ -14,7 +14,8 @@ maximised by an optimal assignment (Hungarian algorithm, ``scipy.optimize.linear
 so that a forward mode that crosses a backward one keeps its line. Tracks are numbered by
 their frequency at the first speed; a few more modes than asked are tracked so that a mode
 entering from above does not steal a line. A mode born inside the range (a pair of real,
-overdamped eigenvalues turning oscillatory, as heavily damped seal modes do) has no line.
+overdamped eigenvalues turning oscillatory, as heavily damped seal modes do) has no line,
+even when it ends below the reported ones.
 With the sparse solver each speed's Arnoldi iteration starts from the last speed's modes.
 """
 

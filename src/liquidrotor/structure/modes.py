@@ -153,17 +153,17 @@ def _eigen(structure: Structure, speed: float, n_modes: int | None, method: str,
         raise ParameterError("modes: the mass matrix is not positive definite (a degree "
                              "of freedom without mass)") from None  # fmt: skip
     with _one_blas_thread():
-        return scipy.linalg.eig(A, check_finite=False, overwrite_a=True)
+        lam, vec = scipy.linalg.eig(A, check_finite=False, overwrite_a=True)
+    return lam, vec, max(float(np.abs(lam).max()), 1e-300) if lam.size else 1.0
 
 
-def _complete(lam: np.ndarray, n_modes: int, sigma: float) -> bool:
+def _complete(lam: np.ndarray, n_modes: int, sigma: float, scale: float) -> bool:
     """Whether no mode below the n_modes-th frequency damped less than COMPLETE_ZETA is missing.
 
     The eigenvalues not returned lie outside |lambda - sigma| < max |lam - sigma|, so their
     modulus is at least r = max |lam - sigma| - |sigma|.
     """
     r = float(np.abs(lam - sigma).max()) - abs(sigma)
-    scale = max(float(np.abs(lam).max()), 1e-300)
     w = np.sort(lam.imag[lam.imag > _CLUSTER * scale])
     if w.size < n_modes:
         return False
@@ -189,6 +189,9 @@ def _lowest(structure: Structure, speed: float, n_modes: int, start: np.ndarray 
     D = (C + speed * G).tocsr()
     k = min(2 * n_modes + 8, 2 * n - 2)  # ARPACK: k < 2 n - 1
     shift = 1e-3 * np.sqrt(abs(K.diagonal()).max() / M.diagonal().max())
+    # the scale of all eigenvalues, as the dense solution has it (its largest is about
+    # sqrt(max K_ii / M_ii)): rigid-body zeros and multiple eigenvalues are judged against it
+    top = float(np.sqrt(np.max(np.abs(K.diagonal()) / M.diagonal())))
     while True:
         for sigma in (0.0, shift):
             Q, DM = (K, D) if sigma == 0.0 else (K + sigma * D + sigma * sigma * M, D + sigma * M)
@@ -210,8 +213,9 @@ def _lowest(structure: Structure, speed: float, n_modes: int, start: np.ndarray 
             lam = sigma + 1.0 / mu
             if _backward_error(M, D, K, lam, vec[:n]) > 1e-8:
                 continue  # a numerically singular factor (free rotor at sigma = 0): shift
-            if _complete(lam, complete, sigma):
-                return lam, vec
+            scale = max(float(np.abs(lam).max()), top)
+            if _complete(lam, complete, sigma, scale):
+                return lam, vec, scale
             break
         else:
             raise ParameterError("modes: the sparse eigen-solution failed; use method='dense'")
@@ -406,10 +410,9 @@ def solve(structure: Structure, speed: float, n_modes: int | None = None,
     ``complete``: how many of the lowest modes the sparse solver must show to be all there
     (default ``n_modes``; the Campbell loop asks more candidates than it reports).
     """
-    lam, vec = _eigen(structure, speed, n_modes, method, start, complete)
+    lam, vec, scale = _eigen(structure, speed, n_modes, method, start, complete)
     n = structure.n_dof
     ix, iy = _translations(structure)
-    scale = max(float(np.abs(lam).max()), 1e-300) if lam.size else 1.0
     osc = np.flatnonzero(lam.imag > _CLUSTER * scale)
     osc = osc[np.argsort(lam.imag[osc], kind="stable")]
     lam_o = lam[osc]
