@@ -7,6 +7,10 @@
   first call, then the median of 3), and by ROSS's ``Rotor.run_campbell`` on the same file with
   as many frequencies (plus the torsional and axial ones in range); target: at least 10x
   faster than ROSS's repeats (ours timed before and after ROSS; the slower counts).
+  The count k is taken at the top speed. Our tracks are the modes of the first speed: four
+  heavily damped seal modes born inside the range from overdamped pairs (zeta 0.85-0.95 at
+  ~600 rad/s, 0.34-0.5 at the top) get no line, although they end below 2x the top speed;
+  ROSS's lines are its lowest modes at each speed (tests/test_campbell_sparse.py).
 * The modes at one speed (8000 rpm; median of 7): target at most 50 ms.
 * The cost growth with the number of elements: a uniform shaft on two bearings refined from 10
   to 200 elements, all modes at one speed (dense), and the lowest 8 (sparse), with the fitted
@@ -152,7 +156,8 @@ def main() -> None:
     t_modes = median_time(lambda: modes(s, 837.75804096), 7)
     t_modes_k = median_time(lambda: modes(s, 837.75804096, n_modes=k), 7)
     print(f"compressor: {s.n_dof} dof, {len(s.shaft)} shaft elements, {len(s.bearings)} "
-          f"bearing/seal tables; {k} lateral modes below 2 x {top:.1f} rad/s")
+          f"bearing/seal tables; {k} lateral modes below 2 x {top:.1f} rad/s at the top speed "
+          "(tracks: the modes of the first speed)")  # fmt: skip
     print(f"campbell, 50 speeds, {k} modes (ours): cold {t_cold:.3f} s; median of {a.repeats} "
           f"on a freshly read rotor {t_ours:.3f} s, on the same rotor {t_warm:.3f} s")
     print(f"modes at 8000 rpm, all {s.n_dof} pairs (dense, median of 7): {1e3 * t_modes:7.1f} ms")
