@@ -86,12 +86,17 @@ def _stage(rhs, tau, z, Phi, args, dz, jac, dPhi, want_M, half):
     for i in range(half):
         for j in range(n):
             dPhi[i, j] = Phi[half + i, j]
+    # row-wise (i, k, j): the inner loop runs along rows of Phi (contiguous, vectorised) and
+    # zero entries of J are skipped; each dPhi[i, j] sums the same products in the same order
+    # as the dot product over k did (adding the skipped 0 * Phi[k, j] changes no bit)
     for i in range(half, n):
         for j in range(n):
-            s = 0.0
-            for k in range(n):
-                s += jac[i, k] * Phi[k, j]
-            dPhi[i, j] = s
+            dPhi[i, j] = 0.0
+        for k in range(n):
+            a = jac[i, k]
+            if a != 0.0:
+                for j in range(n):
+                    dPhi[i, j] += a * Phi[k, j]
     return 0
 
 
