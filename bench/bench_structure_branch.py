@@ -5,7 +5,10 @@ of a ~20-state reduced model against the Laval rotor's branch in the same run.
    evaluation of the LP/PD/NS test functions from its multipliers, for reduced models of
    8..64 states (medians of 3, per RK4 step and per period at the branch's step count);
 2. a branch over the same relative speed span of the paper's rotor (8 states) and of a
-   two-bearing rotor reduced to ~20 states; the ratio of their times (target at most 10).
+   two-bearing rotor reduced to 20 states; the ratio of their times (target at most 10), like
+   for like: both with the largest step a twentieth of the range (the structure's default; the
+   Laval rotor's default steps give it about a quarter of the points, the old figure, printed
+   too), whole branches and per point (medians of 3).
 
 Run: ``PYTHONPATH=src python bench/bench_structure_branch.py`` (compiles once first).
 """
@@ -81,6 +84,22 @@ def section_states() -> None:
         print(f"{prob.n:6d}  {ns:12d}  {tm:13.4f}  {1e6 * tm / ns:13.2f}  {1e3 * tt:19.3f}")
 
 
+def span_options(lo: float, hi: float) -> dict:
+    """The structure branch's default steps (a twentieth of the range) for any range."""
+    d = (hi - lo) / 20.0
+    return dict(ds=min(d / 2, 0.05 * d + 0.05), ds_max=d, ds_min=min(1e-6, d / 4))
+
+
+def timed_branch(fn, k: int = 3):
+    """(median time, the last branch) of k runs."""
+    ts, br = [], None
+    for _ in range(k):
+        t = time.perf_counter()
+        br = fn()
+        ts.append(time.perf_counter() - t)
+    return statistics.median(ts), br
+
+
 def section_branch() -> None:
     paper = lr.presets.paper().variant("empty")
     s = rotor(12)
@@ -88,12 +107,30 @@ def section_branch() -> None:
     imb = [Imbalance("n6", 1e-4)]
     lr.continue_periodic(paper, 2.0, 2.05)  # compile
     lr.continue_periodic(red, 40.0, 40.5, imbalances=imb)
-    tp = median(lambda: lr.continue_periodic(paper, 2.0, 2.4), 3)
     n_red = structure_problem(red, imb, speeds=(40.0, 48.0)).n
-    ts = median(lambda: lr.continue_periodic(red, 40.0, 48.0, imbalances=imb), 3)
-    print(f"Laval rotor branch omega_bar 2.0..2.4 (8 states): median {tp:.3f} s")
-    print(f"reduced rotor branch 40..48 Hz ({n_red} states): median {ts:.3f} s")
-    print(f"ratio {ts / tp:.2f} (target at most 10)")
+    runs = {
+        "Laval 2.0..2.4, its default steps": lambda: lr.continue_periodic(paper, 2.0, 2.4),
+        "Laval 2.0..2.4, steps range/20": lambda: lr.continue_periodic(
+            paper, 2.0, 2.4, **span_options(2.0, 2.4)),
+        f"structure 40..48 Hz ({n_red} states), default (range/20)": lambda: lr.continue_periodic(
+            red, 40.0, 48.0, imbalances=imb),
+    }  # fmt: skip
+    out = {}
+    print(
+        "branch                                              points  monodr.  steps/period"
+        "  median [s]  per point [ms]"
+    )
+    for name, fn in runs.items():
+        t, br = timed_branch(fn)
+        out[name] = (t, len(br.points))
+        print(f"{name:52s}  {len(br.points):6d}  {br.monodromy_evaluations:7d}  {br.nsteps:12d}"
+              f"  {t:10.3f}  {1e3 * t / len(br.points):14.1f}")  # fmt: skip
+    (t0, _), (tl, nl), (ts, ns) = out.values()
+    print(f"old figure (whole branches, unequal resolution): {ts / t0:.1f}x")
+    print(
+        f"like for like (both steps range/20): whole branch {ts / tl:.1f}x, "
+        f"per point {(ts / ns) / (tl / nl):.1f}x (target at most 10)"
+    )
 
 
 if __name__ == "__main__":
