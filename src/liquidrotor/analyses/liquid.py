@@ -52,6 +52,7 @@ from ..model.ring import ring_liquid_blocks
 from ..structure import PointMass, linearised
 from ..structure import Structure as GeneralStructure
 from ..structure.statics import G_STANDARD
+from ..units import is_quantity, speed_to_hz
 
 __all__ = [
     "ContinuumStability",
@@ -524,6 +525,9 @@ def _grid(rotor, f_min, f_max, n, unit) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _speeds(f_min, f_max, n) -> np.ndarray:
+    if is_quantity(f_min) or is_quantity(f_max):
+        raise ParameterError("f_min, f_max: speeds with units (Hz, rpm, rad/s) are taken for "
+                             "a general rotor; for the paper's rotor give numbers in `unit`")
     for name, v in (("f_min", f_min), ("f_max", f_max)):
         if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0.0):
             raise ParameterError(f"{name} must be a finite number > 0, got {v!r}")
@@ -734,6 +738,9 @@ def _structure_grid(f_min, f_max, n, unit) -> tuple[np.ndarray, np.ndarray]:
     if unit not in STRUCTURE_UNITS:
         raise ParameterError(f"unit must be one of {STRUCTURE_UNITS} for a structure, "
                              f"got {unit!r}")  # fmt: skip
+    # speeds with units are taken in any speed unit and read in ``unit``
+    f_min, f_max = (speed_to_hz(v, k) * 2.0 * math.pi / RAD_S[unit] if is_quantity(v) else v
+                    for k, v in (("f_min", f_min), ("f_max", f_max)))  # fmt: skip
     speed = _speeds(f_min, f_max, n)
     return speed, speed * RAD_S[unit]
 

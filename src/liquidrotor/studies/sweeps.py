@@ -445,10 +445,16 @@ def _base_rotor(spec_rotor):
         return spec_rotor  # a Structure (SweepSpec checked it)
     if spec_rotor == "paper":
         return _rotor_of("paper", 0.0)
-    path = Path(spec_rotor)
+    if spec_rotor.startswith("example:"):  # a shipped example rotor (liquidrotor example)
+        from ..model import presets
+
+        path = Path(str(presets.example_toml(spec_rotor[len("example:"):])))
+    else:
+        path = Path(spec_rotor)
     if not path.is_file():
         raise ParameterError(
-            f"rotor: no rotor file {spec_rotor!r} (give 'paper' or the path of a rotor TOML file)"
+            f"rotor: no rotor file {spec_rotor!r} (give 'paper', example:<name> or the path of "
+            "a rotor TOML file)"
         )
     try:
         return _rotor_of(str(path.resolve()), path.stat().st_mtime)
