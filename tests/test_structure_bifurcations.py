@@ -127,16 +127,14 @@ def test_ns_curve_in_speed_and_an_element_parameter(friswell_reduced, path):
 
 def test_analyses_not_yet_on_a_structure_refuse_it_by_name(friswell_reduced):
     s, red = friswell_reduced
-    from liquidrotor.analyses.torus import torus_section
-
     calls = {"continue_whirl_cycle": lambda r: lr.continue_whirl_cycle(r),
-             "hysteresis": lambda r: lr.hysteresis(r, 30.0, 40.0),
-             "torus_section": lambda r: torus_section(r, 35.0),
-             "continue_period_doubled": lambda r: lr.continue_period_doubled(r, None)}
+             "hysteresis": lambda r: lr.hysteresis(r, 30.0, 40.0)}
     for name, call in calls.items():
         for rotor in (s, red):
             with pytest.raises(lr.ParameterError, match=f"{name}.*not supported yet"):
                 call(rotor)
+    with pytest.raises(lr.ParameterError, match="StructureBranch"):
+        lr.continue_period_doubled(red, None)
     with pytest.raises(lr.ParameterError, match=r"film\.0\.CC"):
         lr.continue_ns_curve(red, 34.0, 35.0, parameter="film.0.CC")
     with pytest.raises(lr.ParameterError, match="parameter_range"):

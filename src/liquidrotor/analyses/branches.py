@@ -296,8 +296,11 @@ def continue_period_doubled(
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
-        The rotor of ``branch``.
+    p : Dimensional, Dimensionless, Structure or ReducedModel
+        The rotor of ``branch``. A finite-element rotor runs through
+        :func:`~liquidrotor.analyses.structure_switching.continue_period_doubled_structure`
+        (speeds in Hz; ``imbalances=[...]``, ``gravity``, ``g``, ``reduction`` as for its
+        branch).
     branch : Branch
         A branch in omega_bar (or the doubled branch itself, for the next step of a cascade).
     bif : Bifurcation, optional
@@ -319,7 +322,7 @@ def continue_period_doubled(
     ShootingError
         If ``branch`` has no PD point or the first doubled orbit is not found.
     ParameterError
-        For a finite-element rotor (not supported yet).
+        For a finite-element rotor's bad range or a branch that is not its.
 
     Examples
     --------
@@ -330,9 +333,12 @@ def continue_period_doubled(
     >>> round(d.points[0].period / 3.14159265, 3), d.points[0].param > br.bifurcations[0].param
     (4.0, True)
     """
-    _refuse_structure(p, "continue_period_doubled (PD branch switching)",
-                      "a structure's PD points are located and continued in two parameters "
-                      "by continue_periodic and continue_ns_curve(kind='PD')")  # fmt: skip
+    from ..structure import ReducedModel, Structure
+
+    if isinstance(p, (Structure, ReducedModel)):  # a finite-element rotor: f in Hz
+        from .structure_switching import continue_period_doubled_structure
+
+        return continue_period_doubled_structure(p, branch, bif, omega_min, omega_max, **kw)
     if bif is None:
         pds = [b for b in branch.bifurcations if b.kind == "PD"]
         if not pds:

@@ -29,8 +29,8 @@ import numpy as np
 from ..continuation.kinds import critical_pair
 from ..continuation.normal_forms import eigen_triplet
 from ..continuation.shooting import ShootingError, simulate_periods
+from ..errors import ParameterError
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
-from .branches import _refuse_structure
 from .periodic import find_periodic_orbit, rotor_problem
 
 __all__ = ["TorusSection", "section_of_orbit", "torus_section"]
@@ -164,13 +164,16 @@ def torus_section(
     orbit_guess=None,
     max_lock: int = 40,
     lock_tol: float = 1e-7,
+    **structure_kw,
 ) -> TorusSection:
     """The stroboscopic section of the rotor's motion at constant omega_bar (past an NS point).
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
-        The rotor (with its imbalance).
+    p : Dimensional, Dimensionless, Structure or ReducedModel
+        The rotor (with its imbalance). A finite-element rotor runs through
+        :func:`~liquidrotor.analyses.structure_switching.torus_section_structure` (the speed
+        in Hz; a :class:`~.structure_switching.StructureTorusSection`).
     omega_bar : float
         Speed omega sqrt(C/g), past a Neimark-Sacker point of the forced orbit.
     periods, settle : int
@@ -186,6 +189,9 @@ def torus_section(
         Phase locking is tested up to this period.
     lock_tol : float, optional
         Relative tolerance of the locking test.
+    **structure_kw
+        For a finite-element rotor: ``imbalances``, ``gravity``, ``g``, ``reduction`` (as for
+        its branch); refused for the paper's rotor.
 
     Returns
     -------
@@ -196,7 +202,7 @@ def torus_section(
     ShootingError
         If the periodic orbit at omega_bar is not found.
     ParameterError
-        For a finite-element rotor (not supported yet: use :func:`section_of_orbit`).
+        For keywords of a finite-element rotor given with the paper's rotor.
 
     Examples
     --------
@@ -206,8 +212,17 @@ def torus_section(
     >>> sec.kind, round(sec.rotation_number, 2)
     ('quasi-periodic', 0.49)
     """
-    _refuse_structure(p, "torus_section", "section_of_orbit(structure_problem(...), orbit, "
-                      "f) takes a structure's forced problem and orbit")  # fmt: skip
+    from ..structure import ReducedModel, Structure
+
+    if isinstance(p, (Structure, ReducedModel)):  # a finite-element rotor: f in Hz
+        from .structure_switching import torus_section_structure
+
+        return torus_section_structure(p, omega_bar, periods=periods, settle=settle, start=start,
+                                       amplitude=amplitude, orbit_guess=orbit_guess,
+                                       max_lock=max_lock, lock_tol=lock_tol, **structure_kw)
+    if structure_kw:
+        raise ParameterError(f"torus_section: {sorted(structure_kw)} are options of a "
+                             "finite-element rotor only")  # fmt: skip
     q = as_dimensionless(p)
     w = float(omega_bar)
     orb = find_periodic_orbit(q, w, orbit_guess)
