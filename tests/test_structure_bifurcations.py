@@ -127,8 +127,7 @@ def test_ns_curve_in_speed_and_an_element_parameter(friswell_reduced, path):
 
 def test_analyses_not_yet_on_a_structure_refuse_it_by_name(friswell_reduced):
     s, red = friswell_reduced
-    calls = {"continue_whirl_cycle": lambda r: lr.continue_whirl_cycle(r),
-             "hysteresis": lambda r: lr.hysteresis(r, 30.0, 40.0)}
+    calls = {"hysteresis": lambda r: lr.hysteresis(r, 30.0, 40.0)}
     for name, call in calls.items():
         for rotor in (s, red):
             with pytest.raises(lr.ParameterError, match=f"{name}.*not supported yet"):

@@ -31,7 +31,6 @@ from ..continuation.shooting import ShootingError
 from ..io import rotor_attrs
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
 from ..model.systems import ConstantSpeedSystem
-from .branches import _refuse_structure
 from .hopf import hopf_point
 from .linear import balanced_stability
 from .periodic import OUTSIDE, rotor_flow_radau, rotor_rhs, system_args
@@ -67,8 +66,11 @@ def continue_whirl_cycle(
 
     Parameters
     ----------
-    p : Dimensional or Dimensionless
-        The rotor (its imbalance is ignored).
+    p : Dimensional, Dimensionless, Structure or ReducedModel
+        The rotor (its imbalance is ignored). A finite-element rotor runs through
+        :func:`~liquidrotor.analyses.structure_whirl.continue_whirl_cycle_structure` (speeds
+        in Hz, ``omega_hopf`` a speed near its onset; ``gravity``, ``g``, ``reduction`` among
+        the keywords; a :class:`~.structure_periodic.StructureBranch`).
     omega_min, omega_max : float, optional
         Speed range (default 0.3 and 3 times the Hopf speed).
     omega_hopf : float, optional
@@ -95,7 +97,7 @@ def continue_whirl_cycle(
     ShootingError
         If the rotor has no Hopf onset in the range or the first cycle cannot be found.
     ParameterError
-        For a finite-element rotor (not supported yet).
+        For a finite-element rotor's bad range or option.
 
     Examples
     --------
@@ -104,8 +106,15 @@ def continue_whirl_cycle(
     >>> round(br.points[0].period / (2 * 3.14159), 1), br.status  # period ~ 2 revolutions
     (2.0, 'max_points')
     """
-    _refuse_structure(p, "continue_whirl_cycle (the whirl limit cycle)",
-                      "its Hopf onset and criticality are balanced_stability(structure, ...)")
+    from ..structure import ReducedModel, Structure
+
+    if isinstance(p, (Structure, ReducedModel)):  # a finite-element rotor: f in Hz
+        from .structure_whirl import continue_whirl_cycle_structure
+
+        return continue_whirl_cycle_structure(p, omega_min, omega_max, f_hopf=omega_hopf,
+                                              amplitude=amplitude, eps_wall=eps_wall,
+                                              options=options, progress=progress,
+                                              **option_kw)  # fmt: skip
     q = as_dimensionless(p).replace(rho=0.0)
     if omega_hopf is None:
         st = balanced_stability(q, 0.5, 10.0, n=60)
