@@ -1,6 +1,7 @@
 """Element parameters of a general rotor named by paths: get, replace, units, every refusal."""
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -179,3 +180,38 @@ def test_an_ambiguous_name_and_a_parameter_named_twice_are_refused():
         get(lr.presets.paper(), "film.0.C")
     with pytest.raises(ParameterError, match="must map paths to values"):
         replace(s, [("film.0.C", 1e-4)])
+
+
+def test_unit_of_needs_no_rotor_and_fillings_have_paths():
+    from liquidrotor.structure import LiquidFilling, unit_of
+
+    assert unit_of("film.0.C") == "m" and unit_of("films.A.eta") == "Pa*s"
+    assert unit_of("filling.bowl.filling_ratio") == ""
+    with pytest.raises(ParameterError, match="names no table and field"):
+        unit_of("film.0.X")
+    s = Structure({"a": 0.0, "b": 1.0}, [ShaftElement("a", "b", d_out=0.05)],
+                  bearings=[BearingElement("a", kxx=1e6), BearingElement("b", kxx=1e6)],
+                  liquids=[LiquidFilling("b", radius=0.1, length=0.2, filling_ratio=0.5,
+                                         viscosity=1e-3, density=1000.0)])
+    t = replace(s, {"filling.b.filling_ratio": 0.8})
+    assert t.liquids[0].filling_ratio == 0.8
+    # the liquid's mass follows the new free surface: rho pi a^2 (1 - delta^2) L
+    assert t.liquids[0].mass == pytest.approx(1000.0 * math.pi * 0.01 * (1 - 0.64) * 0.2)
+
+
+def test_sweep_map_shows_small_lengths_in_micrometres():
+    import numpy as np
+    import xarray as xr
+
+    from liquidrotor.plots import plot_sweep_map
+
+    c = np.array([8e-5, 1e-4, 1.2e-4])
+    ds = xr.Dataset({"onset_hz": (("variant", "film.0.C", "film.1.C"), np.ones((1, 3, 3))),
+                     "status": (("variant", "film.0.C", "film.1.C"), np.ones((1, 3, 3)))},
+                    coords={"variant": ["structure"], "film.0.C": c, "film.1.C": c},
+                    attrs={"analysis": "onset"})
+    for k in ("film.0.C", "film.1.C"):
+        ds[k].attrs["units"] = "m"
+    ax = plot_sweep_map(ds).axes[0]
+    assert ax.get_xlabel() == "film.1.C [µm]" and ax.get_ylabel() == "film.0.C [µm]"
+    assert ax.get_xlim()[1] == pytest.approx(130.0)

@@ -43,28 +43,45 @@ def plot_sweep_map(ds, var: str | None = None, x: str | None = None, y: str | No
     for k, name in enumerate(ds["variant"].values):
         ax = axes[0, k]
         d = data.sel(variant=name).transpose(y, x)
-        im = ax.pcolormesh(ds[x].values, ds[y].values, d.values, shading="nearest",
+        xv, yv = _shown(ds, x)[0], _shown(ds, y)[0]
+        im = ax.pcolormesh(xv, yv, d.values, shading="nearest",
                            vmin=vmin, vmax=vmax, cmap="viridis")  # fmt: skip
         if np.isfinite(d.values).sum() > 3 and d.shape[0] > 1 and d.shape[1] > 1:
-            ax.contour(ds[x].values, ds[y].values, d.values, colors="w", linewidths=0.6)
+            ax.contour(xv, yv, d.values, colors="w", linewidths=0.6)
         failed = ds["status"].sel(variant=name).transpose(y, x).values == 2
         if failed.any():
             yy, xx = np.nonzero(failed)
-            ax.plot(ds[x].values[xx], ds[y].values[yy], "rx", ms=5, label="failed point")
+            ax.plot(xv[xx], yv[yy], "rx", ms=5, label="failed point")
             ax.legend(fontsize=7, loc="upper right")
-        ax.set_title(str(name))
+        ax.set_title(ds.attrs.get("analysis", "") if name == "structure" else str(name))
         ax.set_xlabel(_label(ds, x))
         if k == 0:
             ax.set_ylabel(_label(ds, y))
         for axis, name_ in (("x", x), ("y", y)):
-            v = ds[name_].values
+            v = _shown(ds, name_)[0]
             if v.size > 2 and np.all(v > 0) and v.max() / v.min() > 5:
                 getattr(ax, f"set_{axis}scale")("log")
     fig.colorbar(im, ax=axes[0].tolist(), label=_label(ds, var))
     return fig
 
 
-def _label(ds, name: str) -> str:
-    """A variable's name with its unit ("[-]" for Table 1's groups)."""
+#: Small lengths shown as engineers read them (a clearance in um, a diameter in mm).
+_LENGTHS = ((1e-2, 1e6, "µm"), (1.0, 1e3, "mm"))
+
+
+def _shown(ds, name: str) -> tuple[np.ndarray, str]:
+    """A variable's values and unit as drawn: lengths in m below 1 cm in um, below 1 m in mm."""
+    v = np.asarray(ds[name].values)
     unit = ds[name].attrs.get("units", "1") if name in ds.variables else "1"
+    if unit == "m" and v.size and np.all(np.isfinite(v)):
+        top = float(np.max(np.abs(v)))
+        for limit, factor, shown in _LENGTHS:
+            if top < limit:
+                return v * factor, shown
+    return v, unit
+
+
+def _label(ds, name: str) -> str:
+    """A variable's name with its unit as drawn ("[-]" for Table 1's groups)."""
+    unit = _shown(ds, name)[1]
     return f"{name} [{'-' if unit in ('1', '') else unit}]"

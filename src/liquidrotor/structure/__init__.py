@@ -29,7 +29,7 @@ from .liquid import LiquidFilling
 from .masses import Disk, PointMass
 from .material import STEEL, Material
 from .modes import Modes, modes
-from .paths import get, paths, replace
+from .paths import get, paths, replace, unit_of
 from .planar import Damper, RingFilling, Spring
 from .reduction import ReducedModel, ReductionReport, reduce_structure
 from .shaft import SHEAR_COEFFICIENTS, ShaftElement, shear_coefficient
@@ -85,4 +85,5 @@ __all__ = [
     "stability_margin",
     "station_coefficients",
     "unbalance_response",
+    "unit_of",
 ]

@@ -38,13 +38,14 @@ from ..bearings.base import BearingModel
 from ..errors import ParameterError
 from .assembly import Node, Structure
 from .film import FilmBearingStation
+from .liquid import LiquidFilling
 from .masses import Disk, PointMass
 from .material import Material
 from .planar import Damper, RingFilling, Spring
 from .shaft import ShaftElement
 from .stations import COEFFICIENTS, BearingElement, Support
 
-__all__ = ["TABLES", "PathTable", "get", "paths", "replace", "value"]
+__all__ = ["TABLES", "PathTable", "get", "paths", "replace", "unit_of", "value"]
 
 
 @dataclass(frozen=True)
@@ -103,6 +104,9 @@ _TABLE_LIST = (
     PathTable("liquid", "rings", RingFilling, {"m": "kg", "k": _K, "xi": "N*s/m**2",
                                                  "zeta": "N*s/m**2", "R": _M, "J": "kg*m**2",
                                                  "k2": "kg"}, lambda e: (e.node, e.name)),
+    PathTable("filling", "liquids", LiquidFilling, {"radius": _M, "length": _M,
+                                                    "filling_ratio": "", "viscosity": "Pa*s"},
+              lambda e: (e.node, e.name)),
 )  # fmt: skip
 #: The tables of paths by name, with their elements' numeric fields and units.
 TABLES: dict[str, PathTable] = {t.name: t for t in _TABLE_LIST}
@@ -183,6 +187,37 @@ def _resolve(structure: Structure, path) -> _Target:
         raise ParameterError(f"{path}: unknown field {field!r}{_near(field, table.units)}; the "
                              f"numeric fields of a {name}: {', '.join(table.units)}")  # fmt: skip
     return _Target(path, table, index, items[index], field)
+
+
+def unit_of(path: str) -> str:
+    """The SI unit of a path's field, from the path alone (no rotor needed).
+
+    Parameters
+    ----------
+    path : str
+        ``<table>.<index or name>.<field>``.
+
+    Returns
+    -------
+    str
+        The pint unit of the field (``""`` for a dimensionless one).
+
+    Raises
+    ------
+    ParameterError
+        For a path that does not name a known table and field.
+
+    Examples
+    --------
+    >>> unit_of("film.0.C"), unit_of("bearing.journal_A.kxy"), unit_of("filling.bowl.filling_ratio")
+    ('m', 'N/m', '')
+    """
+    parts = str(path).split(".")
+    table = TABLES.get(_ALIASES.get(parts[0], parts[0])) if len(parts) >= 3 else None
+    if table is None or parts[-1] not in table.units:
+        raise ParameterError(f"{path!r} names no table and field of a general rotor "
+                             "(<table>.<index or name>.<field>, e.g. 'film.0.C')")  # fmt: skip
+    return table.units[parts[-1]]
 
 
 def _si(where: str, v, unit: str) -> float:
@@ -309,6 +344,8 @@ def _rebuilt(element, fields: dict, where: str):
             changes["G_s"] = None
     if isinstance(element, FilmBearingStation) and {"R", "B", "C"} & set(changes):
         changes["model"] = _uncompleted(element.model)
+    if isinstance(element, LiquidFilling) and {"radius", "length", "filling_ratio"} & set(changes):
+        changes["mass"] = None  # the same liquid (its density) fills the new volume
     try:
         return dataclasses.replace(element, **changes)
     except ParameterError as exc:

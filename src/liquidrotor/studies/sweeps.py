@@ -819,6 +819,11 @@ def _to_dataset(spec: SweepSpec, root, coords: dict, points: list) -> xr.Dataset
         dims = ("variant", "sample")
         cds = {"sample": coords["sample"]}
     ds = xr.Dataset(coords={"variant": list(spec.variants), **cds})
+    for k in spec.parameters:  # a general rotor's element paths carry their SI unit
+        if "." in k and k in ds.variables:
+            from ..structure.paths import unit_of
+
+            ds[k].attrs["units"] = unit_of(k) or "1"
     if spec.mode != "grid":
         for k in spec.parameters:
             ds[k] = ("sample", np.asarray(coords[k]))
