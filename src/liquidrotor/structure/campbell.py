@@ -24,11 +24,28 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sps
+import scipy.sparse.linalg as spla
+from scipy.linalg.lapack import zgbsv as _zgbsv
 from scipy.optimize import linear_sum_assignment
+from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from ..errors import ParameterError
 from .assembly import Structure
-from .modes import EigenQuantities, Modes, _one_blas_thread, solve, speed_rad_s
+from .modes import (
+    _CLUSTER,
+    COMPLETE_ZETA,
+    SPARSE_ABOVE,
+    EigenQuantities,
+    Modes,
+    _backward_error,
+    _normalise,
+    _one_blas_thread,
+    _translations,
+    _whirl,
+    solve,
+    speed_rad_s,
+)
 
 __all__ = ["CampbellDiagram", "campbell"]
 
@@ -131,6 +148,103 @@ def _mac(P: np.ndarray, Q: np.ndarray, M) -> np.ndarray:
     return num / np.maximum(den, 1e-300)
 
 
+class _Band:
+    """T(lambda) = K + lambda D + lambda^2 M of one speed in LAPACK band storage.
+
+    The dofs are renumbered once by reverse Cuthill-McKee (a shaft's matrices are banded in
+    node order; support dofs numbered last are brought next to their bearing's node); a
+    pattern too wide for a band (over a quarter of the size) is solved as a sparse LU. The
+    entries of every part (:meth:`Structure._blocks`) form a fixed pattern: at each speed
+    only the stations' blocks are added to the speed-independent sums, into vectors over
+    that pattern, which are at once the band's entries and the data of CSR matrices for the
+    products with complex vectors.
+    """
+
+    def __init__(self, structure: Structure, speed: float) -> None:
+        n = structure.n_dof
+        pattern = np.zeros((n, n), dtype=bool)
+        for _, idx, _ in structure._blocks(speed):
+            pattern[np.ix_(idx, idx)] = True
+        perm = reverse_cuthill_mckee(sps.csr_matrix(pattern | pattern.T), symmetric_mode=True)
+        iperm = np.argsort(perm)
+        a, b = np.nonzero(pattern)  # sorted by row: CSR order
+        i, j = iperm[a], iperm[b]
+        self.n, self.perm, self.a, self.b = n, perm, a, b
+        self.lower, self.upper = int(max(0, (i - j).max())), int(max(0, (j - i).max()))
+        self.banded = self.lower + self.upper + 1 <= max(8, n // 4)
+        self._dst = (self.lower + self.upper + i - j) * n + j  # gbsv: row kl + ku + i - j
+        self._where = np.full((n, n), -1)
+        self._where[a, b] = np.arange(a.size)
+        self._indptr = np.concatenate([[0], np.cumsum(np.bincount(a, minlength=n))])
+        self._static: tuple = (None, None)
+
+    def load(self, structure: Structure, speed: float):
+        """Take the matrices of a speed; returns CSR (M, D, K), D = C + Omega G.
+
+        None when a part falls outside the pattern (a new band is then needed).
+        """
+        if self._static[0] is not structure:
+            sums = structure._static_sums(False)
+            self._static = (structure, {k: v[self.a, self.b] for k, v in sums.items()})
+        parts = {k: v.copy() for k, v in self._static[1].items()}
+        for key, idx, val in structure._blocks(speed)[len(structure._static_blocks):]:
+            pos = self._where[idx[:, None], idx]
+            if np.any(pos < 0):
+                return None
+            np.add.at(parts[key], pos.ravel(), val.ravel())
+        self._mdk = (parts["M"], parts["C"] + speed * parts["G"], parts["K"])
+        return tuple(sps.csr_matrix((v, self.b, self._indptr), shape=(self.n, self.n))
+                     for v in self._mdk)  # fmt: skip
+
+    def solve(self, lam: complex, rhs: np.ndarray) -> np.ndarray:
+        """T(lam)^-1 rhs."""
+        m, d, k = self._mdk
+        vals = k + lam * d + (lam * lam) * m
+        if not self.banded:
+            return spla.spsolve(sps.csc_matrix((vals, (self.a, self.b)), (self.n, self.n)), rhs)
+        lo, up, n = self.lower, self.upper, self.n
+        ab = np.zeros((2 * lo + up + 1) * n, dtype=complex)  # LAPACK's gbsv: lo rows for fill
+        ab[self._dst] = vals
+        _, _, x, info = _zgbsv(lo, up, ab.reshape(-1, n), rhs[self.perm], overwrite_ab=1,
+                               overwrite_b=1)  # fmt: skip
+        if info != 0:
+            raise np.linalg.LinAlgError("singular band matrix")
+        out = np.empty_like(x)
+        out[self.perm] = x
+        return out
+
+
+_CHECK = 8  # tracking: a full eigen-solution every this many speeds, and at the last
+_NEWTON_STEPS = 8
+_NEWTON_TOL = 1e-8  # relative Newton step of lambda after which a mode is converged
+# (quadratic convergence: the error left is of the order of the step squared)
+_MAC_LOST = 0.5  # a full solution's best match below this ends a track
+_MAC_STEP = 0.9  # MAC of a tracked mode with its last shape below which tracking gives up
+
+
+def _newton(band: _Band, M: np.ndarray, D: np.ndarray, lam: complex, v: np.ndarray):
+    r"""Newton on T(lam) v = 0, c^T v = 1 (c = conj(v0) / |v0|^2); (lam, v) or None.
+
+    The bordered Newton system [[T, T' v], [c^T, 0]] (dv, dlam) = -(T v, c^T v - 1) reduces
+    to one solve y = T(lam)^-1 T'(lam) v, T' = 2 lam M + D: lam <- lam - c^T v / c^T y,
+    v <- y / c^T y (quadratic convergence; inverse iteration with a Newton shift).
+    """
+    c = v.conj() / np.vdot(v, v).real
+    for _ in range(_NEWTON_STEPS):
+        try:
+            y = band.solve(lam, (2.0 * lam) * (M @ v) + D @ v)
+        except (np.linalg.LinAlgError, ValueError, RuntimeError):
+            return None
+        cy = c @ y
+        if not (np.isfinite(cy) and cy != 0.0):
+            return None
+        step = (c @ v) / cy
+        lam, v = lam - step, y / cy
+        if abs(step) <= _NEWTON_TOL * abs(lam):
+            return lam, v
+    return None
+
+
 def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto",
              gravity: str = "across", g: float | None = None) -> CampbellDiagram:  # fmt: skip
     """The Campbell diagram: the lowest modes tracked by shape over a range of speeds.
@@ -142,9 +256,11 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
     speeds : sequence of float or pint.Quantity
         The speeds (plain numbers rad/s, or a quantity array in rpm, Hz, rad/s), increasing.
     n_modes : int, optional
-        The number of tracks reported (the lowest modes at the first speed).
+        The number of tracks of the lowest modes at the first speed; modes born inside the
+        range below them (module docstring) get lines of their own after these.
     method : {"auto", "dense", "sparse"}, optional
-        The eigen-solver of :func:`liquidrotor.structure.modes`.
+        The eigen-solver of :func:`liquidrotor.structure.modes`; with the sparse solver the
+        modes are tracked from speed to speed by Newton's method (module docstring).
     gravity : {"across", "along", "off"}, optional
         For film stations: the gravity of the equilibrium, re-solved at every speed (each
         from the last), at which they are linearised.
@@ -182,44 +298,186 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
             1 <= n_modes <= structure.n_dof):  # fmt: skip
         raise ParameterError(f"campbell: n_modes must be an integer in [1, {structure.n_dof}], "
                              f"got {n_modes!r}")  # fmt: skip
-    mass = structure.matrices(float(w[0]), sparse=structure.n_dof > 400).M
-    n_track = min(structure.n_dof, n_modes + max(4, n_modes // 2))
-    lam = np.full((w.size, n_track), np.nan + 0j)
-    whirl = np.full((w.size, n_track), "", dtype=object)
-    mac = np.ones((w.size, n_track))
-    shapes = None
-    static = None
-    start = None
     with _one_blas_thread():
-        for s, speed in enumerate(w):
-            lin = structure
-            if structure.films:
-                from .linearise import linearised
-                from .statics import G_STANDARD
+        return _Tracker(structure, w, int(n_modes), method, gravity, g).run()
 
-                lin, static = linearised(structure, speed, gravity,
-                                         G_STANDARD if g is None else g, static=static)  # fmt: skip
-            m: Modes = solve(lin, speed, min(structure.n_dof, n_track + n_modes), method,
-                             start, complete=n_modes)  # fmt: skip
-            cand = m.shapes
-            # the next speed's sparse solution starts from these modes (z = (q, lambda q))
-            start = np.real(np.concatenate([cand.sum(axis=1), cand @ m.eigenvalues]))
+
+class _Tracker:
+    """The Campbell loop: full solutions, Newton tracking, lines of modes born on the way."""
+
+    def __init__(self, structure, w, n_modes, method, gravity, g) -> None:
+        self.structure, self.w, self.n_modes, self.method = structure, w, n_modes, method
+        self.gravity, self.g = gravity, g
+        n = structure.n_dof
+        big = n > SPARSE_ABOVE and 2 * n_modes + 8 < 2 * n - 2
+        self.tracking = method == "sparse" or (method == "auto" and big)
+        self.n_track = min(n, n_modes + max(4, n_modes // 2))
+        self.lam = np.full((w.size, self.n_track), np.nan + 0j)
+        self.whirl = np.full((w.size, self.n_track), "", dtype=object)
+        self.mac = np.ones((w.size, self.n_track))
+        self.reported = list(range(n_modes))  # columns reported: the lowest, then the born
+        self.shapes = None
+        self.static = None
+        self.lins: list = []
+        self.band = None
+        self.ix, self.iy = _translations(structure)
+        self.newton_speeds = 0
+
+    # -- the matrices of one speed ------------------------------------------------------
+    def _linear(self, s: int):
+        if s < len(self.lins):
+            return self.lins[s]
+        lin = self.structure
+        if self.structure.films:
+            from .linearise import linearised
+            from .statics import G_STANDARD
+
+            lin, self.static = linearised(self.structure, self.w[s], self.gravity,
+                                          G_STANDARD if self.g is None else self.g,
+                                          static=self.static)  # fmt: skip
+        self.lins.append(lin)
+        return lin
+
+    def _load(self, s: int):
+        lin = self._linear(s)
+        got = None if self.band is None else self.band.load(lin, self.w[s])
+        if got is None:
+            self.band = _Band(lin, self.w[s])
+            got = self.band.load(lin, self.w[s])
+        return got
+
+    def _whirl_of(self, v: np.ndarray) -> str:
+        S = _normalise(v[:, None], self.ix, self.iy)
+        return _whirl(S[self.ix, 0], S[self.iy, 0])
+
+    def _grow(self) -> int:
+        """A new column (a born mode's line)."""
+        S = self.w.size
+        self.lam = np.hstack([self.lam, np.full((S, 1), np.nan + 0j)])
+        self.whirl = np.hstack([self.whirl, np.full((S, 1), "", dtype=object)])
+        self.mac = np.hstack([self.mac, np.ones((S, 1))])
+        self.shapes = np.hstack([self.shapes, np.zeros((self.shapes.shape[0], 1), complex)])
+        self.reported.append(self.lam.shape[1] - 1)
+        return self.lam.shape[1] - 1
+
+    # -- one speed ------------------------------------------------------------------------
+    def _predict(self, s: int, j: int, step: int = 1) -> complex:
+        """lambda of column j at speed s, extrapolated from the two speeds before (after)."""
+        a, b = s - step, s - 2 * step
+        la = self.lam[a, j]
+        if 0 <= b < self.w.size and np.isfinite(self.lam[b, j]):
+            lb = self.lam[b, j]
+            return la + (la - lb) * (self.w[s] - self.w[a]) / (self.w[a] - self.w[b])
+        return la
+
+    def _track(self, s: int) -> bool:
+        """Newton from the last speed for every live column; False: a full solution instead."""
+        M, D, K = self._load(s)
+        cols = np.flatnonzero(np.isfinite(self.lam[s - 1]))
+        lam = np.empty(cols.size, complex)
+        V = np.empty((self.structure.n_dof, cols.size), complex)
+        for c, j in enumerate(cols):
+            got = _newton(self.band, M, D, self._predict(s, j), self.shapes[:, j])
+            if got is None:
+                return False
+            lam[c], V[:, c] = got
+        scale = max(float(np.abs(lam).max()), 1e-300)
+        if (_backward_error(M, D, K, lam, V) > 1e-10 or np.any(lam.imag <= _CLUSTER * scale)
+                or np.any(np.diag(_mac(self.shapes[:, cols], V, M)) < _MAC_STEP)):  # fmt: skip
+            return False
+        far = np.abs(lam[:, None] - lam[None, :]) > 1e-7 * np.abs(lam)[:, None]
+        if not np.all(far | np.eye(cols.size, dtype=bool)):
+            return False  # two tracks on one mode
+        V = _normalise(V, self.ix, self.iy)
+        self._record(s, cols, lam, V, np.diag(_mac(self.shapes[:, cols], V, M)))
+        self.newton_speeds += 1
+        return True
+
+    def _record(self, s, cols, lam, V, mac) -> None:
+        self.lam[s, cols] = lam
+        self.shapes[:, cols] = V
+        self.mac[s, cols] = mac
+        self.whirl[s, cols] = [self._whirl_of(V[:, c]) for c in range(len(cols))]
+
+    def _full(self, s: int) -> None:
+        """A full solution at speed s, assigned to the tracks by MAC; born modes get lines."""
+        lin = self._linear(s)
+        n_lines = len(self.reported)
+        start = None
+        if self.shapes is not None:
+            live = np.flatnonzero(np.isfinite(self.lam[s - 1]))
+            sh, lm = self.shapes[:, live], self.lam[s - 1, live]
+            start = np.real(np.concatenate([sh.sum(axis=1), sh @ lm]))
             start = start if np.any(start) else None
-            if shapes is None:
-                take = np.arange(min(n_track, len(m)))
-                got = take
-            else:
-                M = _mac(shapes, cand, mass)
-                got, take = linear_sum_assignment(-M)
-                mac[s, got] = M[got, take]
-            lam[s, got] = m.eigenvalues[take]
-            whirl[s, got] = np.array(m.whirl, dtype=object)[take]
-            if shapes is None:
-                shapes = cand[:, take]
-            else:
-                shapes[:, got] = cand[:, take]
-    lam, whirl, mac = lam[:, :n_modes], whirl[:, :n_modes], mac[:, :n_modes]
-    films = "; film stations linearised at each speed's equilibrium" if structure.films else ""
-    msg = (f"{n_modes} modes tracked over {w.size} speeds from {w[0]:.6g} to {w[-1]:.6g} rad/s; "
-           f"lowest MAC between neighbouring speeds {mac.min():.3f}{films}")
-    return CampbellDiagram(w, lam, whirl.astype(str), mac, "ok", msg)
+        n_ask = min(self.structure.n_dof, self.n_track + n_lines)
+        m: Modes = solve(lin, self.w[s], n_ask, self.method, start, complete=n_lines)
+        mass = lin.matrices(self.w[s], sparse=self.structure.n_dof > 400).M
+        cand = m.shapes
+        if self.shapes is None:
+            take = np.arange(min(self.n_track, len(m)))
+            self.shapes = np.zeros((cand.shape[0], self.n_track), complex)
+            got = take
+        else:
+            live = np.flatnonzero(np.isfinite(self.lam[s - 1]))
+            mac = _mac(self.shapes[:, live], cand, mass)
+            r, take = linear_sum_assignment(-mac)
+            keep = mac[r, take] >= _MAC_LOST  # else the track has no mode here: it ends
+            r, take = r[keep], take[keep]
+            got = live[r]
+            self.mac[s, got] = mac[r, take]
+        self.lam[s, got] = m.eigenvalues[take]
+        self.whirl[s, got] = np.array(m.whirl, dtype=object)[take]
+        self.shapes[:, got] = cand[:, take]
+        if s == 0:
+            return
+        # modes below the reported lines (and within the complete part) that no track holds
+        top = np.nanmax(self.lam[s, self.reported].imag)
+        top = min(top, m.eigenvalues.imag[min(n_lines, len(m)) - 1])
+        free = np.setdiff1d(np.arange(len(m)), take)
+        born = free[(m.eigenvalues[free].imag <= top)
+                    & (m.damping_ratio[free] < COMPLETE_ZETA)]  # fmt: skip
+        for b in born:
+            j = self._grow()
+            self.lam[s, j] = m.eigenvalues[b]
+            self.whirl[s, j] = m.whirl[b]
+            self.shapes[:, j] = cand[:, b]
+            self._back(s, j)
+
+    def _back(self, s: int, j: int) -> None:
+        """Follow a born mode back towards the first speed by Newton, while it is a mode."""
+        v = self.shapes[:, j]
+        for t in range(s - 1, -1, -1):
+            M, D, _ = self._load(t)
+            got = _newton(self.band, M, D, self._predict(t, j, step=-1), v)
+            if got is None:
+                break
+            lam, u = got
+            scale = max(abs(lam), 1e-300)
+            u = _normalise(u[:, None], self.ix, self.iy)[:, 0]
+            mac = float(_mac(v[:, None], u[:, None], M)[0, 0])
+            others = self.lam[t, np.arange(self.lam.shape[1]) != j]
+            if (lam.imag <= _CLUSTER * scale or mac < _MAC_STEP
+                    or np.any(np.abs(others - lam) <= 1e-7 * scale)):  # fmt: skip
+                break
+            self.lam[t, j], self.whirl[t, j], self.mac[t + 1, j] = lam, self._whirl_of(u), mac
+            v = u
+
+    def run(self) -> CampbellDiagram:
+        last = self.w.size - 1
+        for s in range(self.w.size):
+            check = s == 0 or not self.tracking or s % _CHECK == 0 or s == last
+            if check or not self._track(s):
+                self._full(s)
+        cols = self.reported
+        lam, whirl, mac = self.lam[:, cols], self.whirl[:, cols], self.mac[:, cols]
+        st = self.structure
+        films = "; film stations linearised at each speed's equilibrium" if st.films else ""
+        born = len(cols) - self.n_modes
+        how = (f"; tracked by Newton's method at {self.newton_speeds} speeds" if self.tracking
+               else "")  # fmt: skip
+        msg = (f"{self.n_modes} modes tracked over {self.w.size} speeds from {self.w[0]:.6g} to "
+               f"{self.w[-1]:.6g} rad/s"
+               + (f", and {born} born inside the range (lines from where they appear)"
+                  if born else "")
+               + f"; lowest MAC between neighbouring speeds {np.nanmin(mac):.3f}{how}{films}")
+        return CampbellDiagram(self.w, lam, whirl.astype(str), mac, "ok", msg)
