@@ -7,10 +7,11 @@
   first call, then the median of 3), and by ROSS's ``Rotor.run_campbell`` on the same file with
   as many frequencies (plus the torsional and axial ones in range); target: at least 10x
   faster than ROSS's repeats (ours timed before and after ROSS; the slower counts).
-  The count k is taken at the top speed. Our tracks are the modes of the first speed: four
-  heavily damped seal modes born inside the range from overdamped pairs (zeta 0.85-0.95 at
-  ~600 rad/s, 0.34-0.5 at the top) get no line, although they end below 2x the top speed;
-  ROSS's lines are its lowest modes at each speed (tests/test_campbell_sparse.py).
+  The count k is taken at the top speed. Our lines are the lowest k modes of the first speed,
+  tracked by Newton's method between full solutions, plus a line for each mode born inside
+  the range (the four heavily damped seal modes that turn oscillatory at ~600 rad/s); ROSS
+  is asked for as many frequencies as we draw lines, plus two (its torsional and axial
+  modes in range). ROSS's lines are its lowest modes at each speed.
 * The modes at one speed (8000 rpm; median of 7): target at most 50 ms.
 * The cost growth with the number of elements: a uniform shaft on two bearings refined from 10
   to 200 elements, all modes at one speed (dense), and the lowest 8 (sparse), with the fitted
@@ -149,26 +150,27 @@ def main() -> None:
     m_top = modes(s, top)
     k = int(np.sum(m_top.omega_d < 2.0 * top))
     t0 = time.perf_counter()
-    campbell(s, SPEEDS, n_modes=k)  # the first call in this process (imports, first use)
+    cd = campbell(s, SPEEDS, n_modes=k)  # the first call in this process (imports, first use)
     t_cold = time.perf_counter() - t0
+    lines = cd.eigenvalues.shape[1]
     t_ours = ours_fresh(k, a.repeats)
     t_warm = median_time(lambda: campbell(s, SPEEDS, n_modes=k), a.repeats)
     t_modes = median_time(lambda: modes(s, 837.75804096), 7)
     t_modes_k = median_time(lambda: modes(s, 837.75804096, n_modes=k), 7)
     print(f"compressor: {s.n_dof} dof, {len(s.shaft)} shaft elements, {len(s.bearings)} "
           f"bearing/seal tables; {k} lateral modes below 2 x {top:.1f} rad/s at the top speed "
-          "(tracks: the modes of the first speed)")  # fmt: skip
+          f"({lines} lines: {lines - k} born inside the range)")  # fmt: skip
     print(f"campbell, 50 speeds, {k} modes (ours): cold {t_cold:.3f} s; median of {a.repeats} "
           f"on a freshly read rotor {t_ours:.3f} s, on the same rotor {t_warm:.3f} s")
     print(f"modes at 8000 rpm, all {s.n_dof} pairs (dense, median of 7): {1e3 * t_modes:7.1f} ms")
     print(f"modes at 8000 rpm, lowest {k} (auto: sparse, median of 7):   {1e3 * t_modes_k:7.1f} ms"
           " (target <= 50 ms)")
-    r = ross_times(a.ross_python, k + 2, a.repeats, a.ross_threads)
+    r = ross_times(a.ross_python, lines + 2, a.repeats, a.ross_threads)
     if r is None:
         print("ROSS: not importable and no --ross-python given: no side-by-side figure")
     else:
         rep = ", ".join(f"{t:.2f}" for t in r["repeats"])
-        print(f"ROSS {r['version']} run_campbell, 50 speeds, {k + 2} frequencies, "
+        print(f"ROSS {r['version']} run_campbell, 50 speeds, {lines + 2} frequencies, "
               f"{a.ross_threads} BLAS thread(s): cold {r['cold']:.3f} s; cache cleared before "
               f"each repeat: median {r['campbell']:.3f} s ({rep})")  # fmt: skip
         print(f"ROSS run_modal at 8000 rpm, cache cleared (median of {a.repeats}): "

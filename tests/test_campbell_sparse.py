@@ -6,12 +6,13 @@ against an independent dense eigen-solution written here.
   ``modes(..., n_modes=k)`` (shift-invert Arnoldi) and equals the dense solution of the
   first-order system A z = lambda z, A = [[0, I], [-M^-1 K, -M^-1 (C + Omega G)]], built from
   the assembled matrices with numpy and ``scipy.linalg.eig`` in this file, to 1e-9.
-* The Campbell diagram of the compressor over the tables' range: every track is one of the
-  dense eigenvalues at its speed, and every dense mode below twice the top speed is a track,
-  except modes born inside the range from a pair of real (overdamped) eigenvalues: the
-  tracks are the modes at the first speed, and the seals' modes that turn oscillatory on the
-  way (at ~600 rad/s with damping ratios 0.85-0.95, falling to 0.34-0.5 at the top speed)
-  have none, in a dense Campbell diagram as well (a limit of the tracking, not the solver).
+* The Campbell diagram of the compressor over the tables' 50 speeds (modes tracked by
+  Newton's method between full solutions): at every speed every value of every line is one
+  of the dense eigenvalues, and every dense mode below twice the top speed damped less than
+  zeta = 0.9 is on a line, also the seals' modes born inside the range from pairs of real
+  (overdamped) eigenvalues (at ~600 rad/s with damping ratios 0.85-0.95, falling to
+  0.34-0.5 at the top speed), which get lines of their own from where they appear.
+* A constructed birth: a heavily damped pedestal under a bearing stiffening with the speed.
 * A refined isotropic shaft at rest (double eigenvalues, forward and backward) and a free
   rotor (singular stiffness: the shifted factorisation) through the sparse solver: the same
   modes as the dense reference.
@@ -34,6 +35,7 @@ from liquidrotor.structure import (
     Disk,
     ShaftElement,
     Structure,
+    Support,
     campbell,
     modes,
     stations,
@@ -72,26 +74,53 @@ def test_sparse_modes_of_the_compressor_are_all_the_dense_ones_below_twice_the_t
         np.testing.assert_allclose(auto.eigenvalues, ref[:k], rtol=1e-9)
 
 
-def test_campbell_of_the_compressor_tracks_every_mode_below_twice_the_top(compressor):
-    top = SPEEDS[-1]
-    speeds = SPEEDS[::7]
-    refs = [dense_modes(compressor, w) for w in speeds]
-    k = max(int(np.sum(r.imag < 2.0 * top)) for r in refs)
-    cd = campbell(compressor, speeds, n_modes=k)
-    assert cd.eigenvalues.shape == (speeds.size, k)
+def _lines_are_the_dense_modes(cd, refs, cutoff):
+    """Every value of every line is a dense eigenvalue of its speed (1e-9), and every dense
+    mode below ``cutoff`` (rad/s) damped less than zeta = 0.9 is on a line."""
     for s, ref in enumerate(refs):
-        got = cd.eigenvalues[s]
-        assert np.all(np.isfinite(got))
-        # every track is a dense eigenvalue, and every dense mode below 2x top is a track
+        got = cd.eigenvalues[s][np.isfinite(cd.eigenvalues[s])]
         dist = np.abs(got[:, None] - ref[None, :]) / np.abs(ref[None, :])
-        assert np.all(dist.min(axis=1) < 1e-9)
-        below = ref[ref.imag < 2.0 * top]
+        assert np.all(dist.min(axis=1) < 1e-9), s
+        below = ref[(ref.imag < cutoff) & (-ref.real / np.abs(ref) < 0.9)]
         tracked = np.abs(below[:, None] - got[None, :]).min(axis=1) < 1e-9 * np.abs(below)
-        zeta = -below.real / np.abs(below)
-        assert np.all(tracked[zeta < 0.3])
-        if s == 0:  # the tracks are the modes of the first speed
-            assert np.all(tracked)
-    assert cd.mac.min() > 0.9
+        assert np.all(tracked), (s, below[~tracked])
+
+
+def test_campbell_of_the_compressor_tracks_every_mode_below_twice_the_top(compressor):
+    """All 50 speeds (Newton tracking between full solutions), each against dense eig."""
+    top = SPEEDS[-1]
+    refs = [dense_modes(compressor, w) for w in SPEEDS]
+    k = int(np.sum(refs[-1].imag < 2.0 * top))
+    cd = campbell(compressor, SPEEDS, n_modes=k)
+    assert cd.eigenvalues.shape[1] > k  # the seal modes born on the way have lines
+    assert np.all(np.isfinite(cd.eigenvalues[:, :k]))
+    _lines_are_the_dense_modes(cd, refs, 2.0 * top)
+    assert "born inside the range" in cd.message
+    assert np.nanmin(cd.mac) > 0.9
+
+
+def test_a_mode_born_inside_the_range_gets_a_line():
+    """A pedestal (4 kg, 2000 N s/m to the ground) under a bearing whose stiffness grows
+    with the speed from 1e4 to 1e6 N/m: its mode is overdamped at low speed (zeta =
+    c / (2 sqrt(k m)) > 1 for k < 2.5e5 N/m) and oscillates below the shaft's third pair at
+    the top; it gets a line from where it appears, NaN before."""
+    n_el = 40
+    nodes = {f"n{i}": 1.5 * i / n_el for i in range(n_el + 1)}
+    shaft = [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.05) for i in range(n_el)]
+    beds = [BearingElement("n1", kxx=1e6, cxx=200.0),
+            BearingElement(f"n{n_el - 1}", kxx=1e6, cxx=200.0),
+            BearingElement("n10", kxx=[1e4, 1e6], speeds=[0.0, 1000.0], link="ped")]
+    s = Structure(nodes, shaft, [Disk("n20", m=20.0, Id=0.1, Ip=0.2)], beds,
+                  supports=[Support("ped", m=4.0, kxx=1e3, cxx=2000.0)])  # fmt: skip
+    speeds = np.linspace(0.0, 1000.0, 41)
+    cd = campbell(s, speeds, n_modes=6, method="sparse")
+    refs = [dense_modes(s, w) for w in speeds]
+    assert cd.eigenvalues.shape[1] == 8  # the pedestal's pair (x and y)
+    top = np.nanmax(cd.omega_d[:, :6], axis=1)
+    _lines_are_the_dense_modes(cd, refs, top.min())
+    born = cd.eigenvalues[:, 6:]
+    assert np.all(np.isnan(born[:5])) and np.all(np.isfinite(born[-10:]))
+    assert np.all(np.isnan(cd.frequency[:5, 6:]))  # no line at 0 Hz before the birth
 
 
 def _uniform(n_el, bearings=True):

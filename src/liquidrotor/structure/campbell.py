@@ -13,10 +13,28 @@ conical rigid-body mode from a bending mode on a coarse mesh) is
 maximised by an optimal assignment (Hungarian algorithm, ``scipy.optimize.linear_sum_assignment``),
 so that a forward mode that crosses a backward one keeps its line. Tracks are numbered by
 their frequency at the first speed; a few more modes than asked are tracked so that a mode
-entering from above does not steal a line. A mode born inside the range (a pair of real,
-overdamped eigenvalues turning oscillatory, as heavily damped seal modes do) has no line,
-even when it ends below the reported ones.
-With the sparse solver each speed's Arnoldi iteration starts from the last speed's modes.
+entering from above does not steal a line.
+
+With the sparse solver (large structures) the modes are *tracked* between full solutions: at
+a speed Omega_{i+1} each mode's eigenvalue is extrapolated from the last speeds and corrected
+by Newton's method on the quadratic eigenproblem T(lambda) v = (K + lambda (C + Omega G) +
+lambda^2 M) v = 0 with the normalisation c^T v = 1 (c from the last shape). The bordered
+Newton system reduces to one solve y = T(lambda)^-1 (2 lambda M + D) v per step,
+
+.. math::
+
+    \lambda \leftarrow \lambda - \frac{c^T v}{c^T y}, \qquad v \leftarrow \frac{y}{c^T y},
+
+with T(lambda) factorised as a band matrix (the dofs renumbered by reverse Cuthill-McKee),
+two or three steps per mode. A tracked mode is accepted when its backward error is below
+1e-10, its MAC with the last shape at least 0.9, and no two tracks hold one eigenvalue;
+otherwise, every eighth speed and at the last, a full solution (shift-invert Arnoldi,
+:func:`~liquidrotor.structure.modes`) is assigned by MAC instead. A full solution also shows
+the modes *born* inside the range (a pair of real, overdamped eigenvalues turning
+oscillatory, as heavily damped seal modes do) or otherwise held by no track: each one below
+the highest reported line (within the part the solver shows complete) and damped less than
+zeta = 0.9 gets a line of its own after the first ``n_modes``, followed back by Newton's
+method to where it stops being a mode (NaN before). docs/decisions.md has the measurements.
 """
 
 from __future__ import annotations
@@ -312,7 +330,7 @@ class _Tracker:
         big = n > SPARSE_ABOVE and 2 * n_modes + 8 < 2 * n - 2
         self.tracking = method == "sparse" or (method == "auto" and big)
         self.n_track = min(n, n_modes + max(4, n_modes // 2))
-        self.lam = np.full((w.size, self.n_track), np.nan + 0j)
+        self.lam = np.full((w.size, self.n_track), complex(np.nan, np.nan))
         self.whirl = np.full((w.size, self.n_track), "", dtype=object)
         self.mac = np.ones((w.size, self.n_track))
         self.reported = list(range(n_modes))  # columns reported: the lowest, then the born
@@ -353,7 +371,7 @@ class _Tracker:
     def _grow(self) -> int:
         """A new column (a born mode's line)."""
         S = self.w.size
-        self.lam = np.hstack([self.lam, np.full((S, 1), np.nan + 0j)])
+        self.lam = np.hstack([self.lam, np.full((S, 1), complex(np.nan, np.nan))])
         self.whirl = np.hstack([self.whirl, np.full((S, 1), "", dtype=object)])
         self.mac = np.hstack([self.mac, np.ones((S, 1))])
         self.shapes = np.hstack([self.shapes, np.zeros((self.shapes.shape[0], 1), complex)])
@@ -362,13 +380,15 @@ class _Tracker:
 
     # -- one speed ------------------------------------------------------------------------
     def _predict(self, s: int, j: int, step: int = 1) -> complex:
-        """lambda of column j at speed s, extrapolated from the two speeds before (after)."""
-        a, b = s - step, s - 2 * step
-        la = self.lam[a, j]
-        if 0 <= b < self.w.size and np.isfinite(self.lam[b, j]):
-            lb = self.lam[b, j]
-            return la + (la - lb) * (self.w[s] - self.w[a]) / (self.w[a] - self.w[b])
-        return la
+        """lambda of column j at speed s, extrapolated (Lagrange) from up to three speeds before
+        (after, for ``step = -1``) where it has one."""
+        idx = [t for t in (s - step, s - 2 * step, s - 3 * step)
+               if 0 <= t < self.w.size and np.isfinite(self.lam[t, j])]  # fmt: skip
+        x, out = self.w[s], 0.0j
+        for a in idx:
+            c = np.prod([(x - self.w[b]) / (self.w[a] - self.w[b]) for b in idx if b != a])
+            out += c * self.lam[a, j]
+        return out
 
     def _track(self, s: int) -> bool:
         """Newton from the last speed for every live column; False: a full solution instead."""
