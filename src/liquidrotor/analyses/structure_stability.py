@@ -506,7 +506,7 @@ class StructureStability:
         )  # fmt: skip
 
     def plot(self, title: str | None = None):
-        """Growth rate and whirl ratio of the rightmost mode against speed (Hz), onset marked.
+        """Growth rate and frequency of the rightmost mode against speed (Hz), onset marked.
 
         Parameters
         ----------
@@ -533,13 +533,21 @@ class StructureStability:
         hz = self.speeds / (2 * math.pi)
         a0.plot(hz, self.growth, "o-", ms=3, color="C0")
         a0.axhline(0.0, color="k", lw=0.7)
-        a1.plot(hz, self.frequency / hz, "o-", ms=3, color="C4")
-        a1.axhline(0.5, color="0.4", ls=":", lw=0.9)
+        # the least stable mode's frequency beside the 0.5x and 1x lines: below the onset the
+        # least damped mode may be another one (a stiff bending mode): its ratio would dwarf
+        # the whirl's 0.5
+        a1.plot(hz, self.frequency, "o-", ms=3, color="C4", label="least stable mode")
+        for k, ls in ((0.5, ":"), (1.0, "--")):
+            a1.plot(hz, k * hz, color="0.4", ls=ls, lw=0.9, label=f"{k:g}x")
+        top = max(float(np.max(self.frequency[hz >= (self.onset_hz or hz[0])], initial=0.0)),
+                  float(hz.max()))
+        a1.set_ylim(0.0, 1.15 * top)
+        a1.legend(fontsize=7, loc="upper left")
         if self.onset is not None:
             for a in (a0, a1):
                 a.axvline(self.onset_hz, color="C3", ls="--", lw=0.9)
         a0.set_ylabel("growth rate Re λ [1/s]")
-        a1.set_ylabel("whirl ratio ω/Ω [-]")
+        a1.set_ylabel("frequency [Hz]")
         a1.set_xlabel("speed [Hz]")
         a0.set_title(title or self.message, fontsize=8, wrap=True)
         return fig
