@@ -28,7 +28,7 @@ Newton system reduces to one solve y = T(lambda)^-1 (2 lambda M + D) v per step,
 with T(lambda) factorised as a band matrix (the dofs renumbered by reverse Cuthill-McKee),
 two or three steps per mode. A tracked mode is accepted when its backward error is below
 1e-10, its MAC with the last shape at least 0.9, and no two tracks hold one eigenvalue;
-otherwise, every eighth speed and at the last, a full solution (shift-invert Arnoldi,
+otherwise, every sixteenth speed and at the last, a full solution (shift-invert Arnoldi,
 :func:`~liquidrotor.structure.modes`) is assigned by MAC instead. A full solution also shows
 the modes *born* inside the range (a pair of real, overdamped eigenvalues turning
 oscillatory, as heavily damped seal modes do) or otherwise held by no track: each one below
@@ -232,7 +232,7 @@ class _Band:
         return out
 
 
-_CHECK = 8  # tracking: a full eigen-solution every this many speeds, and at the last
+_CHECK = 16  # tracking: a full eigen-solution every this many speeds, and at the last
 _NEWTON_STEPS = 8
 _NEWTON_TOL = 1e-8  # relative Newton step of lambda after which a mode is converged
 # (quadratic convergence: the error left is of the order of the step squared)
