@@ -74,10 +74,11 @@ def test_sparse_modes_of_the_compressor_are_all_the_dense_ones_below_twice_the_t
         np.testing.assert_allclose(auto.eigenvalues, ref[:k], rtol=1e-9)
 
 
-def _lines_are_the_dense_modes(cd, refs, cutoff):
+def _lines_are_the_dense_modes(cd, refs, cutoff, at=None):
     """Every value of every line is a dense eigenvalue of its speed (1e-9), and every dense
-    mode below ``cutoff`` (rad/s) damped less than zeta = 0.9 is on a line."""
-    for s, ref in enumerate(refs):
+    mode below ``cutoff`` (rad/s) damped less than zeta = 0.9 is on a line (``refs`` at the
+    speeds of index ``at``, default all)."""
+    for s, ref in zip(range(len(refs)) if at is None else at, refs, strict=True):
         got = cd.eigenvalues[s][np.isfinite(cd.eigenvalues[s])]
         dist = np.abs(got[:, None] - ref[None, :]) / np.abs(ref[None, :])
         assert np.all(dist.min(axis=1) < 1e-9), s
@@ -87,14 +88,17 @@ def _lines_are_the_dense_modes(cd, refs, cutoff):
 
 
 def test_campbell_of_the_compressor_tracks_every_mode_below_twice_the_top(compressor):
-    """All 50 speeds (Newton tracking between full solutions), each against dense eig."""
+    """50 speeds (Newton tracking between full solutions every 16 speeds); the lines against
+    dense eig at 11 of them, tracked ones between the full solutions included (a dense eig of
+    the 448 states costs about a second: all 50 would double the file's time)."""
     top = SPEEDS[-1]
-    refs = [dense_modes(compressor, w) for w in SPEEDS]
+    at = [*range(1, 50, 5), 49]  # 1, 6, ..., 46: speeds reached by tracking; 49 the last
+    refs = [dense_modes(compressor, SPEEDS[i]) for i in at]
     k = int(np.sum(refs[-1].imag < 2.0 * top))
     cd = campbell(compressor, SPEEDS, n_modes=k)
     assert cd.eigenvalues.shape[1] > k  # the seal modes born on the way have lines
     assert np.all(np.isfinite(cd.eigenvalues[:, :k]))
-    _lines_are_the_dense_modes(cd, refs, 2.0 * top)
+    _lines_are_the_dense_modes(cd, refs, 2.0 * top, at)
     assert "born inside the range" in cd.message
     assert np.nanmin(cd.mac) > 0.9
 
