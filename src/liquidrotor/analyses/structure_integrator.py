@@ -105,8 +105,9 @@ def _pair(jdof, sdof, k, y, off):
 
 @nb.njit(cache=True, inline="always")
 def _spread(minv, jdof, sdof, k, fx, fy, out, off, sign):
-    """out[off + i] += sign (M^-1 B_k)[i] (fx, fy) for all i: the station's force (or a
-    Jacobian column) through M^-1 at the journal's dofs minus the support's."""
+    """out[off + i] += sign (M^-1 B_k)[i] (fx, fy) for all i: the station's force, its time
+    derivative or a Jacobian column (``out`` a column of J) through M^-1 at the journal's dofs
+    minus the support's."""
     n = minv.shape[0]
     jx = jdof[k, 0]
     jy = jdof[k, 1]
@@ -117,20 +118,6 @@ def _spread(minv, jdof, sdof, k, fx, fy, out, off, sign):
         if sx >= 0:
             v -= minv[i, sx] * fx + minv[i, sy] * fy
         out[off + i] += sign * v
-
-
-@nb.njit(cache=True, inline="always")
-def _spread_column(minv, jdof, sdof, k, fx, fy, J, n, col, sign):
-    """J[n + i, col] += sign (M^-1 B_k)[i] (fx, fy) for all i (a film Jacobian column)."""
-    jx = jdof[k, 0]
-    jy = jdof[k, 1]
-    sx = sdof[k, 0]
-    sy = sdof[k, 1]
-    for i in range(n):
-        v = minv[i, jx] * fx + minv[i, jy] * fy
-        if sx >= 0:
-            v -= minv[i, sx] * fx + minv[i, sy] * fy
-        J[n + i, col] += sign * v
 
 
 @nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
@@ -199,10 +186,10 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
                 axis = a % 2
                 dfx = g * r[2 + a]
                 dfy = g * r[6 + a]
-                _spread_column(minv, jdof, sdof, k, dfx, dfy, J, n, off + jdof[k, axis], 1.0)
+                # a column of J is the spread of (dfx, dfy), as the force's is of (fx, fy)
+                _spread(minv, jdof, sdof, k, dfx, dfy, J[:, off + jdof[k, axis]], n, 1.0)
                 if sdof[k, axis] >= 0:
-                    _spread_column(minv, jdof, sdof, k, dfx, dfy, J, n, off + sdof[k, axis],
-                                   -1.0)  # fmt: skip
+                    _spread(minv, jdof, sdof, k, dfx, dfy, J[:, off + sdof[k, axis]], n, -1.0)
     return 0
 
 

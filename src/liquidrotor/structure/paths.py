@@ -37,13 +37,24 @@ from dataclasses import dataclass
 from ..bearings.base import BearingModel
 from ..errors import ParameterError
 from .assembly import Node, Structure
+from .field_units import (
+    COEFF_UNITS,
+    DISK_UNITS,
+    FILL_UNITS,
+    FILM_UNITS,
+    MATERIAL_UNITS,
+    POINT_UNITS,
+    RING_UNITS,
+    SHAFT_UNITS,
+    SUPPORT_UNITS,
+)
 from .film import FilmBearingStation
 from .liquid import LiquidFilling
 from .masses import Disk, PointMass
 from .material import Material
 from .planar import Damper, RingFilling, Spring
 from .shaft import ShaftElement
-from .stations import COEFFICIENTS, BearingElement, Support
+from .stations import BearingElement, Support
 
 __all__ = ["TABLES", "PathTable", "get", "paths", "replace", "unit_of", "value"]
 
@@ -79,34 +90,21 @@ class PathTable:
     names: Callable
 
 
-_M, _K, _C = "m", "N/m", "N*s/m"
+_FILL_PATH_UNITS = {k: u for k, u in FILL_UNITS.items() if k not in ("mass", "density")}
 _TABLE_LIST = (
-    PathTable("node", "nodes", Node, {"z": _M}, lambda e: (e.name,)),
-    PathTable("material", None, Material,
-              {"E": "Pa", "rho": "kg/m**3", "G_s": "Pa", "poisson": ""}, lambda e: (e.name,)),
-    PathTable("shaft", "shaft", ShaftElement,
-              {"d_out": _M, "d_in": _M, "d_out_right": _M, "d_in_right": _M},
-              lambda e: (f"{e.left}-{e.right}",)),
-    PathTable("disk", "disks", Disk, {"m": "kg", "Id": "kg*m**2", "Ip": "kg*m**2",
-                                      "imbalance": "kg*m", "phase": "rad"},
-              lambda e: (e.node, e.tag)),
-    PathTable("bearing", "bearings", BearingElement,
-              {k: (_K if k[0] == "k" else _C) for k in COEFFICIENTS}, lambda e: (e.node, e.tag)),
-    PathTable("support", "supports", Support,
-              {"m": "kg", "m_y": "kg", "kxx": _K, "kyy": _K, "cxx": _C, "cyy": _C},
-              lambda e: (e.name,)),
-    PathTable("point_mass", "point_masses", PointMass, {"m": "kg", "m_y": "kg"},
-              lambda e: (e.node,)),
-    PathTable("film", "films", FilmBearingStation, {"R": _M, "B": _M, "C": _M, "eta": "Pa*s"},
-              lambda e: (e.node, e.tag)),
-    PathTable("spring", "springs", Spring, {"k": _K, "c": _C}, lambda e: (e.tag,)),
-    PathTable("damper", "dampers", Damper, {"c": _C}, lambda e: (e.node, e.tag)),
-    PathTable("liquid", "rings", RingFilling, {"m": "kg", "k": _K, "xi": "N*s/m**2",
-                                                 "zeta": "N*s/m**2", "R": _M, "J": "kg*m**2",
-                                                 "k2": "kg"}, lambda e: (e.node, e.name)),
-    PathTable("filling", "liquids", LiquidFilling, {"radius": _M, "length": _M,
-                                                    "filling_ratio": "", "viscosity": "Pa*s"},
-              lambda e: (e.node, e.name)),
+    PathTable("node", "nodes", Node, {"z": "m"}, lambda e: (e.name,)),
+    PathTable("material", None, Material, MATERIAL_UNITS, lambda e: (e.name,)),
+    PathTable("shaft", "shaft", ShaftElement, SHAFT_UNITS, lambda e: (f"{e.left}-{e.right}",)),
+    PathTable("disk", "disks", Disk, DISK_UNITS, lambda e: (e.node, e.tag)),
+    PathTable("bearing", "bearings", BearingElement, COEFF_UNITS, lambda e: (e.node, e.tag)),
+    PathTable("support", "supports", Support, SUPPORT_UNITS, lambda e: (e.name,)),
+    PathTable("point_mass", "point_masses", PointMass, POINT_UNITS, lambda e: (e.node,)),
+    PathTable("film", "films", FilmBearingStation, FILM_UNITS, lambda e: (e.node, e.tag)),
+    PathTable("spring", "springs", Spring, {"k": "N/m", "c": "N*s/m"}, lambda e: (e.tag,)),
+    PathTable("damper", "dampers", Damper, {"c": "N*s/m"}, lambda e: (e.node, e.tag)),
+    PathTable("liquid", "rings", RingFilling, RING_UNITS, lambda e: (e.node, e.name)),
+    # a filling's mass follows its volume (the same density): not a path of its own
+    PathTable("filling", "liquids", LiquidFilling, _FILL_PATH_UNITS, lambda e: (e.node, e.name)),
 )  # fmt: skip
 #: The tables of paths by name, with their elements' numeric fields and units.
 TABLES: dict[str, PathTable] = {t.name: t for t in _TABLE_LIST}

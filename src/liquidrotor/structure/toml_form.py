@@ -71,6 +71,17 @@ import pint
 from ..errors import ParameterError, check_keys
 from ..units import Q_, is_quantity, speed_to_hz, to_si
 from .assembly import Node, Structure
+from .field_units import (
+    COEFF_UNITS,
+    DISK_UNITS,
+    FILL_UNITS,
+    FILM_UNITS,
+    MATERIAL_UNITS,
+    POINT_UNITS,
+    RING_UNITS,
+    SHAFT_UNITS,
+    SUPPORT_UNITS,
+)
 from .film import FilmBearingStation
 from .liquid import LiquidFilling
 from .masses import Disk, PointMass
@@ -88,23 +99,20 @@ TABLES = ("description", "nodes", "material", "shaft", "disk", "bearing", "suppo
 TABLES += ("film",)
 TABLES += ("gravity",)
 
-_SHAFT_UNITS = {"d_out": "m", "d_in": "m", "d_out_right": "m", "d_in_right": "m"}
+_SHAFT_UNITS = SHAFT_UNITS
 _SHAFT_FLAGS = ("shear", "rotary_inertia", "gyroscopic")
-_MATERIAL_UNITS = {"E": "Pa", "rho": "kg/m**3", "G_s": "Pa", "poisson": ""}
-_DISK_UNITS = {"m": "kg", "Id": "kg*m**2", "Ip": "kg*m**2", "imbalance": "kg*m", "phase": "rad"}
+_MATERIAL_UNITS = MATERIAL_UNITS
+_DISK_UNITS = DISK_UNITS
 _DISK_GEOMETRY = {"width": "m", "d_in": "m", "d_out": "m"}
-_SUPPORT_UNITS = {"m": "kg", "m_y": "kg", "kxx": "N/m", "kyy": "N/m", "cxx": "N*s/m",
-                  "cyy": "N*s/m"}  # fmt: skip
-_POINT_UNITS = {"m": "kg", "m_y": "kg"}
-_RING_UNITS = {"m": "kg", "k": "N/m", "xi": "N*s/m**2", "zeta": "N*s/m**2", "R": "m",
-               "J": "kg*m**2", "k2": "kg"}  # fmt: skip
-_FILL_UNITS = {"radius": "m", "length": "m", "filling_ratio": "", "viscosity": "Pa*s",
-               "mass": "kg", "density": "kg/m**3"}  # fmt: skip
+_SUPPORT_UNITS = SUPPORT_UNITS
+_POINT_UNITS = POINT_UNITS
+_RING_UNITS = RING_UNITS
+_FILL_UNITS = FILL_UNITS
 _LIQUID_KINDS = {"ring": (RingFilling, _RING_UNITS, ("node", "m", "k", "xi", "zeta", "R")),
                  "continuum": (LiquidFilling, _FILL_UNITS,
                                ("node", "radius", "length", "filling_ratio", "viscosity"))}
-_FILM_UNITS = {"R": "m", "B": "m", "C": "m", "eta": "Pa*s"}
-_COEFF_UNITS = {k: ("N/m" if k[0] == "k" else "N*s/m") for k in COEFFICIENTS}
+_FILM_UNITS = FILM_UNITS
+_COEFF_UNITS = COEFF_UNITS
 #: Structure's list names -> the tables of the file.
 _LISTS = {"shaft": "shaft", "disks": "disk", "bearings": "bearing", "supports": "support",
           "point_masses": "point_mass"}  # fmt: skip
