@@ -24,15 +24,8 @@ from ..errors import ParameterError
 from ..io import rotor_attrs
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless, check_field
 from ..units import omega_bar_range
-from .periodic import (
-    OUTSIDE,
-    rotor_flow,
-    rotor_problem,
-    rotor_record,
-    rotor_rhs,
-    system_args,
-    with_parameter,
-)
+from .periodic import OUTSIDE, PAPER_MEASURES, rotor_problem, rotor_record, setups_in
+from .structure_periodic import _args_at, structure_flow, structure_forced_rhs
 
 __all__ = ["continue_ns_curve", "continue_period_doubled", "continue_periodic", "rotor_problem2"]
 
@@ -132,16 +125,46 @@ def continue_periodic(
 
 
 def rotor_problem2(p: Dimensional | Dimensionless, second: str = "sigma") -> TwoParameterProblem:
-    """The rotor in (omega_bar, ``second``), ``second`` any Dimensionless field (default sigma)."""
+    """The rotor in (omega_bar, ``second``), ``second`` any Dimensionless field (default sigma).
+
+    The forced problem of the rotor's structure (:func:`~.periodic.rotor_problem`), rebuilt
+    at each value of ``second``.
+
+    Parameters
+    ----------
+    p : Dimensional or Dimensionless
+        The rotor (with its imbalance).
+    second : str, optional
+        The second parameter, a :class:`~liquidrotor.Dimensionless` field.
+
+    Returns
+    -------
+    TwoParameterProblem
+        ``names`` ("omega_bar", ``second``), the record of :func:`~.periodic.rotor_record`.
+
+    Raises
+    ------
+    ParameterError
+        For a name that is not a field.
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> two = rotor_problem2(presets.paper().variant("empty"))
+    >>> two.names, two.n
+    (('omega_bar', 'sigma'), 8)
+    """
     q = as_dimensionless(p)
     check_field(q, second)
+    setup_at = setups_in(q, second)
 
     def make(l1, l2):
-        return system_args(with_parameter(q, second, l2), l1)
+        return _args_at(setup_at(l2), l1)
 
     return TwoParameterProblem(
-        rotor_rhs, rotor_problem(q).n, make, ("omega_bar", second), outside_message=OUTSIDE,
-        flow=rotor_flow, second_order=True, record=rotor_record(None),
+        structure_forced_rhs, 2 * setup_at(getattr(q, second)).model.n, make,
+        ("omega_bar", second), PAPER_MEASURES, outside_message=OUTSIDE, flow=structure_flow,
+        second_order=True, record=rotor_record(None),
     )  # fmt: skip
 
 

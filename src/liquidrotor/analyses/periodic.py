@@ -1,60 +1,82 @@
-"""The rotor joined to the shooting engine: its constant-speed system as a forced problem.
+"""The paper's rotor joined to the shooting engine through its structure.
 
 With imbalance the dimensionless system (15a) is 2 pi-periodic in tau, so its stationary
-response is a fixed point of the period map: :func:`rotor_problem` wraps the compiled
-right-hand side of :mod:`liquidrotor.model.kernels` as a
-:class:`~liquidrotor.continuation.ForcedProblem` in one parameter (omega_bar or any Table 1
-group), and :func:`find_periodic_orbit` solves it by (multiple) shooting.
+response is a fixed point of the period map. :func:`rotor_problem` builds it as the forced
+problem of the rotor's structure (:func:`~liquidrotor.model.paper_structure.structure_of` in
+Table 1's units: mass m, length C, time sqrt(C/g)) on the general engine of
+:mod:`.structure_periodic`: there the speed Omega *is* omega_bar, the length scale is C = 1
+and the scaled state (q / C, dq/dtau / C) is the paper's state in clearance units, so the
+orbits, multipliers and branches are those of eq. (15a). The parameter is omega_bar or any
+Table 1 group (the structure rebuilt at each value); :func:`find_periodic_orbit` solves the
+problem by (multiple) shooting.
 """
 
 from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
 
-from ..continuation.flow import flow
-from ..continuation.radau import flow_radau
 from ..continuation.shooting import ForcedProblem, PeriodicOrbit, solve_periodic
 from ..errors import ParameterError
-from ..model.kernels import rhs_dimensionless
+from ..model.paper_structure import structure_of
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless, check_field
-from ..model.systems import ConstantSpeedSystem
+from ..structure import Imbalance
 from ..units import rotor_scales, speed_to_omega_bar
 from .linear import equilibrium
+from .structure_periodic import _args_at, _setup, structure_flow, structure_forced_rhs
 
 __all__ = [
     "find_periodic_orbit",
-    "rotor_flow",
-    "rotor_flow_radau",
+    "paper_setup",
     "rotor_problem",
     "rotor_record",
-    "rotor_rhs",
-    "system_args",
     "with_parameter",
 ]
 
 #: What the rotor's status 1 means in the engines' messages.
 OUTSIDE = "the journal reached the bearing wall (eps_B >= 1, or left a finite-bearing table)"
 
+#: The paper's measures: the journal's (x_B, y_B) and the disk's (x_D, y_D), clearance units.
+PAPER_MEASURES = (0, 1, 2, 3)
 
-@nb.njit(cache=True)
-def rotor_rhs(tau, z, args, dz, jac, want_jac):
-    """The rotor's dimensionless right-hand side (a) in the generic signature of :func:`flow`."""
-    minv, Cm, K0, K1, wk, fb, grav, imb, bcode, bdata = args
-    return rhs_dimensionless(
-        tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, bcode, bdata, dz, jac, want_jac
-    )
+#: Setups of a branch in a Table 1 group kept per parameter value.
+_CACHE = 8
 
 
-@nb.njit(cache=True)
-def rotor_flow(z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx, half):
-    """The generic RK4 flow of :mod:`liquidrotor.continuation.flow` specialised for
-    :func:`rotor_rhs`: one compiled kernel, cached across processes (numba links the right-hand
-    side in). After editing ``continuation/flow.py`` clear this module's numba cache."""
-    return flow(rotor_rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx,
-                half)  # fmt: skip
+def paper_setup(p: Dimensionless, rho: float | None = None):
+    """The forced problem's setup of the paper's rotor: its structure in Table 1's units.
+
+    Parameters
+    ----------
+    p : Dimensionless
+        The rotor.
+    rho : float, optional
+        Imbalance e_D / C instead of the rotor's (0: the balanced rotor).
+
+    Returns
+    -------
+    object
+        The setup of :mod:`.structure_periodic` (model, compiled record, length scale 1);
+        :func:`~.structure_periodic._args_at` at omega_bar gives the right-hand side's
+        arguments.
+
+    Raises
+    ------
+    ParameterError
+        For a bearing model with coefficients of its own (linear, contact), which has no film
+        geometry in Table 1's units.
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> setup = paper_setup(presets.paper().variant("empty").to_dimensionless())
+    >>> setup.lscale, setup.model.dofs
+    (1.0, ('journal.x', 'journal.y', 'disk.x', 'disk.y'))
+    """
+    me = p.m_e * (p.rho if rho is None else rho)
+    imbs = (Imbalance("disk", me),) if me > 0.0 else ()
+    return _setup(structure_of(p), imbs, "across", 1.0, None, 1.0, 1.0, lscale=1.0, units=1.0)
 
 
 def rotor_record(omega_bar: float):
@@ -86,9 +108,77 @@ def rotor_record(omega_bar: float):
 
 
 def with_parameter(p: Dimensionless, name: str, value: float) -> Dimensionless:
-    """A copy of p with one parameter changed (any Dimensionless field)."""
+    """A copy of p with one parameter changed (any Dimensionless field).
+
+    Parameters
+    ----------
+    p : Dimensionless
+        The rotor.
+    name : str
+        A :class:`Dimensionless` field.
+    value : float
+        Its new value.
+
+    Returns
+    -------
+    Dimensionless
+
+    Raises
+    ------
+    ParameterError
+        For a name that is not a field.
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> with_parameter(presets.paper().to_dimensionless(), "sigma", 2.0).sigma
+    2.0
+    """
     check_field(p, name)
     return p.replace(**{name: value})
+
+
+def setups_in(q: Dimensionless, name: str, rho: float | None = None):
+    """``value -> paper_setup`` of the rotor with the Table 1 group ``name`` at ``value``
+    (the last few kept: the engines ask for the same value in every Newton step).
+
+    Parameters
+    ----------
+    q : Dimensionless
+        The rotor.
+    name : str
+        A :class:`Dimensionless` field.
+    rho : float, optional
+        As for :func:`paper_setup`.
+
+    Returns
+    -------
+    callable
+
+    Raises
+    ------
+    ParameterError
+        For a name that is not a field.
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> at = setups_in(presets.paper().variant("empty").to_dimensionless(), "sigma")
+    >>> at(2.0) is at(2.0)
+    True
+    """
+    check_field(q, name)
+    cache: dict[float, object] = {}
+
+    def setup_at(value: float):
+        v = float(value)
+        if v not in cache:
+            if len(cache) >= _CACHE:
+                cache.pop(next(iter(cache)))
+            cache[v] = paper_setup(with_parameter(q, name, v), rho)
+        return cache[v]
+
+    return setup_at
 
 
 def rotor_problem(
@@ -96,41 +186,67 @@ def rotor_problem(
 ) -> ForcedProblem:
     """The rotor's dimensionless system (a) as a :class:`ForcedProblem` in one parameter.
 
-    ``parameter`` is "omega_bar" or any :class:`Dimensionless` field; then
-    ``omega_bar`` fixes the speed.
+    The forced problem of the rotor's structure on the general engine (module docstring).
+
+    Parameters
+    ----------
+    p : Dimensional or Dimensionless
+        The rotor (with its imbalance).
+    parameter : str, optional
+        "omega_bar" (default) or any :class:`Dimensionless` field; then ``omega_bar`` fixes
+        the speed.
+    omega_bar : float, optional
+        The fixed speed of a branch in another parameter.
+
+    Returns
+    -------
+    ForcedProblem
+        In clearance units and tau, with the record of :func:`rotor_record` and the balanced
+        rotor's equilibrium as its guess.
+
+    Raises
+    ------
+    ValueError
+        For a parameter other than omega_bar without ``omega_bar``.
+    ParameterError
+        For an unknown parameter or what :func:`paper_setup` refuses.
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> prob = rotor_problem(presets.paper().variant("empty"))
+    >>> prob.n, prob.parameter, prob.second_order
+    (8, 'omega_bar', True)
     """
     q = as_dimensionless(p)
-    n = ConstantSpeedSystem(q, 1.0).n_states
     if parameter == "omega_bar":
+        setup = paper_setup(q)
 
         def make(lam):
-            return system_args(q, lam)
+            return _args_at(setup, lam)
 
         def guess(lam):
             return equilibrium(q, lam).state
 
-        return ForcedProblem(rotor_rhs, n, make, "omega_bar", (0, 1, 2, 3), None, guess, OUTSIDE,
-                             rotor_flow, True, record=rotor_record(None))  # fmt: skip
+        return ForcedProblem(structure_forced_rhs, 2 * setup.model.n, make, "omega_bar",
+                             PAPER_MEASURES, None, guess, OUTSIDE, structure_flow, True,
+                             record=rotor_record(None))  # fmt: skip
     if omega_bar is None:
         raise ValueError(f"continuation in {parameter!r} needs a fixed omega_bar")
     w = float(omega_bar)
-    check_field(q, parameter)
+    setup_at = setups_in(q, parameter)
 
     def make_p(lam):
-        return system_args(with_parameter(q, parameter, lam), w)
+        return _args_at(setup_at(lam), w)
 
     def guess_p(lam):
         return equilibrium(with_parameter(q, parameter, lam), w).state
 
     return ForcedProblem(
-        rotor_rhs, n, make_p, parameter, (0, 1, 2, 3), lambda lam: w, guess_p, OUTSIDE,
-        rotor_flow, True, record=rotor_record(w),
+        structure_forced_rhs, 2 * setup_at(getattr(q, parameter)).model.n, make_p, parameter,
+        PAPER_MEASURES, lambda lam: w, guess_p, OUTSIDE, structure_flow, True,
+        record=rotor_record(w),
     )  # fmt: skip
-
-
-def system_args(p: Dimensionless, omega_bar: float) -> tuple:
-    """Compiled-kernel arguments of the constant-speed system (a) at omega_bar."""
-    return ConstantSpeedSystem(p, omega_bar).args()
 
 
 def find_periodic_orbit(
@@ -192,11 +308,3 @@ def find_periodic_orbit(
     if not (math.isfinite(w) and w > 0):
         raise ParameterError(f"omega_bar must be a finite number > 0, got {omega_bar!r}")
     return solve_periodic(rotor_problem(p), w, z_guess, **kw)
-
-
-@nb.njit(cache=True)
-def rotor_flow_radau(z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx, half):
-    """The L-stable Radau IIA flow of :mod:`liquidrotor.continuation.radau` specialised for
-    :func:`rotor_rhs` (cached; the whirl cycle near the bearing wall)."""
-    return flow_radau(rotor_rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures,
-                      midx, half)  # fmt: skip

@@ -31,9 +31,10 @@ peaks over index pairs (journal minus support for a station on a pedestal).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 
 import numba as nb
 import numpy as np
@@ -71,10 +72,12 @@ OUTSIDE = "a journal reached its bearing's wall (left the film model's domain)"
 def structure_forced_rhs(tau, z, args, dz, jac, want_jac):
     """The scaled constant-speed equations in tau (the generic signature of the flows).
 
-    ``args`` = (record, L, Omega, scratch of 2 n): the run-up's record at the constant
-    profile phi = Omega t, the length scale, the speed (rad/s) and a work vector.
+    ``args`` = (record, L, Omega, scratch of 2 n, pinned coordinates): the run-up's record at
+    the constant profile phi = Omega t, the length scale, the speed (rad/s), a work vector and
+    the coordinates of the journals a rigid bearing pins (their rows read
+    x'' = -(x + 2 x') in tau, as the paper's rigid bearing: x = 0 from rest).
     """
-    p, lscale, om, y = args
+    p, lscale, om, y, pins = args
     n = z.size // 2
     for i in range(n):
         y[i] = lscale * z[i]
@@ -93,6 +96,14 @@ def structure_forced_rhs(tau, z, args, dz, jac, want_jac):
             for j in range(n):
                 jac[n + i, j] *= b1
                 jac[n + i, n + j] *= b2
+    for k in range(pins.size):
+        i = pins[k]
+        dz[n + i] = -(z[i] + 2.0 * z[n + i])
+        if want_jac:
+            for j in range(2 * n):
+                jac[n + i, j] = 0.0
+            jac[n + i, i] = -1.0
+            jac[n + i, n + i] = -2.0
     return 0
 
 
@@ -110,7 +121,9 @@ def structure_flow(z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures,
 
 @dataclass(frozen=True, eq=False)
 class _Setup:
-    """What the problem's hooks share: the model, its record, scales and measured names."""
+    """What the problem's hooks share: the model, its record, scales and measured names;
+    the structure whose matrices are taken at every speed (``speed_terms``: liquid rings, whose
+    stiffness is a polynomial in the speed) and the coordinates pinned by rigid bearings."""
 
     model: RunupModel
     params: object
@@ -118,7 +131,9 @@ class _Setup:
     tags: tuple
     clear: np.ndarray
     disks: tuple
-    q_start: np.ndarray | None
+    structure: Structure | None = None
+    minv: np.ndarray | None = None
+    pins: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
 
 
 def _as_structure(rotor, reduction):
@@ -132,25 +147,69 @@ def _as_structure(rotor, reduction):
     return rotor, reduction
 
 
-def _setup(rotor, imbalances, gravity, g, reduction, f_lo, f_hi) -> _Setup:
+def _forced_model(structure, reduction, imbs, gravity, g, w0, w1) -> RunupModel:
+    """The model of a forced problem: the reduction's (by :func:`_model_and_start`), or the
+    structure's own matrices (rings: taken again at every speed, :func:`_args_at`)."""
+    if reduction is not None:
+        if structure.rings:
+            raise ParameterError(f"ring {structure.rings[0].name!r}: a reduced model with a "
+                                 "liquid ring is not supported by the forced problem (its "
+                                 "stiffness changes with the speed): give the structure")
+        return _model_and_start(structure, None, reduction, None, w0, w1, imbs, gravity, g)[0]
+    if not structure.rings:
+        K0, K1 = structure.matrices(w0), structure.matrices(w1)
+        if not (np.allclose(K1.K, K0.K, rtol=1e-12, atol=0.0)
+                and np.allclose(K1.C, K0.C, rtol=1e-12, atol=0.0)):  # fmt: skip
+            raise ParameterError("a linear bearing's coefficients change with speed; the "
+                                 "forced problem takes constant BearingElement coefficients "
+                                 "(model the bearing as a FilmBearingStation)")  # fmt: skip
+    return RunupModel.from_structure(structure, w0, gravity, g)
+
+
+def _setup(rotor, imbalances, gravity, g, reduction, f_lo, f_hi, *, lscale=None,
+           units=2 * math.pi) -> _Setup:  # fmt: skip
+    """The shared setup of a forced or autonomous problem of ``rotor`` over speeds f_lo..f_hi
+    (times ``units``: rad/s of Hz by default, 1 for speeds already angular); ``lscale``
+    fixes the length scale (default the smallest clearance)."""
     structure, reduction = _as_structure(rotor, reduction)
     imbs = tuple(imbalances)
     for i, im in enumerate(imbs):
         if not isinstance(im, Imbalance):
             raise ParameterError(f"imbalances[{i}] must be an Imbalance, got {type(im).__name__}")
-    w0, w1 = 2 * math.pi * f_lo, 2 * math.pi * f_hi
+    w0, w1 = units * f_lo, units * f_hi
     if isinstance(reduction, Mapping):
         reduction = _reduction(structure, reduction, w1, imbs)
-    model, start = _model_and_start(structure, None, reduction, None, w0, w1, imbs, gravity, g)
+    model = _forced_model(structure, reduction, imbs, gravity, g, w0, w1)
+    pinned = [st for st in model.stations if st.pinned]
+    pins = np.array([i for st in pinned for i in model.node_dofs[st.node]], dtype=np.int64)
+    if pinned:
+        model = dataclasses.replace(model, stations=tuple(st for st in model.stations
+                                                          if not st.pinned))  # fmt: skip
+        _check_pins(model, pinned, pins)
     breaks, coefs = np.zeros(1), np.zeros((5, 1))
     params, _, disks = structure_params(structure, model, breaks, coefs, None, imbs)
-    for st in model.stations:
-        if st.pinned:
-            raise ParameterError(f"station {st.tag!r} is a {st.model.model} bearing without a "
-                                 "film: use a stiff BearingElement")  # fmt: skip
-    L = min((st.C for st in model.stations), default=1e-4)
+    L = min((st.C for st in model.stations), default=1e-4) if lscale is None else lscale
+    ring = structure if structure.rings else None
+    minv = params.minv if ring is not None else None
     return _Setup(model, params, float(L), tuple(st.tag for st in model.stations),
-                  np.array([st.C for st in model.stations]), disks, start)  # fmt: skip
+                  np.array([st.C for st in model.stations]), disks, ring, minv,
+                  pins)  # fmt: skip
+
+
+def _check_pins(model: RunupModel, pinned, pins) -> None:
+    """A rigid bearing pins its journal only where the mass matrix couples it to nothing (the
+    paper's point mass on a rigid bearing); a link to a support is refused."""
+    for st in pinned:
+        if st.link is not None:
+            raise ParameterError(f"station {st.tag!r}: a {st.model.model} bearing on a support "
+                                 "pins nothing: use a stiff BearingElement")  # fmt: skip
+    M = model.M
+    for i in pins:
+        row = np.delete(M[i], i)
+        if np.any(row != 0.0):
+            raise ParameterError(f"the {pinned[0].model.model} bearing's journal "
+                                 f"({model.dofs[i]}) is coupled by the mass matrix: pin it with "
+                                 "a stiff BearingElement")  # fmt: skip
 
 
 def _pairs(setup: _Setup) -> np.ndarray:
@@ -197,12 +256,22 @@ def _linear_guess(setup: _Setup, om: float) -> np.ndarray:
 
 
 def _args(setup: _Setup, f_hz: float) -> tuple:
-    """The right-hand side's arguments at the speed f (Hz): the record at the constant
-    profile, the length scale, Omega and a work vector."""
-    om = 2 * math.pi * float(f_hz)
+    """The right-hand side's arguments at the speed f (Hz): :func:`_args_at` 2 pi f."""
+    return _args_at(setup, 2 * math.pi * float(f_hz))
+
+
+def _args_at(setup: _Setup, om: float) -> tuple:
+    """The right-hand side's arguments at the angular speed Omega (the structure's units): the
+    record at the constant profile (its stiffness and damping at Omega where a ring makes them
+    depend on the speed), the length scale, Omega, a work vector and the pinned coordinates."""
+    om = float(om)
     coefs = np.zeros((5, 1))
     coefs[3, 0] = om
-    return (setup.params._replace(coefs=coefs), setup.lscale, om, np.empty(2 * setup.model.n))
+    p = setup.params._replace(coefs=coefs)
+    if setup.structure is not None:
+        m = setup.structure.matrices(om)
+        p = p._replace(aK=-setup.minv @ m.K, aC=-setup.minv @ m.C)
+    return (p, setup.lscale, om, np.empty(2 * setup.model.n), setup.pins)
 
 
 def structure_problem(

@@ -30,24 +30,51 @@ from ..continuation.results import Branch
 from ..continuation.shooting import ShootingError
 from ..io import rotor_attrs
 from ..model.parameters import Dimensional, Dimensionless, as_dimensionless
-from ..model.systems import ConstantSpeedSystem
 from .hopf import hopf_point
 from .linear import balanced_stability
-from .periodic import OUTSIDE, rotor_flow_radau, rotor_rhs, system_args
+from .periodic import OUTSIDE, PAPER_MEASURES, paper_setup
+from .structure_periodic import _args_at, structure_forced_rhs
+from .structure_whirl import structure_flow_radau
 
 __all__ = ["continue_whirl_cycle", "whirl_problem"]
 
 
 def whirl_problem(p: Dimensional | Dimensionless) -> AutonomousProblem:
-    """The balanced rotor (rho = 0) at constant omega_bar as an autonomous problem."""
-    q = as_dimensionless(p).replace(rho=0.0)
-    n = ConstantSpeedSystem(q, 1.0).n_states
+    """The balanced rotor (rho = 0) at constant omega_bar as an autonomous problem.
+
+    The rotor's structure on the general engine (:func:`~.periodic.paper_setup`) with the
+    L-stable Radau IIA flow.
+
+    Parameters
+    ----------
+    p : Dimensional or Dimensionless
+        The rotor (its imbalance is ignored).
+
+    Returns
+    -------
+    AutonomousProblem
+        In omega_bar, clearance units and tau.
+
+    Raises
+    ------
+    ParameterError
+        For what :func:`~.periodic.paper_setup` refuses.
+
+    Examples
+    --------
+    >>> from liquidrotor import presets
+    >>> auto = whirl_problem(presets.paper().variant("empty"))
+    >>> auto.parameter, auto.n, auto.implicit
+    ('omega_bar', 8, True)
+    """
+    setup = paper_setup(as_dimensionless(p), rho=0.0)
 
     def make(w):
-        return system_args(q, w)
+        return _args_at(setup, w)
 
-    return AutonomousProblem(rotor_rhs, n, make, "omega_bar", (0, 1, 2, 3), OUTSIDE,
-                             rotor_flow_radau, True, implicit=True)  # fmt: skip
+    return AutonomousProblem(structure_forced_rhs, 2 * setup.model.n, make, "omega_bar",
+                             PAPER_MEASURES, OUTSIDE, structure_flow_radau, True,
+                             implicit=True)  # fmt: skip
 
 
 def continue_whirl_cycle(

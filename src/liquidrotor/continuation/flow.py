@@ -25,7 +25,7 @@ whose flow is used often (the rotor) wraps it in its own cached function::
                     midx, half)
 
 numba caches that wrapper with the right-hand side's specialisation linked in (the rotor's is
-:func:`liquidrotor.analyses.periodic.rotor_flow`). Numba checks only the wrapper's source file:
+:func:`liquidrotor.analyses.structure_periodic.structure_flow`). Numba checks only the wrapper's source file:
 after editing this module, clear the ``__pycache__/*.nbi, *.nbc`` files of the wrappers.
 """
 
