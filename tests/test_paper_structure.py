@@ -440,3 +440,25 @@ def test_papers_bearing_coefficients_through_its_structure(paper):
     sc = lr.bearing_coefficients(structure_of(paper), paper.rad_s(3.0), g=paper.g)
     np.testing.assert_allclose(sc.K[0, 0], ref.K, rtol=0, atol=1e-8 * np.abs(ref.K).max())
     np.testing.assert_allclose(sc.C[0, 0], ref.D, rtol=0, atol=1e-8 * np.abs(ref.D).max())
+
+
+def test_papers_periodic_problems_run_on_the_structure_engine():
+    """One path: the paper's forced, two-parameter and whirl problems are its structure's on
+    the general engine (no Laval kernel beside it), and a rigid bearing's pinned journal is
+    refused where a consistent mass matrix couples it."""
+    from liquidrotor.analyses import periodic
+    from liquidrotor.analyses.branches import rotor_problem2
+    from liquidrotor.analyses.structure_periodic import structure_forced_rhs
+    from liquidrotor.analyses.whirl import whirl_problem
+    from liquidrotor.structure import FilmBearingStation, ShaftElement, Structure
+
+    eqm = lr.presets.paper().variant("equivalent_mass")
+    for prob in (periodic.rotor_problem(eqm), periodic.rotor_problem(eqm, "sigma", 3.0),
+                 rotor_problem2(eqm), whirl_problem(eqm)):  # fmt: skip
+        assert prob.rhs is structure_forced_rhs
+    assert not any(hasattr(periodic, k) for k in ("rotor_rhs", "rotor_flow", "system_args"))
+    s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.1)],
+                  films=[FilmBearingStation("A", lr.RigidBearing(), R=0.05, B=0.03, C=1e-4,
+                                            eta=0.1)])  # fmt: skip
+    with pytest.raises(ParameterError, match="coupled by the mass matrix"):
+        lr.find_periodic_orbit(s, 30.0)

@@ -155,14 +155,8 @@ def _forced_model(structure, reduction, imbs, gravity, g, w0, w1) -> RunupModel:
             raise ParameterError(f"ring {structure.rings[0].name!r}: a reduced model with a "
                                  "liquid ring is not supported by the forced problem (its "
                                  "stiffness changes with the speed): give the structure")
-        return _model_and_start(structure, None, reduction, None, w0, w1, imbs, gravity, g)[0]
-    if not structure.rings:
-        K0, K1 = structure.matrices(w0), structure.matrices(w1)
-        if not (np.allclose(K1.K, K0.K, rtol=1e-12, atol=0.0)
-                and np.allclose(K1.C, K0.C, rtol=1e-12, atol=0.0)):  # fmt: skip
-            raise ParameterError("a linear bearing's coefficients change with speed; the "
-                                 "forced problem takes constant BearingElement coefficients "
-                                 "(model the bearing as a FilmBearingStation)")  # fmt: skip
+    if reduction is not None or not structure.rings:  # state0 (): no equilibrium solved
+        return _model_and_start(structure, None, reduction, (), w0, w1, imbs, gravity, g)[0]
     return RunupModel.from_structure(structure, w0, gravity, g)
 
 

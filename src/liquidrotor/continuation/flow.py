@@ -24,9 +24,10 @@ whose flow is used often (the rotor) wraps it in its own cached function::
         return flow(my_rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures,
                     midx, half)
 
-numba caches that wrapper with the right-hand side's specialisation linked in (the rotor's is
-:func:`liquidrotor.analyses.structure_periodic.structure_flow`). Numba checks only the wrapper's source file:
-after editing this module, clear the ``__pycache__/*.nbi, *.nbc`` files of the wrappers.
+numba caches that wrapper with the right-hand side's specialisation linked in (the rotors' is
+:func:`liquidrotor.analyses.structure_periodic.structure_flow`). Numba checks only the
+wrapper's source file: after editing this module, clear the ``__pycache__/*.nbi, *.nbc`` files
+of the wrappers.
 """
 
 from __future__ import annotations
