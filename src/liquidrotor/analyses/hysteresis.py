@@ -27,6 +27,13 @@ on the other sweep (an onset whose growth is delayed past the hold jumps up on t
 A finite rate delays both jumps (the slow passage through a bifurcation: the motion needs some
 revolutions to grow or decay), so the simulated loop is wider than the predicted one and
 narrows as the rate falls.
+
+A finite-element rotor (:class:`~liquidrotor.structure.Structure`) runs the same profile through
+its own run-up engine, and the same tests judge each of its envelopes (:func:`measures`): the
+largest eccentricity of every film station and the largest radius of every disk per
+revolution. Each has its jumps and loop (``by_measure``); the simulated jump up is the first
+jump up of any of them, the jump down the first jump down after it. Speeds are in Hz (a
+structure has no single clearance, so no omega_bar).
 """
 
 from __future__ import annotations
@@ -34,7 +41,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
@@ -44,10 +51,13 @@ from ..errors import ParameterError
 from ..model.parameters import Dimensional
 from ..model.profiles import SpeedProfile
 from ..units import check_scalar, is_quantity, rate_to_hz_s, speed_to_hz
-from .branches import _refuse_structure, continue_periodic
+from .branches import continue_periodic
 from .linear import balanced_stability
 from .runup import runup
 from .whirl import continue_whirl_cycle
+
+if TYPE_CHECKING:
+    from ..structure import Structure
 
 __all__ = ["Hysteresis", "default_range", "hysteresis"]
 
@@ -60,7 +70,7 @@ class Hysteresis:
 
     Attributes
     ----------
-    rotor : Dimensional
+    rotor : Dimensional or Structure
         The rotor simulated.
     run : xarray.Dataset
         The whole simulation; ``up`` and ``down`` are its revolutions before and after ``turn``
@@ -84,7 +94,12 @@ class Hysteresis:
     jumps : list of Jump
         Every discontinuity of the disk envelope, in time order (see the module).
     loop : Loop or None
-        Where the run-up and the run-down differ (hysteresis), the widest such interval.
+        Where the run-up and the run-down differ (hysteresis), the widest such interval (over
+        all measures on a structure).
+    by_measure : dict of str to (list of Jump, Loop or None)
+        The jumps and loop of each envelope judged (:func:`measures`): "disk" on the paper's
+        rotor; ``"eps <station>"`` per film station and ``"disk <node>"`` per disk on a
+        structure.
 
     Examples
     --------
@@ -97,7 +112,7 @@ class Hysteresis:
     (True, True)
     """
 
-    rotor: Dimensional
+    rotor: Dimensional | Structure
     run: object
     turn: float
     forced: Branch | None
@@ -110,6 +125,7 @@ class Hysteresis:
     notes: list = field(default_factory=list)
     jumps: list = field(default_factory=list)
     loop: Loop | None = None
+    by_measure: dict = field(default_factory=dict)
 
     @property
     def up(self):
@@ -138,7 +154,14 @@ class Hysteresis:
         -------
         numpy.ndarray
             Hz.
+
+        Raises
+        ------
+        ParameterError
+            For a finite-element rotor (no single clearance: its speeds are in Hz already).
         """
+        if _is_structure(self.rotor):
+            raise ParameterError("a finite-element rotor has no omega_bar: its speeds are in Hz")
         return self.rotor.hz(np.asarray(omega_bar, dtype=float))
 
     @property
@@ -177,7 +200,10 @@ class Hysteresis:
             ``jump_up_hz``, ``jump_down_hz`` (NaN where none), ``loop_low_hz``,
             ``loop_high_hz``, ``loop_difference`` (the loop's ends and largest difference of
             the sweeps, disk radius / C; NaN without a loop), rate, status, message and
-            ``jump_criterion`` (how a jump was judged).
+            ``jump_criterion`` (how a jump was judged). A structure's run also has
+            ``station_jump_up``, ``station_jump_down`` (Hz, x ``station``) and ``disk_jump_up``,
+            ``disk_jump_down`` (Hz, x ``disk``): each envelope's first jump (NaN where none;
+            the loop's difference is then in its measure's unit, ``loop_measure``).
 
         Examples
         --------
@@ -196,9 +222,78 @@ class Hysteresis:
                         loop_difference=lp.difference, hysteresis_rate=self.rate,
                         hysteresis_status=self.status, hysteresis_message=self.message,
                         jump_criterion=CRITERION)  # fmt: skip
+        if "station" in ds.dims:
+            ds.attrs["loop_measure"] = "" if self.loop is None else self.loop.measure
+            _, _, ms = measures(self.run)
+            for dim in ("station", "disk"):
+                for d in ("up", "down"):
+                    f = [_first(self.by_measure[m.name][0], d) for m in ms if m.dim == dim]
+                    ds[f"{dim}_jump_{d}"] = (dim, np.array(f, dtype=float), {
+                        "units": "Hz", "long_name": f"first jump {d} of the {dim}'s envelope"})
         return ds
 
-    def plot(self, ax=None, measure: str = "disk"):
+    def sweep_curves(self, measure: str | None = None) -> tuple[str, str, dict]:
+        """The sweeps' envelopes against speed, for the figure.
+
+        Parameters
+        ----------
+        measure : str, optional
+            "disk" (default on the paper's rotor: disk radius / C) or "journal" (eccentricity;
+            default on a structure: every film station's); on a structure also one station's
+            tag or one disk's node.
+
+        Returns
+        -------
+        (str, str, dict)
+            x and y labels, and for "up" and "down" a list of (tag, speeds in Hz, values).
+
+        Raises
+        ------
+        ParameterError
+            For an unknown measure.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> h = lr.hysteresis(lr.presets.paper().variant("empty"), 400.0, 405.0, rate=10.0,
+        ...                   hold=0.1, branches=False)
+        >>> h.sweep_curves()[1], len(h.sweep_curves("journal")[2]["up"])
+        ('max disk radius / C', 1)
+        """
+        run = self.run
+        if "station" not in run.dims:
+            var, label = {"disk": ("disk_max", "max disk radius / C"),
+                          "journal": ("journal_max", r"max journal eccentricity $\varepsilon_B$")
+                          }.get(measure or "disk", (None, None))  # fmt: skip
+            if var is None:
+                raise ParameterError(f"measure must be 'disk' or 'journal', got {measure!r}")
+            sel = [("", var, None, 1.0)]
+            xlabel, fvar = "rotor speed f_D [Hz]", "rev_f_D"
+        else:
+            stations, disks = list(run["station"].values), list(run["disk"].values)
+            measure = measure or "journal"
+            if measure in ("journal", *stations):
+                tags = stations if measure == "journal" else [measure]
+                sel = [(f" {t}", "eps_max", ("station", t), 1.0) for t in tags]
+                label = "max journal eccentricity"
+            elif measure in ("disk", *disks) and disks:
+                tags = disks if measure == "disk" else [measure]
+                sel = [(f" {t}", "disk_max", ("disk", t), 1e6) for t in tags]
+                label = "max disk radius [µm]"
+            else:
+                raise ParameterError(f"measure must be 'journal', 'disk', a station "
+                                     f"{stations} or a disk {disks}, got {measure!r}")  # fmt: skip
+            xlabel, fvar = "rotor speed [Hz]", "rev_f"
+        curves = {}
+        for name in ("up", "down"):
+            part = getattr(self, name)
+            curves[name] = [] if not part.sizes.get("revolution", 0) else [
+                (tag, part[fvar].values,
+                 k * (part[var] if at is None else part[var].sel({at[0]: at[1]})).values)
+                for tag, var, at, k in sel]  # fmt: skip
+        return xlabel, label, curves
+
+    def plot(self, ax=None, measure: str | None = None):
         """Both envelopes against speed, with the forced orbit and the whirl cycle.
 
         Solid stable, dashed unstable (:func:`liquidrotor.plots.plot_hysteresis`).
@@ -207,8 +302,8 @@ class Hysteresis:
         ----------
         ax : matplotlib.axes.Axes, optional
             Draw into it.
-        measure : {"disk", "journal"}, optional
-            Whose envelope is drawn.
+        measure : str, optional
+            Whose envelope is drawn (:meth:`sweep_curves`).
 
         Returns
         -------
@@ -231,7 +326,8 @@ N_GROUPS, N_BINS = 200, 100
 LOOP_WIDTH = 0.02
 
 CRITERION = (
-    f"a jump is a change of the disk's per-revolution envelope by more than "
+    f"a jump is a change of a per-revolution envelope (the disk's; a structure's stations' "
+    f"eccentricity and disks' radius) by more than "
     f"{JUMP_LEVEL:.0%} of its level within {JUMP_WINDOWS[0]:.0%}-{JUMP_WINDOWS[-1]:.0%} of the "
     f"run and more than {JUMP_FACTOR:g} x what the trend on either side predicts; a loop is "
     f"where the run-up and the run-down differ by more than {JUMP_LEVEL:.0%} over "
@@ -253,7 +349,11 @@ class Jump(NamedTuple):
     sweep : str
         "run-up" or "run-down" (before or after the middle of the hold).
     before, after : float
-        The envelope before and after the change (disk radius / C).
+        The envelope before and after the change (the measure's values: disk radius / C on the
+        paper's rotor; a station's eccentricity or a disk's radius in m on a structure).
+    measure : str
+        Whose envelope jumped: "disk" (the paper's rotor), ``"eps <station>"`` or
+        ``"disk <node>"`` (a structure).
     """
 
     direction: str
@@ -262,6 +362,7 @@ class Jump(NamedTuple):
     sweep: str
     before: float
     after: float
+    measure: str = "disk"
 
 
 class Loop(NamedTuple):
@@ -272,12 +373,105 @@ class Loop(NamedTuple):
     f_low, f_high : float
         Its ends, Hz.
     difference : float
-        The largest difference of the two sweeps' envelopes over it (disk radius / C).
+        The largest difference of the two sweeps' envelopes over it (in the measure's values).
+    measure : str
+        Whose envelopes differ (as :attr:`Jump.measure`).
     """
 
     f_low: float
     f_high: float
     difference: float
+    measure: str = "disk"
+
+
+class Measure(NamedTuple):
+    """One per-revolution envelope the jump and loop tests read.
+
+    Attributes
+    ----------
+    name : str
+        "disk" (the paper's rotor), ``"eps <station>"`` or ``"disk <node>"`` (a structure).
+    unit : str
+        "C" (clearances), "1" (eccentricity ratio) or "m".
+    values : numpy.ndarray
+        The envelope per revolution.
+    dim, coord : str or None
+        The run's dimension and coordinate it was taken at (None on the paper's rotor).
+    """
+
+    name: str
+    unit: str
+    values: np.ndarray
+    dim: str | None = None
+    coord: str | None = None
+
+    def _scaled(self) -> tuple[float, str]:
+        return {"m": (1e6, " µm"), "1": (1.0, "")}.get(self.unit, (1.0, f" {self.unit}"))
+
+    def change(self, before: float, after: float) -> str:
+        """A change of the envelope in words: "0.1 -> 0.5 C", "eps film@A 0.02 -> 0.8".
+
+        Parameters
+        ----------
+        before, after : float
+            The envelope before and after.
+
+        Returns
+        -------
+        str
+        """
+        k, unit = self._scaled()
+        who = "" if self.dim is None else f"{self.name} "
+        return f"{who}{before * k:.3g} -> {after * k:.3g}{unit}"
+
+    def amount(self, v: float) -> str:
+        """A difference of envelopes with its unit (and whose, on a structure).
+
+        Parameters
+        ----------
+        v : float
+            The difference.
+
+        Returns
+        -------
+        str
+        """
+        k, unit = self._scaled()
+        return f"{v * k:.3g}{unit}" + ("" if self.dim is None else f" ({self.name})")
+
+
+def measures(run) -> tuple[np.ndarray, np.ndarray, list[Measure]]:
+    """Speeds (Hz) and times (s) of the run's revolutions, and the envelopes judged.
+
+    The paper's rotor: its disk radius / C. A structure's run (a ``station`` dimension): every
+    film station's eccentricity and every disk's radius.
+
+    Parameters
+    ----------
+    run : xarray.Dataset
+        A run-up (:func:`liquidrotor.runup`) of the paper's rotor or of a structure.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray, list of Measure)
+        ``rev_f`` (Hz), ``rev_t`` (s), and the measures.
+
+    Examples
+    --------
+    >>> import numpy as np, xarray as xr
+    >>> r = ("revolution", [1.0, 2.0, 3.0])
+    >>> run = xr.Dataset({"disk_max": r, "rev_f_D": r, "rev_t": r})
+    >>> [m.name for m in measures(run)[2]]
+    ['disk']
+    """
+    t = run["rev_t"].values
+    if "station" not in run.dims:  # the paper's rotor
+        return run["rev_f_D"].values, t, [Measure("disk", "C", run["disk_max"].values)]
+    out = [Measure(f"eps {tag}", "1", run["eps_max"].values[:, i], "station", str(tag))
+           for i, tag in enumerate(run["station"].values)]  # fmt: skip
+    out += [Measure(f"disk {node}", "m", run["disk_max"].values[:, j], "disk", str(node))
+            for j, node in enumerate(run["disk"].values)]  # fmt: skip
+    return run["rev_f"].values, t, out
 
 
 def _groups(a: np.ndarray) -> tuple[np.ndarray, int]:
@@ -311,10 +505,16 @@ def _changes(env: np.ndarray) -> list[tuple[int, int]]:
 
 
 def _discontinuities(run, turn: float, var: str = "disk_max") -> list[Jump]:
-    """The run's jumps in time order (the module's test on its per-revolution envelope)."""
-    if run.sizes.get("revolution", 0) < 8:
+    """The jumps of one envelope of a paper run (``var``), in time order."""
+    m = Measure("disk", "C", run[var].values)
+    return _jumps(m, run["rev_f_D"].values, run["rev_t"].values, turn)
+
+
+def _jumps(measure: Measure, f: np.ndarray, t: np.ndarray, turn: float) -> list[Jump]:
+    """A measure's jumps in time order (the module's test on its per-revolution envelope)."""
+    if measure.values.size < 8:
         return []
-    a, f, t = (run[k].values[1:] for k in (var, "rev_f_D", "rev_t"))  # the first: a transient
+    a, f, t = measure.values[1:], f[1:], t[1:]  # the first revolution: a transient
     env, m = _groups(a)
     out = []
     for g0, g1 in _changes(env):
@@ -325,37 +525,39 @@ def _discontinuities(run, turn: float, var: str = "disk_max") -> list[Jump]:
         past = np.flatnonzero(seg > mid if after > before else seg < mid)
         i = i0 + int(past[0]) if past.size else (i0 + i1) // 2
         out.append(Jump("up" if after > before else "down", float(f[i]), float(t[i]),
-                        "run-up" if t[i] <= turn else "run-down", before, after))  # fmt: skip
+                        "run-up" if t[i] <= turn else "run-down", before, after,
+                        measure.name))  # fmt: skip
     return out
 
 
-def _speed_envelope(part, var: str, edges: np.ndarray) -> np.ndarray:
+def _speed_envelope(f: np.ndarray, a: np.ndarray, edges: np.ndarray) -> np.ndarray:
     """Upper envelope of a sweep in speed bins (NaN where the sweep has no revolution)."""
     env = np.full(edges.size - 1, -np.inf)
-    if part.sizes.get("revolution", 0):
-        i = np.searchsorted(edges, part["rev_f_D"].values, side="right") - 1
-        ok = (i >= 0) & (i < env.size)
-        np.maximum.at(env, i[ok], part[var].values[ok])
+    i = np.searchsorted(edges, f, side="right") - 1
+    ok = (i >= 0) & (i < env.size)
+    np.maximum.at(env, i[ok], a[ok])
     env[np.isinf(env)] = np.nan
     return env
 
 
-def _loop(up, down, f_min: float, f_max: float, var: str = "disk_max") -> Loop | None:
+def _loop(measure: Measure, f: np.ndarray, t: np.ndarray, turn: float, f_min: float,
+          f_max: float) -> Loop | None:  # fmt: skip
     """The widest interval where the sweeps differ by more than JUMP_LEVEL of the larger."""
     edges = np.linspace(f_min, f_max, N_BINS + 1)
-    eu, ed = _speed_envelope(up, var, edges), _speed_envelope(down, var, edges)
+    up, a = t <= turn, measure.values
+    eu, ed = _speed_envelope(f[up], a[up], edges), _speed_envelope(f[~up], a[~up], edges)
     diff = np.abs(ed - eu)
     with np.errstate(invalid="ignore"):
         apart = diff > JUMP_LEVEL * np.fmax(eu, ed)
     best = None
     need = max(2, math.ceil(LOOP_WIDTH * N_BINS))
-    for a, b in _runs(apart):
-        if b - a >= need and (best is None or b - a > best[1] - best[0]):
-            best = (a, b)
+    for lo, hi in _runs(apart):
+        if hi - lo >= need and (best is None or hi - lo > best[1] - best[0]):
+            best = (lo, hi)
     if best is None:
         return None
-    a, b = best
-    return Loop(float(edges[a]), float(edges[b]), float(np.nanmax(diff[a:b])))
+    lo, hi = best
+    return Loop(float(edges[lo]), float(edges[hi]), float(np.nanmax(diff[lo:hi])), measure.name)
 
 
 def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
@@ -364,22 +566,38 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1), strict=True))
 
 
-def _verdict(jumps: list[Jump], loop: Loop | None) -> tuple[float | None, float | None, str]:
+def _verdict(jumps: list[Jump], loop: Loop | None,
+             known: dict[str, Measure]) -> tuple[float | None, float | None, str]:  # fmt: skip
     """Jump up and down (Hz) and the sentence that says what was found."""
     ups = [j for j in jumps if j.direction == "up"]
     up = ups[0] if ups else None
     downs = [j for j in jumps if j.direction == "down" and (up is None or j.t > up.t)]
     down = downs[0] if downs else None
-    said = [f"jump {j.direction} at {j.f_hz:.1f} Hz on the {j.sweep} ({j.before:.3g} -> "
-            f"{j.after:.3g} C)" for j in (up, down) if j is not None]  # fmt: skip
+    said = [f"jump {j.direction} at {j.f_hz:.1f} Hz on the {j.sweep} "
+            f"({known[j.measure].change(j.before, j.after)})"
+            for j in (up, down) if j is not None]  # fmt: skip
     if loop is not None:
-        said.append(f"the sweeps differ by up to {loop.difference:.3g} C over "
-                    f"{loop.f_low:.1f}-{loop.f_high:.1f} Hz (hysteresis)")  # fmt: skip
+        said.append(f"the sweeps differ by up to {known[loop.measure].amount(loop.difference)} "
+                    f"over {loop.f_low:.1f}-{loop.f_high:.1f} Hz (hysteresis)")  # fmt: skip
     if not said:
-        said.append("no jump: the disk envelope changed continuously and the run-up and "
-                    "run-down agree")  # fmt: skip
+        what = "disk" if all(m.dim is None for m in known.values()) else "station and disk"
+        said.append(f"no jump: the {what} "
+                    "envelope changed continuously and the run-up and run-down agree")  # fmt: skip
     return (None if up is None else up.f_hz, None if down is None else down.f_hz,
             "; ".join(said))  # fmt: skip
+
+
+def _judge(out: Hysteresis, f_min: float, f_max: float) -> str:
+    """Every measure's jumps and loop into ``out``; the verdict's sentence."""
+    f, t, ms = measures(out.run)
+    out.by_measure = {m.name: (_jumps(m, f, t, out.turn), _loop(m, f, t, out.turn, f_min, f_max))
+                      for m in ms}  # fmt: skip
+    out.jumps = sorted((j for js, _ in out.by_measure.values() for j in js), key=lambda j: j.t)
+    loops = [lp for _, lp in out.by_measure.values() if lp is not None]
+    out.loop = max(loops, key=lambda lp: lp.f_high - lp.f_low, default=None)
+    f_up, f_down, verdict = _verdict(out.jumps, out.loop, {m.name: m for m in ms})
+    out.simulated = (f_up, f_down)
+    return verdict
 
 
 def _first_loss(branch: Branch | None):
@@ -424,20 +642,29 @@ def hysteresis(
     *,
     hold: float = 2.0,
     rtol: float = 1e-6,
-    branches: bool = True,
+    branches: bool | None = None,
     progress=None,
     label: str | None = None,
     stage=None,
+    imbalances=None,
+    gravity: str | None = None,
+    reduction=None,
 ) -> Hysteresis:
     """Run up from f_min to f_max, hold, run down; predicted and simulated jump speeds.
 
     Ctrl-C (KeyboardInterrupt) stops the run or the continuations and returns what was
     computed, with status "interrupted"; the stages after it are not started.
 
+    A finite-element rotor (:class:`~liquidrotor.structure.Structure` with film stations) runs
+    through its own run-up engine (:func:`~liquidrotor.analyses.structure_runup.runup_structure`)
+    on the same profile; the jumps are judged on every film station's eccentricity and every
+    disk's radius (``by_measure``), and the simulated jumps are the first of them (see the
+    module). Its predicted jumps are not continued here (``branches`` False).
+
     Parameters
     ----------
-    rotor : Dimensional
-        The rotor variant to simulate (SI units).
+    rotor : Dimensional or Structure
+        The rotor variant to simulate (SI units), or a finite-element rotor.
     f_min, f_max : float
         Speed range in Hz (0 < f_min < f_max).
     rate : float
@@ -446,14 +673,21 @@ def hysteresis(
         Seconds at f_max between the ramps (lets the whirl settle).
     rtol : float
         Run-up tolerance.
-    branches : bool
-        Continue the forced orbit and the whirl cycle for the predictions and the figure.
+    branches : bool, optional
+        Continue the forced orbit and the whirl cycle for the predictions and the figure
+        (default True for the paper's rotor, False for a structure, which refuses True).
     progress : callable, optional
         ``progress(t, f_hz)`` of :func:`liquidrotor.runup`.
     label : str, optional
         The run's variant label (default the rotor's).
     stage : callable, optional
         ``stage(what)`` as each continuation starts (``what`` says which and over which range).
+    imbalances : sequence of Imbalance, optional
+        A structure's imbalances (default its disks' own).
+    gravity : {"across", "along", "off"}, optional
+        A structure's gravity (default the structure's own).
+    reduction : ReducedModel or mapping, optional
+        Run a structure on a Craig-Bampton reduction (as :func:`liquidrotor.runup`).
 
     Returns
     -------
@@ -463,8 +697,8 @@ def hysteresis(
     ------
     ParameterError
         For a speed range, rate, hold or tolerance that is not a finite number in range
-        (quantities in Hz, rpm, Hz/s, s are converted).
-        Also for a finite-element rotor (not supported yet).
+        (quantities in Hz, rpm, Hz/s, s are converted); for ``branches=True`` or no film
+        station on a structure, or a structure's options given for the paper's rotor.
 
     Examples
     --------
@@ -474,8 +708,8 @@ def hysteresis(
     >>> h.status, h.jump_up is None
     ('completed', True)
     """
-    _refuse_structure(rotor, "hysteresis", "run it up and down with runup(structure, "
-                      "profile=...) and compare with balanced_stability(structure, ...)")
+    structure_kw = dict(imbalances=imbalances, gravity=gravity, reduction=reduction)
+    structure = _is_structure(rotor)
     f_min, f_max = (check_scalar(speed_to_hz(f, n) if is_quantity(f) else f, n, lo=0.0,
                                  lo_open=True, unit="Hz")
                     for n, f in (("f_min", f_min), ("f_max", f_max)))  # fmt: skip
@@ -485,19 +719,33 @@ def hysteresis(
                         lo_open=True, unit="Hz/s")  # fmt: skip
     hold = check_scalar(hold, "hold", lo=0.0, unit="s")
     rtol = check_scalar(rtol, "rtol", lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+    if branches is None:
+        branches = not structure
     if not isinstance(branches, bool):
         raise ParameterError(f"branches must be True or False, got {branches!r}")
+    if structure and branches:
+        raise ParameterError("branches=True: the predicted jumps of a finite-element rotor are "
+                             "not continued here; continue them with continue_periodic and "
+                             "continue_whirl_cycle (speeds in Hz) and pass branches=False")
+    given = {k: v for k, v in structure_kw.items() if v is not None}
+    if given and not structure:
+        raise ParameterError(f"{', '.join(given)}: options of a finite-element rotor's run, "
+                             "not of the paper's rotor")  # fmt: skip
+    if structure:
+        imb = given.get("imbalances")
+        given.update(imbalances=_disk_imbalances(rotor) if imb is None else imb,
+                     gravity=given.get("gravity", rotor.gravity))  # fmt: skip
+    else:
+        given["snapshots"] = ()  # the paper's run: no orbit snapshots
     t1 = (f_max - f_min) / rate
     prof = SpeedProfile.piecewise_linear([0, t1, t1 + hold, 2 * t1 + hold],
                                          [f_min, f_max, f_max, f_min])  # fmt: skip
-    ds = runup(rotor, t_end=2 * t1 + hold, profile=prof, rtol=rtol, snapshots=(), fs_out=64.0,
-               progress=progress, label=label)  # fmt: skip
+    ds = runup(rotor, t_end=2 * t1 + hold, profile=prof, rtol=rtol, fs_out=64.0,
+               progress=progress, label=label, **given)  # fmt: skip
     out = Hysteresis(rotor, ds, t1 + 0.5 * hold, None, None, (None, None), (None, None),
                      float(rate), ds.attrs["status"], ds.attrs["message"])  # fmt: skip
-    out.jumps = _discontinuities(ds, out.turn)
-    out.loop = _loop(out.up, out.down, f_min, f_max)
-    f_up, f_down, verdict = _verdict(out.jumps, out.loop)
-    out.simulated = (f_up, f_down)
+    verdict = _judge(out, f_min, f_max)
+    f_up, f_down = out.simulated
     if branches and out.status != "interrupted":
         try:
             _predict(out, rotor.omega_bar(f_min), rotor.omega_bar(f_max), stage)
@@ -521,9 +769,28 @@ def hysteresis(
                          "of the whirl outlasted the run-up and the hold (a lower rate or a "
                          "longer hold moves it onto the run-up)")  # fmt: skip
     if f_up is None:
-        out.notes.append("no jump up in the simulated range (the disk envelope changed "
+        out.notes.append("no jump up in the simulated range (the "
+                         f"{'envelopes' if structure else 'disk envelope'} changed "
                          "continuously)")  # fmt: skip
     return out
+
+
+def _first(jumps: list[Jump], direction: str) -> float:
+    """The speed of the first jump in a direction (NaN if none), Hz."""
+    return next((j.f_hz for j in jumps if j.direction == direction), math.nan)
+
+
+def _is_structure(rotor) -> bool:
+    from ..structure import Structure
+
+    return isinstance(rotor, Structure)
+
+
+def _disk_imbalances(structure) -> list:
+    """The imbalances a structure's disks carry (its file's)."""
+    from ..structure import Imbalance
+
+    return [Imbalance(d.node, d.imbalance, d.phase) for d in structure.disks if d.imbalance > 0]
 
 
 def _predict(out: Hysteresis, w_lo: float, w_hi: float, stage=None) -> None:

@@ -77,7 +77,7 @@ def _branch_lines(ax, branch, x_of, label, color, measure="max_disk", lw=1.4, zo
 _SWEEPS = (("up", "tab:orange", "^", "run-up"), ("down", "tab:purple", "v", "run-down"))
 
 
-def plot_hysteresis(result, ax=None, measure: str = "disk"):
+def plot_hysteresis(result, ax=None, measure: str | None = None):
     """Run-up and run-down envelopes with the continued branches (a :class:`Hysteresis`).
 
     The sweeps (per-revolution envelopes: broad translucent bands in their own colours, with
@@ -91,8 +91,10 @@ def plot_hysteresis(result, ax=None, measure: str = "disk"):
         The loop (:func:`liquidrotor.hysteresis`).
     ax : matplotlib Axes, optional
         Draw into it.
-    measure : {"disk", "journal"}
-        Disk radius / C or journal eccentricity.
+    measure : str, optional
+        "disk" (default on the paper's rotor: disk radius / C) or "journal" (eccentricity;
+        default on a structure: every film station's); on a structure also a station's tag or
+        a disk's node (:meth:`Hysteresis.sweep_curves`).
 
     Returns
     -------
@@ -102,20 +104,18 @@ def plot_hysteresis(result, ax=None, measure: str = "disk"):
         fig, ax = subplots(figsize=(10.5, 5.2), layout="constrained")
     else:
         fig = ax.figure
-    key = {"disk": ("disk_max", "max_disk"), "journal": ("journal_max", "max_eps")}[measure]
-    hz = result.hz
+    xlabel, ylabel, curves = result.sweep_curves(measure)
+    key = {"disk": "max_disk", "journal": "max_eps"}.get(measure or "disk")
     specials = []
     for br, label, color in ((result.forced, "periodic orbit (imbalance)", "C0"),
                              (result.whirl, "whirl cycle (balanced)", "C3")):  # fmt: skip
-        if br is not None and br.points:
-            specials += _branch_lines(ax, br, hz, label, color, key[1], lw=1.0, zorder=4)
+        if br is not None and br.points and key is not None:
+            specials += _branch_lines(ax, br, result.hz, label, color, key, lw=1.0, zorder=4)
     for name, color, marker, lab in _SWEEPS:
-        part = getattr(result, name)
-        if part is not None and part.sizes.get("revolution", 0):
-            n = part.sizes["revolution"]
-            ax.plot(part["rev_f_D"].values, part[key[0]].values, lw=2.6, color=color,
-                    alpha=0.7, marker=marker, ms=5, markevery=max(1, n // 25), zorder=3,
-                    label=f"{lab} ({result.rate:g} Hz/s)")  # fmt: skip
+        for k, (tag, f, v) in enumerate(curves[name]):
+            ax.plot(f, v, lw=2.6, color=color, alpha=0.7, marker=marker, ms=5,
+                    markevery=max(1, f.size // 25), zorder=3, ls=("-", "--", ":", "-.")[k % 4],
+                    label=f"{lab}{tag} ({result.rate:g} Hz/s)")  # fmt: skip
     seen = set()
     for bif in specials:
         if bif.kind in seen:
@@ -132,10 +132,8 @@ def plot_hysteresis(result, ax=None, measure: str = "disk"):
             ax.axvline(f, color="k", lw=0.9, ls=style, zorder=2, label=f"{lab}: {f:.1f} Hz")
     if result.jump_up is None and result.jump_down is None:
         ax.plot([], [], " ", label="no jump (envelope continuous)")
-    ax.set_xlabel("rotor speed f_D [Hz]")
-    ax.set_ylabel(
-        r"max disk radius / C" if measure == "disk" else r"max journal eccentricity $\varepsilon_B$"
-    )
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.set_title(result.title, fontsize=10)

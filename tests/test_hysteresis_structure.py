@@ -1,0 +1,74 @@
+"""Hysteresis of a finite-element rotor: a rigid shaft with two end masses on two short journal
+bearings (Friswell's D 100 mm, L 30 mm, c 0.1 mm, 0.1 Pa s), run up through its oil-whirl onset
+and down again.
+
+The evidence is independent of the run: the balanced rotor's linear stability
+(``balanced_stability`` of the same structure: eigenvalues at its static equilibria, another
+computation than the simulation) gives the Hopf onset and its criticality. No whirl can grow
+below a supercritical onset or from a small orbit below a subcritical one, so the jump up lies
+above the onset; a subcritical onset (l1 > 0) carries a large whirl below it, so the run-down
+leaves the whirl below the onset. Below the onset the films are nearly linear: no jump.
+"""
+
+import numpy as np
+import pytest
+
+import liquidrotor as lr
+from liquidrotor.structure import FilmBearingStation, Imbalance, PointMass, ShaftElement, Structure
+
+FRISWELL = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
+IMBALANCE = [Imbalance("A", 2e-6), Imbalance("B", 2e-6)]
+
+
+def _rotor():
+    return Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.1)],
+                     point_masses=[PointMass("A", 5.0), PointMass("B", 5.0)],
+                     films=[FilmBearingStation("A", **FRISWELL),
+                            FilmBearingStation("B", **FRISWELL)])  # fmt: skip
+
+
+def test_the_run_up_jumps_above_the_onset_and_the_run_down_leaves_the_whirl_below_it():
+    s = _rotor()
+    st = lr.balanced_stability(s, lr.Q_(2000, "rpm"), lr.Q_(16000, "rpm"))
+    assert st.status == "onset" and st.criticality == "subcritical"
+    f_on = st.onset_hz  # ~137 Hz
+    h = lr.hysteresis(s, 0.65 * f_on, 1.27 * f_on, rate=10.0, hold=1.0, imbalances=IMBALANCE)
+    assert h.status == "completed", h.message
+    # the evidence from the run itself: the small orbit below the onset, a large whirl after
+    eps = h.run["eps_max"].values
+    assert eps[5:40].max() < 0.1 and eps.max() > 0.6
+    assert h.jump_up is not None and h.jump_down is not None
+    assert f_on < h.jump_up <= 1.27 * f_on  # a whirl grows only past the onset (slow passage)
+    assert h.jump_down < f_on - 5.0  # subcritical: the whirl outlives the onset going down
+    assert h.loop is not None and h.loop.f_low < f_on < h.loop.f_high
+    # per station: both journals jump together (a symmetric rotor), and the result says so
+    assert set(h.by_measure) == {"eps film@A", "eps film@B"}
+    ds = h.to_dataset()
+    np.testing.assert_allclose(ds["station_jump_up"].values, h.jump_up, rtol=0.02)
+    np.testing.assert_allclose(ds["station_jump_down"].values, h.jump_down, rtol=0.02)
+    assert ds["station_jump_up"].attrs["units"] == "Hz" and ds.sizes["disk"] == 0
+    assert "jump up" in h.message and "eps film@A" in h.message
+    fig = h.plot()
+    assert fig.axes[0].get_xlabel() == "rotor speed [Hz]"
+    assert len(fig.axes[0].get_lines()) >= 4  # two stations, up and down
+
+
+def test_below_the_onset_there_is_no_jump_and_speeds_may_be_rpm():
+    s = _rotor()
+    h = lr.hysteresis(s, lr.Q_(3600, "rpm"), lr.Q_(7200, "rpm"), rate=20.0, hold=0.3,
+                      imbalances=IMBALANCE)  # fmt: skip
+    assert h.status == "completed"
+    assert h.jump_up is None and h.jump_down is None and h.loop is None and h.jumps == []
+    assert "no jump" in h.message and h.notes
+    assert float(h.run["rev_f"].max()) == pytest.approx(120.0, rel=1e-3)
+    assert np.isnan(h.to_dataset()["station_jump_up"].values).all()
+
+
+def test_structure_options_are_checked():
+    s = _rotor()
+    with pytest.raises(lr.ParameterError, match="branches=True"):
+        lr.hysteresis(s, 100.0, 110.0, branches=True)
+    with pytest.raises(lr.ParameterError, match="imbalances"):
+        lr.hysteresis(lr.presets.paper().variant("empty"), 400.0, 405.0, imbalances=IMBALANCE)
+    with pytest.raises(lr.ParameterError, match="f_min"):
+        lr.hysteresis(s, 110.0, 100.0)
