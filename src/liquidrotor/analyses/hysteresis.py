@@ -182,9 +182,12 @@ class Hysteresis:
         def f(x):
             return "-" if x is None else f"{x:.2f}"
 
+        why = ((self._why_up, self._why_down) if not _is_structure(self.rotor) else
+               ("not continued here (continue_periodic)", "not continued here "
+                "(continue_whirl_cycle)"))  # fmt: skip
         return [
-            ("up", f(self.predicted_up), f(self.jump_up), self._why_up),
-            ("down", f(self.predicted_down), f(self.jump_down), self._why_down),
+            ("up", f(self.predicted_up), f(self.jump_up), why[0]),
+            ("down", f(self.predicted_down), f(self.jump_down), why[1]),
         ]
 
     _why_up = "first loss of stability of the forced orbit"
