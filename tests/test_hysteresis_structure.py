@@ -72,3 +72,6 @@ def test_structure_options_are_checked():
         lr.hysteresis(lr.presets.paper().variant("empty"), 400.0, 405.0, imbalances=IMBALANCE)
     with pytest.raises(lr.ParameterError, match="f_min"):
         lr.hysteresis(s, 110.0, 100.0)
+    red = lr.structure.reduce_structure(s, ["A", "B"], top_speed=1000.0)
+    with pytest.raises(lr.ParameterError, match="not both"):
+        lr.hysteresis(red, 100.0, 110.0, reduction={})

@@ -126,12 +126,7 @@ def test_ns_curve_in_speed_and_an_element_parameter(friswell_reduced, path):
 
 
 def test_analyses_not_yet_on_a_structure_refuse_it_by_name(friswell_reduced):
-    s, red = friswell_reduced
-    calls = {"hysteresis": lambda r: lr.hysteresis(r, 30.0, 40.0)}
-    for name, call in calls.items():
-        for rotor in (s, red):
-            with pytest.raises(lr.ParameterError, match=f"{name}.*not supported yet"):
-                call(rotor)
+    _, red = friswell_reduced
     with pytest.raises(lr.ParameterError, match="StructureBranch"):
         lr.continue_period_doubled(red, None)
     with pytest.raises(lr.ParameterError, match=r"film\.0\.CC"):

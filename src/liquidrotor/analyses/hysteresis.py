@@ -666,8 +666,9 @@ def hysteresis(
 
     Parameters
     ----------
-    rotor : Dimensional or Structure
-        The rotor variant to simulate (SI units), or a finite-element rotor.
+    rotor : Dimensional, Structure or ReducedModel
+        The rotor variant to simulate (SI units), or a finite-element rotor (a
+        :class:`~liquidrotor.structure.ReducedModel` runs its structure on that reduction).
     f_min, f_max : float
         Speed range in Hz (0 < f_min < f_max).
     rate : float
@@ -701,7 +702,8 @@ def hysteresis(
     ParameterError
         For a speed range, rate, hold or tolerance that is not a finite number in range
         (quantities in Hz, rpm, Hz/s, s are converted); for ``branches=True`` or no film
-        station on a structure, or a structure's options given for the paper's rotor.
+        station on a structure, a structure's options given for the paper's rotor, or both a
+        ReducedModel and a reduction.
 
     Examples
     --------
@@ -711,6 +713,12 @@ def hysteresis(
     >>> h.status, h.jump_up is None
     ('completed', True)
     """
+    from ..structure import ReducedModel
+
+    if isinstance(rotor, ReducedModel):  # its structure, run on it
+        if reduction is not None:
+            raise ParameterError("give a ReducedModel or a reduction, not both")
+        rotor, reduction = rotor.structure, rotor
     structure_kw = dict(imbalances=imbalances, gravity=gravity, reduction=reduction)
     structure = _is_structure(rotor)
     f_min, f_max = (check_scalar(speed_to_hz(f, n) if is_quantity(f) else f, n, lo=0.0,
