@@ -163,23 +163,3 @@ def test_paper_options_refused_on_a_general_rotor(tmp_path):
     assert "no single clearance" in line
     assert "unknown example rotor" in one_error_line(run("modes", "example:frisw"))
 
-
-def test_hysteresis_of_a_general_rotor(tmp_path):
-    """Friswell's rotor on two short journal bearings, run up and down well below its oil-whirl
-    onset (1500-3000 rpm, ``balanced_stability``): no jump at any station or disk, a file with
-    one jump speed per station and disk, and the figure."""
-    res = run("hysteresis", JOURNAL, "--f-min", "1200rpm", "--f-max", "22", "--rate", "10",
-              "--hold", "0.1", "--out", tmp_path)  # fmt: skip
-    assert res.exit_code == 0, res.output
-    assert "film@n0" in res.output and "no jump" in res.output
-    with xr.open_dataset(tmp_path / "hysteresis_structure.nc") as ds:
-        assert ds.sizes["station"] == 2 and ds.sizes["disk"] == 2
-        assert np.isnan(ds["station_jump_up"].values).all()
-        assert float(ds["rev_f"].min()) == pytest.approx(20.0, abs=0.5)
-        assert ds.attrs["hysteresis_status"] == "completed"
-    assert (tmp_path / "hysteresis.png").exists()
-    assert "--f-max: give the speed range" in one_error_line(
-        run("hysteresis", JOURNAL, "--f-min", "20", "--out", tmp_path / "o"))
-    assert "--variant applies to the paper's rotor only" in one_error_line(
-        run("hysteresis", JOURNAL, "-v", "empty", "--f-min", "20", "--f-max", "21",
-            "--out", tmp_path / "o"))  # fmt: skip

@@ -1,4 +1,9 @@
-"""``liquidrotor bifurcation`` and ``ns-curve``: periodic branches and curves of their points."""
+"""``liquidrotor bifurcation`` and ``ns-curve``: periodic branches and curves of their points.
+
+Both take the paper's rotor (its variants, speeds in omega_bar or with a unit) or a general
+rotor file (:mod:`.general_nonlinear`: speeds in Hz, the curve's second parameter an element
+path given with ``--param``).
+"""
 
 from __future__ import annotations
 
@@ -39,7 +44,9 @@ from .common import (
     value,
     variants,
 )
+from .general_nonlinear import bifurcation_general, ns_curve_general
 from .linear_commands import criticality_cell, speed_range
+from .structure_commands import is_general
 
 PointKind = _enum("PointKind", ("NS", "PD", "LP", "first"))
 SpeedMin = Annotated[
@@ -68,6 +75,9 @@ def bifurcation(
     out: OutOpt = Path("results/bifurcation"),
 ) -> None:
     """Periodic solutions continued in speed, with their NS, PD and LP points (fig. 4 left)."""
+    g = load(rotor, general=True)
+    if is_general(g):
+        return bifurcation_general(g, locals())
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
     from ..analyses.branches import continue_periodic
@@ -137,11 +147,22 @@ def ns_curve(
     speed_max: SpeedMax = None,
     factor: Annotated[float, typer.Option(
         callback=above(1.0), help="Range of the second parameter: value/f..value*f.")] = 3.1623,
+    param: Annotated[str | None, typer.Option(
+        "--param", help="A general rotor's second parameter: an element path (film.0.C, "
+        "disk.n2.m).")] = None,
+    max_points: Annotated[int, typer.Option(
+        "--max-points", min=2, help="Most points of the curve, each way.")] = 400,
     speed_unit: SpeedUnitOpt = None,
     fmt: FormatOpt = "png",
     out: OutOpt = Path("results/ns_curve"),
 ) -> None:  # fmt: skip
     """Curve of the first NS (or PD, LP) point in speed and a second parameter (fig. 4 right)."""
+    g = load(rotor, general=True)
+    if is_general(g):
+        kind = value(kind)
+        return ns_curve_general(g, {**locals(), "points": max_points})
+    if param is not None:
+        fail("--param names an element of a general rotor; the paper's rotor takes --second")
     from ..analyses.branches import continue_ns_curve, continue_periodic
     from ..continuation import ShootingError
     from ..plots import VARIANT_STYLE, plot_codim2
@@ -184,6 +205,7 @@ def ns_curve(
                         kind=pts[0].kind,
                         second_range=(v2 / factor, v2 * factor),
                         branch=br,
+                        max_points=max_points,
                     )
                 except ShootingError as exc:
                     say(f"{name}: no curve: {exc}", style="yellow")

@@ -1,4 +1,9 @@
-"""``liquidrotor liquid``: the liquid from its physical data, ring fitted and charted."""
+"""``liquidrotor liquid``: the liquid from its physical data, ring fitted and charted.
+
+Given a general rotor file (element tables with ``[[liquid]]`` fillings, or ``example:<name>``)
+in place of the liquid file, it scans the stability of that rotor with its fillings instead
+(:func:`~.general_nonlinear.liquid_general`).
+"""
 
 from __future__ import annotations
 
@@ -20,6 +25,7 @@ from .common import (
     checking,
     computing,
     console,
+    fail,
     interruptible,
     load,
     say,
@@ -29,6 +35,7 @@ from .common import (
 )
 
 Spring = _enum("Spring", ("speed_squared", "constant"))
+LiquidModelName = _enum("LiquidModelName", ("auto", "inviscid", "viscous"))
 
 
 def _hz(text: str | None, name: str) -> float | None:
@@ -45,21 +52,26 @@ def _hz(text: str | None, name: str) -> float | None:
 
 @app.command()
 def liquid(
-    fill_file: Annotated[Path, typer.Argument(help="Liquid TOML file ([liquid] table, SI).")],
+    fill_file: Annotated[Path, typer.Argument(help="Liquid TOML file ([liquid] table, SI), or "
+                                              "a general rotor file with [[liquid]] "
+                                              "fillings.")],
     rotor: RotorArg = None,
     f_min: Annotated[str | None, typer.Option(
         help="Lowest speed: Hz, or with a unit (600rpm).")] = None,
     f_max: Annotated[str | None, typer.Option(
         help="Highest speed: Hz, or with a unit (90000rpm).")] = None,
-    variant: Annotated[Spring, typer.Option(
-        help="Ring spring: speed_squared (k_R2 omega^2) or constant.")] = "speed_squared",
+    variant: Annotated[Spring | None, typer.Option(
+        help="Ring spring: speed_squared (k_R2 omega^2, default) or constant.")] = None,
     factor: Annotated[list[float] | None, typer.Option(
         "--factor", help="Shaft-stiffness factors of the fitting rotors (repeat).")] = None,
     n: Annotated[int, typer.Option(min=2, help="Scan points.")] = 80,
+    model: Annotated[LiquidModelName, typer.Option(
+        "--model", help="A general rotor's continuum: potential flow (inviscid), linearised "
+        "Navier-Stokes (viscous), or by the viscosity (auto).")] = "auto",
     min_growth: Annotated[float, typer.Option(
         help="Growth per radian of rotation counted as unstable.")] = 1e-3,
-    evaluations: Annotated[int, typer.Option(
-        min=60, help="Budget of the fit's evaluations (>= 60).")] = 400,
+    evaluations: Annotated[int | None, typer.Option(
+        min=60, help="Budget of the fit's evaluations (>= 60; default 400).")] = None,
     out: OutOpt = Path("results/liquid"),
 ) -> None:  # fmt: skip
     """The liquid from its physical data: ring fitted to the continuous model, charts, report."""
@@ -67,9 +79,17 @@ def liquid(
     from ..io import load_fill
     from ..model.fill import LiquidFill
     from ..studies.liquid import liquid_outputs
+    from .general_nonlinear import general_or_none, liquid_general
 
     n = sized("--n", n)
-    evaluations = sized("--evaluations", evaluations, minimum=60, maximum=MAX_EVALUATIONS)
+    general = general_or_none(fill_file)
+    if general is not None:
+        return liquid_general(general, locals())
+    if value(model) != "auto":
+        fail("--model applies to a general rotor's fillings; the paper's liquid is scanned "
+             "with both models")  # fmt: skip
+    evaluations = sized("--evaluations", 400 if evaluations is None else evaluations,
+                        minimum=60, maximum=MAX_EVALUATIONS)  # fmt: skip
     p = load(rotor)
     with checking():
         fill = load_fill(fill_file)
@@ -81,7 +101,7 @@ def liquid(
     o = Output(out)
     with interruptible(o), computing():
         res = liquid_outputs(
-            p, fill, o.path, f_min=lo, f_max=hi, variant=value(variant),
+            p, fill, o.path, f_min=lo, f_max=hi, variant=value(variant) or "speed_squared",
             stiffness_factors=tuple(factor or (0.7, 1.0, 1.4)), n=n, min_growth=min_growth,
             max_evaluations=evaluations,
         )  # fmt: skip

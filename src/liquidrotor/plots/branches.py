@@ -195,8 +195,11 @@ def plot_codim2(curve, ax=None, label=None, style=None, units="dimensionless", a
         if x.size and status in TRUNCATED:
             mark_truncation(ax, x[k], l2[k], status, curve.message)
             kinds.append("end")
-    ax.set_xlabel(sc.speed_label() if speed else f"{curve.names[0]} [-]")
-    ax.set_ylabel(f"{'σ' if curve.names[1] == 'sigma' else curve.names[1]} [-]")
+    own = getattr(curve, "attrs", None) or {}  # a structure's curve: Hz and the path's unit
+    ax.set_xlabel(sc.speed_label() if speed else
+                  f"{curve.names[0]} [{own.get('speed_units', '-')}]")  # fmt: skip
+    ax.set_ylabel(f"{'σ' if curve.names[1] == 'sigma' else curve.names[1]} "
+                  f"[{own.get('parameter_units') or '-'}]")  # fmt: skip
     ax.set_title(f"curve of {curve.kind} points", fontsize=9)
     ax.grid(alpha=0.3)
     refresh_legend(ax, kinds, ())
