@@ -149,7 +149,7 @@ def test_runup_of_a_general_rotor(tmp_path):
     assert (tmp_path / "orbit_film_n0.png").exists()
 
 
-@pytest.mark.parametrize("command", ["linear", "bifurcation", "ns-curve", "reproduce"])
+@pytest.mark.parametrize("command", ["linear", "reproduce"])
 def test_paper_only_commands_refuse_a_general_rotor(tmp_path, command):
     line = one_error_line(run(command, FRISWELL, "--out", tmp_path / "o"))
     assert "cannot take a general rotor yet" in line and command in line

@@ -15,7 +15,9 @@ take units (``300Hz``, ``18000rpm``; plain numbers are in ``--speed-unit``). See
 * :mod:`.ross_commands` - ``convert-ross`` (a ROSS rotor file as our TOML form);
 * :mod:`.structure_commands` - ``modes``, ``stability``, ``equilibrium``, ``draw``,
   ``example`` and the general-rotor halves of ``campbell``, ``unbalance``,
-  ``coefficients``, ``runup`` (any rotor file: element tables, ROSS, ``example:<name>``).
+  ``coefficients``, ``runup`` (any rotor file: element tables, ROSS, ``example:<name>``);
+  :mod:`.general_nonlinear` - the general-rotor halves of ``bifurcation``, ``ns-curve`` and
+  ``liquid`` (``hysteresis`` runs both rotors through one path).
 
 A new command is a function decorated with ``@app.command()`` (``from .app import app``) in
 one of these modules or a new one imported below.

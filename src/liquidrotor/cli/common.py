@@ -230,7 +230,8 @@ def load(path: Path | None, bearing=None, general: bool = False):
             fail(f"{_command()} cannot take a general rotor yet ({path} holds element tables "
                  "or a ROSS model): it runs on the paper's Laval rotor ([dimensional] or "
                  "[dimensionless]) only; general rotors run through modes, campbell, "
-                 "stability, unbalance, equilibrium, coefficients, draw and runup")
+                 "stability, unbalance, equilibrium, coefficients, draw, runup, bifurcation, "
+                 "ns-curve, hysteresis and liquid")
         return p
     if bearing is None:
         return p
