@@ -9,12 +9,10 @@ eigenvalues of the filled rotor, and the speed ranges typed.
 import numpy as np
 import pytest
 import xarray as xr
-from typer.testing import CliRunner
 
 import liquidrotor as lr
-from liquidrotor.cli import app
+from test_cli_structure import one_error_line, run
 
-runner = CliRunner()
 JOURNAL = "example:friswell-journal"
 FILM = 'R = "50 mm"\nB = "30 mm"\nC = "0.1 mm"\neta = "0.1 Pa*s"\n'
 #: A rigid 0.5 m shaft (d 100 mm) with a 5 kg disk (imbalance 1e-5 kg m) and a 5 kg mass at
@@ -23,17 +21,6 @@ ROTOR = ('[nodes]\na = 0.0\nb = "0.5 m"\n\n[[shaft]]\nleft = "a"\nright = "b"\n'
          'd_out = "100 mm"\n\n[[disk]]\nnode = "a"\nm = 5.0\nId = 0.01\nIp = 0.02\n'
          'imbalance = 1e-5\n\n[[point_mass]]\nnode = "b"\nm = 5.0\n\n'
          f'[[film]]\nnode = "a"\n{FILM}\n[[film]]\nnode = "b"\n{FILM}')  # fmt: skip
-
-
-def run(*args):
-    return runner.invoke(app, [str(a) for a in args])
-
-
-def one_error_line(res) -> str:
-    assert res.exit_code == 2, res.output
-    lines = [ln for ln in res.stderr.splitlines() if ln.strip()]
-    assert len(lines) == 1 and lines[0].startswith("error: "), res.stderr
-    return lines[0]
 
 
 @pytest.fixture(scope="module")

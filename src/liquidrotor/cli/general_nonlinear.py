@@ -16,19 +16,8 @@ import numpy as np
 import typer
 
 from ..errors import ParameterError
-from .common import (
-    EXIT_FAILED,
-    Output,
-    add_row,
-    checking,
-    computing,
-    console,
-    fail,
-    interruptible,
-    say,
-    table,
-    value,
-)
+from . import common
+from .common import EXIT_FAILED, Output, add_row, console, fail, interruptible, say, table, value
 from .linear_commands import criticality_cell
 from .structure_commands import GeneralUnits, _imbalances, not_for_general
 
@@ -67,7 +56,7 @@ def _branch(s, u: GeneralUnits, lo: float, hi: float, imb, segments: int = 1):
     from ..analyses.branches import continue_periodic
 
     with console.status("continuing the periodic orbit (the first run compiles its shooting "
-                        "engine, about a minute) ..") as st, computing():  # fmt: skip
+                        "engine, about a minute) ..") as st, common.computing():  # fmt: skip
         br = continue_periodic(s, lo, hi, imbalances=imb, gravity=s.gravity, segments=segments,
                                progress=lambda pt: st.update(
                                    f"periodic orbit at {_at(u, pt.param)}"))  # fmt: skip
@@ -123,7 +112,7 @@ def ns_curve_general(s, kw: dict) -> None:
     if path is None:
         fail("--param: name the element parameter of the curve (e.g. film.0.C, disk.n2.m; "
              "`liquidrotor.structure.paths(rotor)` lists them)")  # fmt: skip
-    with checking("--param: "):
+    with common.checking("--param: "):
         if path not in paths(s):
             get(s, path)  # the unknown path, with the closest
         v0 = float(get(s, path))
@@ -142,7 +131,7 @@ def ns_curve_general(s, kw: dict) -> None:
                  f"(found: {found or 'none'})", EXIT_FAILED)  # fmt: skip
         say(f"continuing the {pts[0].kind} point at {_at(u, pts[0].param)} in (speed, "
             f"{path}); points on the branch: {found}")  # fmt: skip
-        with console.status(f"the {pts[0].kind} curve ..."), computing():
+        with console.status(f"the {pts[0].kind} curve ..."), common.computing():
             try:
                 curve = continue_ns_curve(s, lo, hi, parameter=path, imbalances=imb,
                                           kind=pts[0].kind, branch=br, gravity=s.gravity,
@@ -192,14 +181,14 @@ def liquid_general(s, kw: dict) -> None:
             fail(f"{flag}: give the speed range of a general rotor (e.g. 6000rpm)")
     from .liquid_commands import _hz
 
-    with checking():
+    with common.checking():
         lo, hi = _hz(kw["f_min"], "--f-min"), _hz(kw["f_max"], "--f-max")
         if not hi > lo:
             raise ParameterError(f"--f-max must be above --f-min ({hi:.6g} <= {lo:.6g} Hz)")
     n, floor = kw["n"], kw["min_growth"]
     o = Output(kw["out"], figures=2)
     t = table(f"Unstable bands [Hz] (growth > {floor:g} per radian)", ("model", "bands"))
-    with interruptible(o), computing():
+    with interruptible(o), common.computing():
         scans = {}
         if s.liquids:
             with console.status("the continuum of the liquid fillings ..."):
