@@ -12,8 +12,12 @@ leaves the whirl below the onset. Below the onset the films are nearly linear: n
 
 import numpy as np
 import pytest
+import xarray as xr
+from typer.testing import CliRunner
 
 import liquidrotor as lr
+from liquidrotor.analyses import hysteresis as hysteresis_module
+from liquidrotor.cli import app
 from liquidrotor.structure import FilmBearingStation, Imbalance, PointMass, ShaftElement, Structure
 
 FRISWELL = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
@@ -75,3 +79,31 @@ def test_structure_options_are_checked():
     red = lr.structure.reduce_structure(s, ["A", "B"], top_speed=1000.0)
     with pytest.raises(lr.ParameterError, match="not both"):
         lr.hysteresis(red, 100.0, 110.0, reduction={})
+
+
+def _interrupting(runup):
+    """The run-up with a progress callback that raises KeyboardInterrupt past 0.3 s (where a
+    SIGINT lands as well)."""
+
+    def run(*args, progress=None, **kw):
+        def stop(t, f):
+            if t > 0.3:
+                raise KeyboardInterrupt
+
+        return runup(*args, progress=stop, **kw)
+
+    return run
+
+
+def test_ctrl_c_keeps_the_run_of_a_structure_and_the_cli_exits_130(monkeypatch, tmp_path):
+    monkeypatch.setattr(hysteresis_module, "runup", _interrupting(hysteresis_module.runup))
+    h = lr.hysteresis(_rotor(), 100.0, 120.0, rate=20.0, hold=0.2, imbalances=IMBALANCE)
+    assert h.status == "interrupted" and "interrupted" in h.message
+    assert 0.3 < h.run.attrs["t_final"] < 2.2 and h.up.sizes["revolution"] > 0
+    assert h.to_dataset().attrs["hysteresis_status"] == "interrupted"
+    res = CliRunner().invoke(app, ["hysteresis", "example:friswell-journal", "--f-min", "20",
+                                   "--f-max", "30", "--rate", "10", "--out", str(tmp_path)])
+    assert res.exit_code == 130, res.output
+    with xr.open_dataset(tmp_path / "hysteresis_structure.nc") as ds:
+        assert ds.attrs["hysteresis_status"] == "interrupted" and ds.attrs["t_final"] < 2.2
+    assert not list(tmp_path.glob(".*.part"))
