@@ -56,7 +56,30 @@ COMMANDS: dict[str, list[str]] = {
                              "1000rpm", "--speed-max", "2000rpm", "--n", "2", "--out", "{out}"],
     "runup-general": ["runup", "example:friswell-journal", "--t-end", "0.05", "--f0", "25",
                       "--rate", "0", "--fs-out", "2000", "--out", "{out}"],
+    "bifurcation-general": ["bifurcation", "{tmp}/rotor.toml", "--speed-min", "120",
+                            "--speed-max", "160", "--out", "{out}"],
+    "ns-curve-general": ["ns-curve", "{tmp}/rotor.toml", "--kind", "PD", "--param", "film.0.C",
+                         "--factor", "1.2", "--speed-min", "120", "--speed-max", "160",
+                         "--max-points", "3", "--out", "{out}"],
+    "hysteresis-general": ["hysteresis", "example:friswell-journal", "--f-min", "20", "--f-max",
+                           "22", "--rate", "10", "--hold", "0.1", "--out", "{out}"],
+    "liquid-ring": ["liquid", "{tmp}/ring.toml", "--f-min", "5", "--f-max", "60", "--n", "6",
+                    "--out", "{out}"],
 }  # fmt: skip
+
+#: A small general rotor with an imbalance on two short journal bearings (its oil-whirl onset
+#: near 137 Hz), and one with a liquid ring on a disk.
+_ROTOR = ('[nodes]\na = 0.0\nb = "0.5 m"\n[[shaft]]\nleft = "a"\nright = "b"\n'
+          'd_out = "100 mm"\n[[disk]]\nnode = "a"\nm = 5.0\nId = 0.01\nIp = 0.02\n'
+          'imbalance = 1e-5\n[[point_mass]]\nnode = "b"\nm = 5.0\n'
+          + "".join(f'[[film]]\nnode = "{n}"\nR = "50 mm"\nB = "30 mm"\nC = "0.1 mm"\n'
+                    'eta = "0.1 Pa*s"\n' for n in "ab"))
+_RING = ('[nodes]\na = 0.0\nb = "0.5 m"\n[[shaft]]\nleft = "a"\nright = "b"\n'
+         'd_out = "50 mm"\n[[disk]]\nnode = "b"\nm = 10.0\nId = 0.05\nIp = 0.1\n'
+         + "".join(f'[[bearing]]\nnode = "{n}"\nkxx = {k}\nkyy = {k}\ncxx = 100.0\n'
+                   'cyy = 100.0\n' for n, k in (("a", 1e7), ("b", 1e6)))
+         + '[[liquid]]\nkind = "ring"\nnode = "b"\nm = 1.0\nk = 2e5\nxi = 5.0\nzeta = 0.0\n'
+           'R = 0.05\n')  # fmt: skip
 
 #: Inputs some commands read, written beside their output folder.
 INPUTS = {
@@ -65,6 +88,9 @@ INPUTS = {
               "mass_ratio = [0.5, 1.0]\n[options]\nn = 12\n"),
     "liquid": ("water.toml", "[liquid]\nradius = 0.05\nlength = 0.25\nfilling_ratio = 0.8\n"
                "viscosity = 1e-3\nmass = 0.7515\n"),
+    "bifurcation-general": ("rotor.toml", _ROTOR),
+    "ns-curve-general": ("rotor.toml", _ROTOR),
+    "liquid-ring": ("ring.toml", _RING),
 }  # fmt: skip
 
 #: file pattern -> (command key, file written by that invocation). Every result file type of
@@ -93,6 +119,10 @@ FILES: dict[str, tuple[str, str]] = {
     "coefficients.nc": ("coefficients-general", "coefficients.nc"),
     "coefficients.csv": ("coefficients-general", "coefficients.csv"),
     "runup_structure.nc": ("runup-general", "runup_structure.nc"),
+    "branch_structure.nc": ("bifurcation-general", "branch_structure.nc"),
+    "curve_structure.nc": ("ns-curve-general", "curve_structure.nc"),
+    "hysteresis_structure.nc": ("hysteresis-general", "hysteresis_structure.nc"),
+    "ring.nc": ("liquid-ring", "ring.nc"),
 }
 
 #: Produced through the Python API (the command has no option short enough for a build).

@@ -202,7 +202,11 @@ def liquid_general(s, kw: dict) -> None:
             add_row(t, r.model, ", ".join(f"{a:.1f}-{b:.1f}" for a, b in r.bands) or "stable")
             if r.status != "ok":
                 say(f"{key}: {r.message}", style="yellow")
-            o.netcdf(r.to_dataset(), f"{key}.nc")
+        if "continuum" in scans:
+            o.netcdf(scans["continuum"].to_dataset(), "continuum.nc")
+        if "ring" in scans:
+            o.netcdf(scans["ring"].to_dataset(), "ring.nc")
+        for key, r in scans.items():
             o.figure(r.plot(label=key), f"stability_{key}")
     console.print(t)
     o.report()
