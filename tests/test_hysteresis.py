@@ -110,15 +110,27 @@ def _lines(stream, q):
     q.put(None)
 
 
+#: Run before the command: each continuation point of the forced orbit sleeps 0.2 s (no CPU),
+#: so that the continuation is still running however late a loaded machine lets the test send
+#: its signal (a real branch takes about a second here).
+_SLOW_CONTINUATIONS = (
+    "import time, liquidrotor.analyses.hysteresis as h; cp = h.continue_periodic; "
+    "h.continue_periodic = lambda *a, **k: cp(*a, progress=lambda pt: time.sleep(0.2), **k); "
+)
+
+
 def test_sigint_during_the_continuations_exits_130_and_keeps_the_run(tmp_path):
     """The command as a process: once it says that it continues the forced orbit, a SIGINT
     stops it - exit 130, the run written (status "interrupted"), the figure drawn, the whirl
-    cycle not started (before: the continuation stopped, the next one ran on, exit 0)."""
+    cycle not started (before: the continuation stopped, the next one ran on, exit 0). The
+    forced orbit's points are slowed down (``_SLOW_CONTINUATIONS``) so that the signal always
+    arrives during the continuation."""
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(
         [str(Path(lr.__file__).parents[1]), os.environ.get("PYTHONPATH", "")])}  # fmt: skip
     out = tmp_path / "out"
     child = subprocess.Popen(
-        [sys.executable, "-c", "from liquidrotor.cli import main; main()", "hysteresis",
+        [sys.executable, "-c", _SLOW_CONTINUATIONS + "from liquidrotor.cli import main; main()",
+         "hysteresis",
          "--f-min", "405", "--f-max", "425", "--rate", "20", "--hold", "0.2", "--out", str(out)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
     )  # fmt: skip

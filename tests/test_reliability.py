@@ -379,6 +379,8 @@ def progress(pt, seen=[]):
     seen.append(pt)
     if len(seen) == {_BEFORE}:
         print("READY", flush=True)
+    elif len(seen) > {_BEFORE}:
+        time.sleep(0.02)  # the work outlasts any delay of the test's signal on a loaded machine
 """
 _TAIL = 'print("STATUS", res.status, n, time.process_time(), res.message, flush=True)\n'
 _BRANCH = """
@@ -411,7 +413,9 @@ def test_ctrl_c_stops_a_continuation_within_two_seconds_keeping_its_points(tmp_p
     steps, the default empty rotor's branch over omega_bar 2..7 (2000 points, ~10 s of work) or
     the filled rotor's PD curve in (omega_bar, sigma) (1000 points, ~10 s), once it has 50
     points: the result comes back within 2 s of the process's CPU time (a measure the
-    machine's load does not stretch) with status "interrupted" and the points so far."""
+    machine's load does not stretch) with status "interrupted" and the points so far. After
+    the 50th point the progress callback sleeps 20 ms per point (no CPU), so that however late
+    a loaded machine lets the test send its signal, the continuation is still running."""
     script = tmp_path / "continuation.py"
     script.write_text(_HEAD + call + _TAIL)
     child = subprocess.Popen([sys.executable, str(script)], cwd=tmp_path, text=True,
