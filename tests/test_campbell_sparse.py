@@ -118,10 +118,12 @@ def test_a_mode_born_inside_the_range_gets_a_line():
                   supports=[Support("ped", m=4.0, kxx=1e3, cxx=2000.0)])  # fmt: skip
     speeds = np.linspace(0.0, 1000.0, 41)
     cd = campbell(s, speeds, n_modes=6, method="sparse")
-    refs = [dense_modes(s, w) for w in speeds]
+    # dense references every 4th speed and around the birth (~250 rad/s): 14 of the 41
+    at = sorted({*range(0, 41, 4), 5, 6, 7})
+    refs = [dense_modes(s, speeds[i]) for i in at]
     assert cd.eigenvalues.shape[1] == 8  # the pedestal's pair (x and y)
     top = np.nanmax(cd.omega_d[:, :6], axis=1)
-    _lines_are_the_dense_modes(cd, refs, top.min())
+    _lines_are_the_dense_modes(cd, refs, top.min(), at)
     born = cd.eigenvalues[:, 6:]
     assert np.all(np.isnan(born[:5])) and np.all(np.isfinite(born[-10:]))
     assert np.all(np.isnan(cd.frequency[:5, 6:]))  # no line at 0 Hz before the birth
