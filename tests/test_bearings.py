@@ -225,3 +225,29 @@ def test_every_bearing_model_hands_the_kernels_one_array_type():
     # a model's own arrays are not frozen on the way
     own = lr.ShortBearing().kernel_data(force_scale=1.0, lscale=1.0, velocity_scale=1.0)
     assert own.flags.writeable
+
+
+def test_bearing_force_compiles_the_short_kernel_with_a_run_time_jacobian_flag(tmp_path):
+    """bearing_force (the statics of a structure, before its run-up) passed the literal True
+    to the kernels: numba compiled the short bearing's kernel and antiderivatives a second
+    time as Literal[bool](True) beside the integrators' bool (2-3 s of a structure's cold
+    run-up, found in session 10). Fresh process, empty numba cache: every compiled
+    signature of the kernel takes a plain bool."""
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "from liquidrotor.bearings import bearing_force, short\n"
+        "import liquidrotor as lr\n"
+        "out = bearing_force(lr.ShortBearing(), 0.3, 0.1, 0.2, -0.1, with_jacobian=True)\n"
+        "assert out.shape == (12,)\n"
+        "print(*(str(s) for s in short._kernel.signatures), sep='\\n')\n"
+    )
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path)}
+    run = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                         timeout=600)  # fmt: skip
+    assert run.returncode == 0, run.stderr
+    sigs = run.stdout.split("\n")
+    assert any("bool" in s for s in sigs), sigs
+    assert not any("Literal" in s for s in sigs), sigs

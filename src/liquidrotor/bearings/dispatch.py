@@ -150,9 +150,11 @@ def outside(code, data, x, y):
 
 
 @nb.njit(cache=True)
-def _eval_many(code, data, X, Y, U, V, W, out):
+def _eval_many(code, data, X, Y, U, V, W, want_jac, out):
+    # want_jac is an argument, not the literal True: a literal would compile the bearing
+    # kernels a second time (Literal[bool](True) beside the integrators' bool), 2-3 s cold
     for i in range(X.size):
-        r = bearing_eval(code, data, X[i], Y[i], U[i], V[i], W[i], True)
+        r = bearing_eval(code, data, X[i], Y[i], U[i], V[i], W[i], want_jac)
         for k in range(12):
             out[i, k] = r[k]
 
@@ -219,6 +221,6 @@ def bearing_force(
             f"(eps {rel} {b.eps_limit:g})"
         )
     out = np.empty((flat[0].size, 12))
-    _eval_many(code, data, *flat, out)
+    _eval_many(code, data, *flat, True, out)
     out = out.reshape((*shape, 12))
     return out if with_jacobian else (shaped(out[..., 0], shape), shaped(out[..., 1], shape))
