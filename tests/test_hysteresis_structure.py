@@ -10,6 +10,8 @@ above the onset; a subcritical onset (l1 > 0) carries a large whirl below it, so
 leaves the whirl below the onset. Below the onset the films are nearly linear: no jump.
 """
 
+import math
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -70,8 +72,8 @@ def test_below_the_onset_there_is_no_jump_and_speeds_may_be_rpm():
 
 def test_structure_options_are_checked():
     s = _rotor()
-    with pytest.raises(lr.ParameterError, match="branches=True"):
-        lr.hysteresis(s, 100.0, 110.0, branches=True)
+    with pytest.raises(lr.ParameterError, match="branches"):
+        lr.hysteresis(s, 100.0, 110.0, branches="yes")
     with pytest.raises(lr.ParameterError, match="imbalances"):
         lr.hysteresis(lr.presets.paper().variant("empty"), 400.0, 405.0, imbalances=IMBALANCE)
     with pytest.raises(lr.ParameterError, match="f_min"):
@@ -107,3 +109,62 @@ def test_ctrl_c_keeps_the_run_of_a_structure_and_the_cli_exits_130(monkeypatch, 
     with xr.open_dataset(tmp_path / "hysteresis_structure.nc") as ds:
         assert ds.attrs["hysteresis_status"] == "interrupted" and ds.attrs["t_final"] < 2.2
     assert not list(tmp_path.glob(".*.part"))
+
+
+@pytest.mark.slow
+def test_the_continued_branches_predict_the_jumps_of_a_slow_run(monkeypatch, tmp_path):
+    """The forced orbit's NS point is the balanced Hopf onset (an independent eigenvalue
+    computation) and the whirl cycle's fold lies below it (subcritical); the slow run's jumps
+    lie beside them, delayed by the sweep (bounds from the onset's growth rate, below).
+
+    Up: past the onset the whirl mode grows at sigma = a (f - f_H), a = d Re(lambda)/df of
+    ``balanced_stability``; at rate r its amplitude grows by exp(a r t^2 / 2), so it reaches
+    the whirl from a seed A0 after f - f_H = sqrt(2 r ln(A1 / A0) / a); with any seed above
+    round-off (ln(A1/A0) < ln 1e16) that is at most ~24 Hz at 2 Hz/s. Down: the stable whirl
+    exists down to the fold, so the run-down leaves it below the fold; once it has left, the
+    motion decays at least at a (f_H - f_LP) (the equilibrium's rate at the fold), e-folding
+    within r / (a (f_H - f_LP)) Hz; the jump's middle and the fold's bottleneck take a few
+    e-folds: at most 8.
+    """
+    s = _rotor()
+    st = lr.balanced_stability(s, lr.Q_(6000, "rpm"), lr.Q_(10000, "rpm"), n=20)
+    assert st.status == "onset" and st.criticality == "subcritical"
+    f_h = st.onset_hz
+    f = np.asarray(st.speeds) / (2 * math.pi)
+    a = float(np.gradient(np.asarray(st.growth), f)[np.argmin(abs(f - f_h))])  # 1/s per Hz
+    assert a > 0
+    rate = 2.0
+    h = lr.hysteresis(s, 0.85 * f_h, 1.2 * f_h, rate=rate, hold=1.0, imbalances=IMBALANCE,
+                      branches=True)  # fmt: skip
+    assert h.status == "completed", h.message
+    up, down = h.predicted
+    assert up == pytest.approx(f_h, rel=1e-3)  # the forced orbit's NS: the balanced onset
+    assert [b.kind for b in h.forced.bifurcations][:1] == ["NS"]
+    assert down is not None and 0.8 * f_h < down < f_h - 1.0  # subcritical: the fold below
+    assert h.whirl.attrs["f_hopf"] == pytest.approx(f_h, rel=1e-6)
+    assert 0.0 < h.jump_up - up < math.sqrt(2 * rate * math.log(1e16) / a)
+    assert 0.0 < down - h.jump_down < 8 * rate / (a * (f_h - down))
+    assert h.rows()[0][1] == f"{up:.2f}" and h.rows()[1][3].startswith("fold")
+    ds = h.to_dataset()
+    assert ds.attrs["predicted_up_hz"] == up and ds.attrs["predicted_down_hz"] == down
+    fig = h.plot()  # two stations' sweeps and both branches at each station
+    labels = [ln.get_label() for ln in fig.axes[0].get_lines()]
+    assert any(lb.startswith("whirl cycle") for lb in labels)
+    xs = np.concatenate([ln.get_xdata() for ln in fig.axes[0].get_lines()
+                         if ln.get_color() == "C3"])  # fmt: skip
+    assert xs.min() == pytest.approx(down, abs=0.5)  # the whirl drawn in Hz down to its fold
+    # the CLI shows the predictions and writes the branches (the run above, not run again)
+    seen = {}
+
+    def again(*args, **kw):
+        seen.update(kw)
+        return h
+
+    monkeypatch.setattr(hysteresis_module, "hysteresis", again)
+    res = CliRunner().invoke(app, ["hysteresis", "example:friswell-journal", "--f-min", "20",
+                                   "--f-max", "30", "--branches", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    assert seen["branches"] is True
+    assert f"{up:.2f}" in res.output and f"{down:.2f}" in res.output
+    assert (tmp_path / "branch_whirl_structure.nc").exists()
+    assert (tmp_path / "branch_forced_structure.nc").exists()

@@ -32,14 +32,22 @@ A finite-element rotor (:class:`~liquidrotor.structure.Structure`) runs the same
 its own run-up engine, and the same tests judge each of its envelopes (:func:`measures`): the
 largest eccentricity of every film station and the largest radius of every disk per
 revolution. Each has its jumps and loop (``by_measure``); the simulated jump up is the first
-jump up of any of them, the jump down the first jump down after it. Speeds are in Hz (a
-structure has no single clearance, so no omega_bar).
+jump up of any of them, the jump down the first jump down after it. Its forced orbit and
+whirl cycle (``branches=True``) are continued by the same steps in the speed in Hz
+(:func:`~liquidrotor.analyses.structure_periodic.continue_periodic_structure`,
+:func:`~liquidrotor.analyses.structure_whirl.continue_whirl_cycle_structure`, the onset from
+:func:`~liquidrotor.analyses.structure_stability.structure_balanced_stability` with the run's
+gravity), and they predict the same jumps: the forced orbit loses stability at the Hopf onset
+of the balanced rotor (an NS point: the whirl's frequency beside the speed's), and the whirl
+cycle's fold is the lowest speed of a whirl. Speeds are in Hz (a structure has no single
+clearance, so no omega_bar).
 """
 
 from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, NamedTuple
 
@@ -182,9 +190,9 @@ class Hysteresis:
         def f(x):
             return "-" if x is None else f"{x:.2f}"
 
-        why = ((self._why_up, self._why_down) if not _is_structure(self.rotor) else
-               ("not continued here (continue_periodic)", "not continued here "
-                "(continue_whirl_cycle)"))  # fmt: skip
+        why = ((self._why_up, self._why_down) if self.forced is not None
+               or not _is_structure(self.rotor) else
+               ("not continued (branches=False)", "not continued (branches=False)"))  # fmt: skip
         return [
             ("up", f(self.predicted_up), f(self.jump_up), why[0]),
             ("down", f(self.predicted_down), f(self.jump_down), why[1]),
@@ -263,6 +271,45 @@ class Hysteresis:
         >>> h.sweep_curves()[1], len(h.sweep_curves("journal")[2]["up"])
         ('max disk radius / C', 1)
         """
+        xlabel, label, fvar, sel = self._selection(measure)
+        curves = {}
+        for name in ("up", "down"):
+            part = getattr(self, name)
+            curves[name] = [] if not part.sizes.get("revolution", 0) else [
+                (tag, part[fvar].values,
+                 k * (part[var] if at is None else part[var].sel({at[0]: at[1]})).values)
+                for tag, var, at, k in sel]  # fmt: skip
+        return xlabel, label, curves
+
+    def branch_keys(self, measure: str | None = None) -> list[tuple[str, float]]:
+        """What the figure draws of the continued branches for a measure (:meth:`sweep_curves`).
+
+        Parameters
+        ----------
+        measure : str, optional
+            As for :meth:`sweep_curves`.
+
+        Returns
+        -------
+        list of (str, float)
+            The points' attribute (``max_disk``, ``max_eps``: the paper's rotor) or recorded
+            name (``eps_<station>``, ``disk_<node>``: a structure) and its factor to the
+            sweeps' unit.
+
+        Examples
+        --------
+        >>> import liquidrotor as lr
+        >>> h = lr.hysteresis(lr.presets.paper().variant("empty"), 400.0, 405.0, rate=10.0,
+        ...                   hold=0.1, branches=False)
+        >>> h.branch_keys("journal")
+        [('max_eps', 1.0)]
+        """
+        keys = {"disk_max": "max_disk", "journal_max": "max_eps"}
+        return [(keys[var] if at is None else f"{var[:-4]}_{at[1]}", k)
+                for _, var, at, k in self._selection(measure)[3]]  # fmt: skip
+
+    def _selection(self, measure):
+        """(x label, y label, speed variable, [(tag, variable, (dim, coord) or None, factor)])."""
         run = self.run
         if "station" not in run.dims:
             var, label = {"disk": ("disk_max", "max disk radius / C"),
@@ -287,14 +334,7 @@ class Hysteresis:
                 raise ParameterError(f"measure must be 'journal', 'disk', a station "
                                      f"{stations} or a disk {disks}, got {measure!r}")  # fmt: skip
             xlabel, fvar = "rotor speed [Hz]", "rev_f"
-        curves = {}
-        for name in ("up", "down"):
-            part = getattr(self, name)
-            curves[name] = [] if not part.sizes.get("revolution", 0) else [
-                (tag, part[fvar].values,
-                 k * (part[var] if at is None else part[var].sel({at[0]: at[1]})).values)
-                for tag, var, at, k in sel]  # fmt: skip
-        return xlabel, label, curves
+        return xlabel, label, fvar, sel
 
     def plot(self, ax=None, measure: str | None = None):
         """Both envelopes against speed, with the forced orbit and the whirl cycle.
@@ -662,7 +702,10 @@ def hysteresis(
     through its own run-up engine (:func:`~liquidrotor.analyses.structure_runup.runup_structure`)
     on the same profile; the jumps are judged on every film station's eccentricity and every
     disk's radius (``by_measure``), and the simulated jumps are the first of them (see the
-    module). Its predicted jumps are not continued here (``branches`` False).
+    module). With ``branches=True`` its forced orbit (the run's imbalances, gravity and
+    reduction) and balanced whirl cycle are continued in Hz as the paper's rotor's are in
+    omega_bar (see the module); the default is False there: on a small two-bearing rotor the
+    whirl cycle's continuation to its fold and the wall costs about 20 times the run.
 
     Parameters
     ----------
@@ -679,7 +722,8 @@ def hysteresis(
         Run-up tolerance.
     branches : bool, optional
         Continue the forced orbit and the whirl cycle for the predictions and the figure
-        (default True for the paper's rotor, False for a structure, which refuses True).
+        (default True for the paper's rotor, False for a structure: its whirl cycle costs
+        far more than its run).
     progress : callable, optional
         ``progress(t, f_hz)`` of :func:`liquidrotor.runup`.
     label : str, optional
@@ -701,9 +745,9 @@ def hysteresis(
     ------
     ParameterError
         For a speed range, rate, hold or tolerance that is not a finite number in range
-        (quantities in Hz, rpm, Hz/s, s are converted); for ``branches=True`` or no film
-        station on a structure, a structure's options given for the paper's rotor, or both a
-        ReducedModel and a reduction.
+        (quantities in Hz, rpm, Hz/s, s are converted); for no film station on a structure,
+        a structure's options given for the paper's rotor, or both a ReducedModel and a
+        reduction.
 
     Examples
     --------
@@ -734,10 +778,6 @@ def hysteresis(
         branches = not structure
     if not isinstance(branches, bool):
         raise ParameterError(f"branches must be True or False, got {branches!r}")
-    if structure and branches:
-        raise ParameterError("branches=True: the predicted jumps of a finite-element rotor are "
-                             "not continued here; continue them with continue_periodic and "
-                             "continue_whirl_cycle (speeds in Hz) and pass branches=False")
     given = {k: v for k, v in structure_kw.items() if v is not None}
     if given and not structure:
         raise ParameterError(f"{', '.join(given)}: options of a finite-element rotor's run, "
@@ -759,7 +799,7 @@ def hysteresis(
     f_up, f_down = out.simulated
     if branches and out.status != "interrupted":
         try:
-            _predict(out, rotor.omega_bar(f_min), rotor.omega_bar(f_max), stage)
+            _predict(out, f_min, f_max, stage, given if structure else None)
         except KeyboardInterrupt:
             out.status = "interrupted"
         if out.status == "interrupted":
@@ -804,19 +844,56 @@ def _disk_imbalances(structure) -> list:
     return [Imbalance(d.node, d.imbalance, d.phase) for d in structure.disks if d.imbalance > 0]
 
 
-def _predict(out: Hysteresis, w_lo: float, w_hi: float, stage=None) -> None:
+class _Axis(NamedTuple):
+    """How the continuations of a rotor take and give speeds, and its own options for them."""
+
+    param: Callable[[float], float]  # Hz -> the continuation's speed (omega_bar or Hz)
+    hz: Callable[[float], float]  # the continuation's speed -> Hz
+    onset: Callable[[float, float], tuple]  # (Hopf speed, criticality) over a range of param
+    forced: dict  # options of continue_periodic
+    whirl: dict  # options of continue_whirl_cycle
+
+
+def _axis(rotor, run_kw: dict | None) -> _Axis:
+    """The paper's rotor continues in omega_bar; a structure in Hz with its run's imbalances,
+    gravity and reduction."""
+    if run_kw is None:
+        def onset(lo, hi):
+            st = balanced_stability(rotor, lo, hi, n=60)
+            return st.omega, st.criticality
+
+        return _Axis(rotor.omega_bar, lambda w: float(rotor.hz(w)), onset, {}, {})
+    from .structure_stability import structure_balanced_stability
+
+    gravity, reduction = run_kw["gravity"], run_kw.get("reduction")
+
+    def onset_hz(lo, hi):  # this rotor's full model, the run's gravity; speeds rad/s
+        st = structure_balanced_stability(rotor, 2 * math.pi * lo, 2 * math.pi * hi, n=60,
+                                          gravity=gravity)  # fmt: skip
+        return st.onset_hz, st.criticality
+
+    whirl = dict(gravity=gravity, reduction=reduction)
+    return _Axis(float, float, onset_hz, dict(whirl, imbalances=list(run_kw["imbalances"])),
+                 whirl)  # fmt: skip
+
+
+def _predict(out: Hysteresis, f_lo: float, f_hi: float, stage=None,
+             run_kw: dict | None = None) -> None:  # fmt: skip
     """The forced orbit's first loss of stability and the whirl cycle's fold (Hz).
 
-    A continuation that Ctrl-C stopped keeps its points and sets ``out.status`` to
-    "interrupted"; the stages after it are not started (KeyboardInterrupt elsewhere propagates).
+    ``run_kw`` holds a structure's run options (None on the paper's rotor). A continuation
+    that Ctrl-C stopped keeps its points and sets ``out.status`` to "interrupted"; the stages
+    after it are not started (KeyboardInterrupt elsewhere propagates).
     """
     rotor = out.rotor
-    span = f"{float(rotor.hz(w_lo)):.1f}-{float(rotor.hz(w_hi)):.1f} Hz"
+    ax = _axis(rotor, run_kw)
+    w_lo, w_hi = ax.param(f_lo), ax.param(f_hi)
+    span = f"{ax.hz(w_lo):.1f}-{ax.hz(w_hi):.1f} Hz"
     if stage is not None:
         stage(f"continuing the forced orbit (imbalance) over {span}")
-    out.forced = continue_periodic(rotor, w_lo, w_hi)
+    out.forced = continue_periodic(rotor, w_lo, w_hi, **ax.forced)
     first = _first_loss(out.forced)
-    pred_up = None if first is None else float(rotor.hz(first.omega))
+    pred_up = None if first is None else ax.hz(first.omega)
     out.predicted = (pred_up, None)
     if out.forced.status == "interrupted":
         out.status = "interrupted"
@@ -824,9 +901,9 @@ def _predict(out: Hysteresis, w_lo: float, w_hi: float, stage=None) -> None:
     pred_down = None
     if stage is not None:
         stage(f"continuing the whirl cycle (balanced) over {span}")
-    st = balanced_stability(rotor, 0.5 * w_lo, 2.0 * w_hi, n=60)
+    w_hopf, criticality = ax.onset(0.5 * w_lo, 2.0 * w_hi)
     try:
-        out.whirl = continue_whirl_cycle(rotor, w_lo, w_hi, omega_hopf=st.omega)
+        out.whirl = continue_whirl_cycle(rotor, w_lo, w_hi, omega_hopf=w_hopf, **ax.whirl)
     except (ShootingError, ValueError) as exc:
         out.notes.append(f"no whirl cycle: {exc}")
     if out.whirl is not None and out.whirl.status == "interrupted":
@@ -834,7 +911,7 @@ def _predict(out: Hysteresis, w_lo: float, w_hi: float, stage=None) -> None:
     if out.whirl is not None:
         folds = [b for b in out.whirl.bifurcations if b.kind == "LP"]
         if folds:
-            pred_down = float(rotor.hz(min(b.omega for b in folds)))
-        elif st.criticality == "supercritical":
-            pred_down = float(rotor.hz(st.omega))
+            pred_down = ax.hz(min(b.omega for b in folds))
+        elif criticality == "supercritical":
+            pred_down = ax.hz(w_hopf)
     out.predicted = (pred_up, pred_down)

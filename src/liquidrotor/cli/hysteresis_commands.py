@@ -2,7 +2,8 @@
 
 The paper's rotor (a variant, the forced orbit and whirl cycle continued for the predicted
 jumps) or a general rotor file (element tables, a ROSS file, ``example:<name>``: its own run-up
-engine, jumps per film station and disk, speeds in Hz; ``--f-min`` and ``--f-max`` required).
+engine, jumps per film station and disk, speeds in Hz; ``--f-min`` and ``--f-max`` required;
+``--branches`` continues its forced orbit and whirl cycle for the predicted jumps).
 """
 
 from __future__ import annotations
@@ -57,6 +58,10 @@ def hysteresis_cmd(
         help="Ramp rate, up and down: Hz/s, or with a unit (300rpm/s).")] = "5",
     hold: Annotated[float, typer.Option(help="Seconds at f_max between the ramps.")] = 2.0,
     rtol: Annotated[float, typer.Option(help="Relative tolerance of the run.")] = 1e-6,
+    branches: Annotated[bool | None, typer.Option(
+        "--branches/--no-branches", help="Continue the forced orbit and the whirl cycle for "
+        "the predicted jumps (default on for the paper's rotor, off for a general rotor: its "
+        "whirl cycle costs far more than the run).")] = None,
     fmt: FormatOpt = "png",
     out: OutOpt = Path("results/hysteresis"),
 ) -> None:  # fmt: skip
@@ -91,13 +96,14 @@ def hysteresis_cmd(
         if not hi > lo:
             raise ParameterError(f"--f-max must be above --f-min ({hi:.6g} <= {lo:.6g} Hz)")
     o = Output(out, fmt)
-    interrupted = _run(pv, name, lo, hi, r, hold, rtol, o)
+    interrupted = _run(pv, name, lo, hi, r, hold, rtol, o, branches)
     o.report()
     if interrupted:
         raise typer.Exit(EXIT_INTERRUPTED)
 
 
-def _run(pv, name: str, lo: float, hi: float, r: float, hold: float, rtol: float, o) -> bool:
+def _run(pv, name: str, lo: float, hi: float, r: float, hold: float, rtol: float, o,
+         branches: bool | None = None) -> bool:  # fmt: skip
     """One run up and down with its progress, tables, files and figure; whether Ctrl-C came."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
@@ -113,7 +119,7 @@ def _run(pv, name: str, lo: float, hi: float, r: float, hold: float, rtol: float
             say("the first run of a general rotor compiles its engine (about a minute)")
         with Progress(*cols, console=console) as bar, computing(f"{name}: "):
             task = bar.add_task(f"{name} up and down", total=t_end, speed="")
-            h = hysteresis(pv, lo, hi, r, hold=hold, rtol=rtol, label=name,
+            h = hysteresis(pv, lo, hi, r, hold=hold, rtol=rtol, label=name, branches=branches,
                            progress=lambda t, f: bar.update(task, completed=t,
                                                             speed=f"{f:7.1f} Hz"),
                            stage=lambda what: say(f"{name}: {what}", con=bar.console))  # fmt: skip

@@ -52,23 +52,33 @@ def plot_torus_section(section, axes=None):
     return fig
 
 
-def _branch_lines(ax, branch, x_of, label, color, measure="max_disk", lw=1.4, zorder=2):
-    """A continued branch against speed: stable solid, unstable dashed, special points marked."""
+def _measured(point, key: str) -> float:
+    """A point's measure: its attribute (``max_eps``, ``max_disk``) or what its problem
+    recorded (a structure's ``eps_<station>``, ``disk_<node>``; NaN when not recorded)."""
+    if key in ("max_eps", "max_disk"):
+        return float(getattr(point, key))
+    return float(point.record.get(key, np.nan))
+
+
+def _branch_lines(ax, branch, x_of, label, color, measure="max_disk", lw=1.4, zorder=2,
+                  scale=1.0):  # fmt: skip
+    """A continued branch against speed: stable solid, unstable dashed, special points marked
+    (no legend entries when ``label`` is None)."""
     x = x_of(branch.omega)
-    y = getattr(branch, measure)
+    y = scale * np.array([_measured(q, measure) for q in branch.points], dtype=float)
     st = branch.stable
     seen = set()
     for a, b in runs_of(st):
         sl = slice(a, min(b + 1, x.size))
         kind = "stable" if st[a] else "unstable"
-        lab = f"{label}, {kind}" if kind not in seen else None
+        lab = f"{label}, {kind}" if kind not in seen and label is not None else None
         seen.add(kind)
         ax.plot(x[sl], y[sl], ls="-" if st[a] else "--", color=color, lw=lw, label=lab,
                 zorder=zorder)  # fmt: skip
     marks = []
     for bif in branch.bifurcations:
-        ax.plot(x_of(np.array([bif.omega]))[0], getattr(bif, measure), bif.marker, mfc="none",
-                ms=9, mew=1.5, color=color, zorder=zorder + 2)  # fmt: skip
+        ax.plot(x_of(np.array([bif.omega]))[0], scale * _measured(bif, measure), bif.marker,
+                mfc="none", ms=9, mew=1.5, color=color, zorder=zorder + 2)  # fmt: skip
         marks.append(bif)
     return marks
 
@@ -105,12 +115,14 @@ def plot_hysteresis(result, ax=None, measure: str | None = None):
     else:
         fig = ax.figure
     xlabel, ylabel, curves = result.sweep_curves(measure)
-    key = {"disk": "max_disk", "journal": "max_eps"}.get(measure or "disk")
+    keys = result.branch_keys(measure)
+    x_of = (lambda f: np.asarray(f, dtype=float)) if "station" in result.run.dims else result.hz
     specials = []
     for br, label, color in ((result.forced, "periodic orbit (imbalance)", "C0"),
                              (result.whirl, "whirl cycle (balanced)", "C3")):  # fmt: skip
-        if br is not None and br.points and key is not None:
-            specials += _branch_lines(ax, br, result.hz, label, color, key, lw=1.0, zorder=4)
+        for i, (key, k) in enumerate(keys if br is not None and br.points else ()):
+            specials += _branch_lines(ax, br, x_of, label if i == 0 else None, color, key,
+                                      lw=1.0, zorder=4, scale=k)  # fmt: skip
     for name, color, marker, lab in _SWEEPS:
         for k, (tag, f, v) in enumerate(curves[name]):
             ax.plot(f, v, lw=2.6, color=color, alpha=0.7, marker=marker, ms=5,
