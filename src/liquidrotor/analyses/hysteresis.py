@@ -705,7 +705,7 @@ def hysteresis(
     module). With ``branches=True`` its forced orbit (the run's imbalances, gravity and
     reduction) and balanced whirl cycle are continued in Hz as the paper's rotor's are in
     omega_bar (see the module); the default is False there: on a small two-bearing rotor the
-    whirl cycle's continuation to its fold and the wall costs about 20 times the run.
+    whirl cycle's continuation to its fold and the wall took ~70 s, 6 to 20 times the run.
 
     Parameters
     ----------
