@@ -6,8 +6,8 @@ phi(t) of a :class:`~liquidrotor.model.profiles.SpeedProfile`:
 
 .. math::
 
-    M q'' + (C + \phi' G) q' + K q = f_g + \sum_k B_k F_k(B_k^T q, B_k^T q';\ \phi')
-        + \sum_d f_d(t),
+    M q'' + (C + \phi' G) q' + (K + \phi' K_1 + \phi'^2 K_2) q
+        = f_g + \sum_k B_k F_k(B_k^T q, B_k^T q';\ \phi') + \sum_d f_d(t),
 
 with the consistent mass matrix M (not diagonal), the film force F_k of station k at its
 journal position d_k = B_k^T q (journal node's x, y minus those of its support, if any; B_k
@@ -19,6 +19,26 @@ s_k = eta R B^3 / (2 C^2) as in :mod:`liquidrotor.structure.film`, and the imbal
 
     f_d = m e\,(\phi'^2 \cos(\phi + \beta) + \phi'' \sin(\phi + \beta),\
                \phi'^2 \sin(\phi + \beta) - \phi'' \cos(\phi + \beta)).
+
+K_1 and K_2 are the speed-proportional and speed-squared stiffness of the liquid rings
+(:meth:`~liquidrotor.structure.Structure.stiffness_terms`), zero without rings. A ring
+(:class:`~liquidrotor.structure.RingFilling`) of mass m_R on its own translations r, tied to
+its disk node's d, adds on (d, r), with P = [[1, -1], [-1, 1]] and J = [[0, -1], [1, 0]],
+
+.. math::
+
+    C \mathrel{+}= d_\xi P\otimes I + d_\zeta P\otimes J,\qquad
+    K \mathrel{+}= k_R P\otimes I,\qquad
+    K_1 \mathrel{+}= d_\zeta P\otimes I - d_\xi P\otimes J,\qquad
+    K_2 \mathrel{+}= k_{R2} P\otimes I,
+
+so that m_R r'' = -d_\xi (r - d)' - d_\zeta J (r - d)' - (k_R + k_{R2}\phi'^2)(r - d)
+- \phi' (d_\zeta I - d_\xi J)(r - d), the disk taking the opposite force (the friction of
+the liquid over the disk with the circulatory d_xi phi' term, at the prescribed speed
+phi'). K_1 and K_2 act only on a few columns (a ring's two translations and its disk
+node's), so the record holds the columns of -M^-1 K_1 and -M^-1 K_2 at those coordinates
+(``kcol``): O(n) per column instead of two more dense n x n products; their time derivative
+is phi'' (K_1 + 2 phi' K_2) q.
 
 The first-order state is z = [q, q'] (the layout of :mod:`liquidrotor.integrate.linalg` with
 nd = number of coordinates). M is factorised once in Python: the record holds M^-1 and the
@@ -57,6 +77,8 @@ __all__ = ["StructureRunupParams"]
 #: * ``breaks, coefs``: the speed profile (piecewise quartic of phi);
 #: * ``minv`` (n x n): M^-1; ``aK, aC, aG`` (n x n): -M^-1 K, -M^-1 C, -M^-1 G;
 #:   ``ag`` (n): M^-1 f_g;
+#: * ``kcol`` (m, int64): the coordinates on which the rings' speed-dependent stiffness acts;
+#:   ``aK1, aK2`` (n x m): those columns of -M^-1 K_1 and -M^-1 K_2 (m = 0 without rings);
 #: * per station k: ``jdof`` (ns x 2, int64) the journal's x, y coordinates, ``sdof``
 #:   (ns x 2, int64) the support's (-1: the ground), ``codes`` (ns, int64) the model codes,
 #:   ``bdata`` (ns x L, read-only) their kernel data (padded rows), ``fscale`` (ns) the force
@@ -70,7 +92,7 @@ __all__ = ["StructureRunupParams"]
 #: * ``nojac``: an unused (0, 0) matrix for the right-hand side without Jacobian.
 StructureRunupParams = namedtuple(
     "StructureRunupParams",
-    "breaks coefs minv aK aC aG ag jdof sdof codes bdata fscale clear eps_stop family "
+    "breaks coefs minv aK aC aG ag kcol aK1 aK2 jdof sdof codes bdata fscale clear eps_stop family "
     "idof ime iphase ddof nojac",
 )
 
@@ -131,10 +153,14 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
         c = p.clear[k]
         if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
             return 1
+    kcol, aK1, aK2 = p.kcol, p.aK1, p.aK2
+    om2 = om * om
     for i in range(n):
         s = p.ag[i]
         for j in range(n):
             s += p.aK[i, j] * z[j] + (p.aC[i, j] + om * p.aG[i, j]) * z[n + j]
+        for c in range(kcol.size):
+            s += (om * aK1[i, c] + om2 * aK2[i, c]) * z[kcol[c]]
         f[n + i] = s
         f[i] = z[n + i]
     if want_dt:
@@ -142,6 +168,8 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
             s = 0.0
             for j in range(n):
                 s += p.aG[i, j] * z[n + j]
+            for c in range(kcol.size):
+                s += (aK1[i, c] + 2.0 * om * aK2[i, c]) * z[kcol[c]]
             dT[i] = 0.0
             dT[n + i] = al * s
     if want_jac:
@@ -152,6 +180,8 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
                 J[n + i, j] = p.aK[i, j]
                 J[n + i, n + j] = p.aC[i, j] + om * p.aG[i, j]
             J[i, n + i] = 1.0
+            for c in range(kcol.size):
+                J[n + i, kcol[c]] += om * aK1[i, c] + om2 * aK2[i, c]
     for d in range(p.ime.size):
         me = p.ime[d]
         cs = math.cos(phi + p.iphase[d])

@@ -220,7 +220,7 @@ def _pairs(setup: _Setup) -> np.ndarray:
 def _equilibrium(setup: _Setup, om: float) -> np.ndarray:
     model = setup.model
     if not model.stations:
-        return np.linalg.solve(model.K, model.f_gravity)
+        return np.linalg.solve(model.stiffness(om), model.f_gravity)
     return _model_equilibrium(model, om)
 
 
@@ -228,7 +228,7 @@ def _linear_guess(setup: _Setup, om: float) -> np.ndarray:
     """The linearised imbalance response about the static equilibrium, scaled (tau = 0)."""
     model, p = setup.model, setup.params
     q0 = _equilibrium(setup, om)
-    K = model.K.astype(complex)
+    K = model.stiffness(om).astype(complex)
     C = model.C + om * model.G
     for k, st in enumerate(model.stations):
         (jx, jy), (sx, sy) = p.jdof[k], p.sdof[k]

@@ -5,7 +5,8 @@ r"""Run-ups of finite-element rotors with nonlinear film stations (any number of
 
 .. math::
 
-    M q'' + (C + \phi' G) q' + K q = f_g + \sum_k B_k F_k + \sum_d f_d(t)
+    M q'' + (C + \phi' G) q' + (K + \phi' K_1 + \phi'^2 K_2) q = f_g + \sum_k B_k F_k
+        + \sum_d f_d(t)
 
 (:mod:`.structure_integrator` has the equations, the film forces F_k of the stations and the
 imbalances f_d) with the compiled Rosenbrock engine of :mod:`liquidrotor.integrate`, at the
@@ -19,9 +20,19 @@ the stations' journals physical).
 The result is an xarray Dataset indexed by ``station`` (the film stations' tags) and ``disk``
 (the disks' nodes): journal displacement ``x``, ``y`` (m), eccentricity ``eps`` and minimum film
 ``h_min`` per station on ``t``; disk displacements ``disk_x``, ``disk_y``; per rotor
-revolution the max and min of every station's eps and every disk's radius. The status is
-``completed``, ``contact`` (a journal reached its model's domain limit or ``eps_contact``),
-``film_limit`` (the steps collapsed with a film thinner than
+revolution the max and min of every station's eps and every disk's radius; and indexed by
+``ring`` (the liquid rings' names, :class:`~liquidrotor.structure.RingFilling`, on any node) the
+rings' displacements ``ring_x``, ``ring_y`` and their distance from their node ``ring_offset``.
+
+A liquid ring's stiffness changes with the speed, k_R + k_R2 Omega^2 and the circulatory
+Omega terms of its friction: the model carries the split K + Omega K_1 + Omega^2 K_2 of
+:meth:`~liquidrotor.structure.Structure.stiffness_terms` (:class:`RunupModel`; the ring's
+equations are in :mod:`.structure_integrator`), and the engine evaluates it at the prescribed
+Omega(t). Linear bearings (:class:`~liquidrotor.structure.BearingElement`) whose coefficients
+change with the speed are refused (as tables against the speed on a rotor with rings).
+
+The status is ``completed``, ``contact`` (a journal reached its model's domain limit or
+``eps_contact``), ``film_limit`` (the steps collapsed with a film thinner than
 :data:`~liquidrotor.analyses.runup.FILM_VALIDITY_FRACTION` of its clearance),
 ``step_size_collapse`` or ``interrupted`` (Ctrl-C between chunks keeps what was computed).
 """
@@ -89,6 +100,10 @@ class RunupModel:
         translation a unit of each moves.
     info : mapping, optional
         What the result's attributes say about the model (a reduction's summary).
+    K1, K2 : numpy.ndarray, optional
+        The stiffness per rad/s and per (rad/s)^2 of speed (the liquid rings' circulatory and
+        speed-dependent terms): the stiffness at Omega is K + Omega K1 + Omega^2 K2, and K is
+        its constant part (default zeros).
 
     Raises
     ------
@@ -119,10 +134,15 @@ class RunupModel:
     q0: np.ndarray | None = field(default=None)
     T: np.ndarray | None = field(default=None, repr=False)
     info: Mapping[str, object] = field(default_factory=dict)
+    K1: np.ndarray | None = field(default=None, repr=False)
+    K2: np.ndarray | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         n = np.asarray(self.M).shape[0]
-        for key in ("M", "C", "G", "K"):
+        for key in ("K1", "K2"):
+            if getattr(self, key) is None:
+                object.__setattr__(self, key, np.zeros((n, n)))
+        for key in ("M", "C", "G", "K", "K1", "K2"):
             a = np.array(getattr(self, key), dtype=float)
             if a.shape != (n, n) or not np.all(np.isfinite(a)):
                 raise ParameterError(f"RunupModel: {key} must be a finite {n} x {n} matrix, "
@@ -164,6 +184,30 @@ class RunupModel:
         """Number of coordinates."""
         return self.M.shape[0]
 
+    def stiffness(self, speed: float) -> np.ndarray:
+        """The stiffness at a speed, K + Omega K1 + Omega^2 K2.
+
+        Parameters
+        ----------
+        speed : float
+            Omega, rad/s.
+
+        Returns
+        -------
+        numpy.ndarray
+            n x n, N/m.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> m = RunupModel(np.eye(2), np.zeros((2, 2)), np.zeros((2, 2)), np.eye(2),
+        ...                np.zeros(2), (), {}, ("a", "b"), K2=np.eye(2))
+        >>> float(m.stiffness(3.0)[0, 0])
+        10.0
+        """
+        w = float(speed)
+        return self.K + w * self.K1 + w * w * self.K2
+
     @classmethod
     def from_structure(cls, structure: Structure, speed: float = 0.0, gravity: str = "across",
                        g: float = G_STANDARD) -> RunupModel:  # fmt: skip
@@ -189,15 +233,18 @@ class RunupModel:
         ParameterError
             For a bad gravity option.
         """
-        m = structure.matrices(float(speed))
+        w = float(speed)
+        m = structure.matrices(w)
         nodes = {}
         for d in structure.dofs:
             node, _, ax = d.rpartition(".")
             if ax == "x":
                 i = structure.dof_index(d)
                 nodes[node] = (i, i + 1)
-        return cls(m.M, m.C, m.G, m.K, gravity_load(structure, gravity, g), structure.films,
-                   nodes, structure.dofs)  # fmt: skip
+        K1, K2 = _ring_terms(structure)
+        return cls(m.M, m.C, m.G, m.K - w * K1 - w * w * K2,
+                   gravity_load(structure, gravity, g), structure.films, nodes, structure.dofs,
+                   K1=K1, K2=K2)  # fmt: skip
 
     @classmethod
     def from_reduced(cls, reduced: ReducedModel, structure: Structure | None = None,
@@ -278,8 +325,22 @@ class RunupModel:
             rep = dataclasses.replace(reduced, structure=lin).report(w)
             info.update({"reduction_report": rep.message,
                          "reduction_max_error": rep.max_error})  # fmt: skip
-        return cls(m.M, m.C, m.G, m.K, f_r, s.films, nodes, reduced.dofs, T=reduced.T,
-                   info=info)  # fmt: skip
+        K1, K2 = _ring_terms(s, reduced.T)
+        return cls(m.M, m.C, m.G, m.K - w * K1 - w * w * K2, f_r, s.films, nodes, reduced.dofs,
+                   T=reduced.T, info=info, K1=K1, K2=K2)  # fmt: skip
+
+
+def _ring_terms(structure: Structure, T: np.ndarray | None = None,
+                ) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """The liquid rings' K_1 and K_2 (:meth:`~liquidrotor.structure.Structure.stiffness_terms`),
+    projected T^T K T when T is given; zeros without rings (whatever the bearings)."""
+    if structure.rings:
+        _, K1, K2 = structure.stiffness_terms()
+        if T is not None:
+            K1, K2 = T.T @ K1 @ T, T.T @ K2 @ T  # ring dofs are boundary: exact
+        return K1, K2
+    n = structure.n_dof if T is None else T.shape[1]
+    return np.zeros((n, n)), np.zeros((n, n))
 
 
 def _model_equilibrium(model: RunupModel, omega: float) -> np.ndarray:
@@ -287,9 +348,10 @@ def _model_equilibrium(model: RunupModel, omega: float) -> np.ndarray:
     sel = _station_dofs(model)
     q = np.zeros(model.n)
     c_max = max(st.C for st in model.stations)
+    K = model.stiffness(omega)
     for _ in range(100):
-        R = model.K @ q - model.f_gravity
-        J = model.K.copy()
+        R = K @ q - model.f_gravity
+        J = K.copy()
         for k, st in enumerate(model.stations):
             (jx, jy), (sx, sy) = sel[k]
             d = q[[jx, jy]] - (q[[sx, sy]] if sx >= 0 else 0.0)
@@ -334,6 +396,7 @@ class _Setup:
     eps_stop: np.ndarray
     disks: tuple[str, ...]
     params: StructureRunupParams
+    rings: tuple = ()
 
 
 def runup_structure(
@@ -401,7 +464,9 @@ def runup_structure(
     -------
     xarray.Dataset
         On ``t`` x ``station``: ``x``, ``y`` (m), ``eps``, ``h_min`` (m); on ``t`` x ``disk``:
-        ``disk_x``, ``disk_y`` (m); ``f`` (Hz) and ``phi`` (rad) on ``t``; per ``revolution``:
+        ``disk_x``, ``disk_y`` (m); on ``t`` x ``ring``: ``ring_x``, ``ring_y``,
+        ``ring_offset`` (m) of the liquid rings (coordinate ``ring_node``: the node each sits
+        on); ``f`` (Hz) and ``phi`` (rad) on ``t``; per ``revolution``:
         ``eps_max``, ``eps_min`` (x ``station``), ``disk_max``, ``disk_min`` (m, x ``disk``),
         ``rev_t``, ``rev_f``. ``attrs["status"]`` and ``attrs["message"]`` say how it ended;
         ``attrs["reduction"]`` is ``"none"`` or the reduction's method, with (reduced) the
@@ -463,14 +528,19 @@ def _model_and_start(structure, model, reduction, state0, omega0, omega_max, imb
     equilibrium at the start speed, or None to find it on the model)."""
     if model is not None and reduction is not None:
         raise ParameterError("runup: give a model or a reduction, not both")
-    if model is None and structure.rings:
-        raise ParameterError(f"runup: ring {structure.rings[0].name!r}: a liquid ring's "
-                             "stiffness changes with speed (Omega and Omega^2 terms), which "
-                             "the structure run-up engine does not carry yet")  # fmt: skip
-    if model is None:
-        K0, K1 = structure.matrices(omega0), structure.matrices(omega_max)
-        if not (np.allclose(K1.K, K0.K, rtol=1e-12, atol=0.0)
-                and np.allclose(K1.C, K0.C, rtol=1e-12, atol=0.0)):  # fmt: skip
+    if model is None:  # the rings' Omega, Omega^2 terms are carried; bearings must be constant
+        for i, b in enumerate(structure.bearings if structure.rings else ()):
+            if b.is_table:
+                raise ParameterError(f"runup: bearings[{i}] ({b.tag}) has coefficients against "
+                                     "the speed, which a rotor with liquid rings cannot take "
+                                     "(model the bearing as a FilmBearingStation)")  # fmt: skip
+        m0, m1 = structure.matrices(omega0), structure.matrices(omega_max)
+        R1, R2 = _ring_terms(structure)
+        K0 = m0.K - omega0 * R1 - omega0**2 * R2
+        K1 = m1.K - omega_max * R1 - omega_max**2 * R2
+        tol = 1e-12 * max(float(np.abs(K0).max()), float(np.abs(m0.K).max()))
+        if not (np.allclose(K1, K0, rtol=1e-12, atol=tol)
+                and np.allclose(m1.C, m0.C, rtol=1e-12, atol=0.0)):  # fmt: skip
             raise ParameterError("runup: a linear bearing's coefficients change with speed; "
                                  "run-ups take constant BearingElement coefficients (model the "
                                  "bearing as a FilmBearingStation)")  # fmt: skip
@@ -560,7 +630,8 @@ def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup
         atol = opts.rtol * np.concatenate([scale, scale * max(omega_max, 1.0)])
     else:
         atol = np.broadcast_to(np.asarray(opts.atol, dtype=float), (2 * n,)).copy()
-    return _Setup(model, prof, opts, t_end, atol, omega_max, np.array(eps_stop), disks, params)
+    return _Setup(model, prof, opts, t_end, atol, omega_max, np.array(eps_stop), disks, params,
+                  _ring_dofs(structure, model))  # fmt: skip
 
 
 def structure_params(structure: Structure, model: RunupModel, breaks, coefs, eps_contact,
@@ -610,16 +681,46 @@ def structure_params(structure: Structure, model: RunupModel, breaks, coefs, eps
         raise ParameterError("runup: the mass matrix is not positive definite") from None
     Li = np.linalg.inv(L)
     minv = Li.T @ Li  # M^-1 from the Cholesky factor, once
+    # the rings' speed-dependent stiffness: only the columns it acts on (empty without rings)
+    kcol = np.flatnonzero(np.any(model.K1 != 0.0, axis=0) | np.any(model.K2 != 0.0, axis=0))
     params = StructureRunupParams(
-        breaks, coefs, minv, -minv @ model.K, -minv @ model.C, -minv @ model.G,
-        minv @ model.f_gravity, jdof, sdof, np.array(codes, dtype=np.int64), bdata,
-        np.array([st.scale for st in stations]), np.array([st.C for st in stations]),
-        np.array(eps_stop, dtype=float), family, idof,
-        np.array([im.me for im in imbs], dtype=float), np.array([im.phase for im in imbs],
-                                                                dtype=float),
-        ddof, np.empty((0, 0)),
+        breaks=breaks, coefs=coefs, minv=minv, aK=-minv @ model.K, aC=-minv @ model.C,
+        aG=-minv @ model.G, ag=minv @ model.f_gravity, kcol=kcol.astype(np.int64),
+        aK1=np.ascontiguousarray(-minv @ model.K1[:, kcol]),
+        aK2=np.ascontiguousarray(-minv @ model.K2[:, kcol]), jdof=jdof, sdof=sdof,
+        codes=np.array(codes, dtype=np.int64), bdata=bdata,
+        fscale=np.array([st.scale for st in stations], dtype=float),
+        clear=np.array([st.C for st in stations], dtype=float),
+        eps_stop=np.array(eps_stop, dtype=float), family=family, idof=idof,
+        ime=np.array([im.me for im in imbs], dtype=float),
+        iphase=np.array([im.phase for im in imbs], dtype=float), ddof=ddof,
+        nojac=np.empty((0, 0)),
     )  # fmt: skip
     return params, eps_stop, disks
+
+
+def _ring_dofs(structure: Structure, model: RunupModel) -> tuple:
+    """(name, node, (ring x, y), (node x, y)) of every liquid ring the model keeps."""
+    nd = model.node_dofs
+    return tuple((r.name, r.node, nd[r.name], nd[r.node]) for r in structure.rings
+                 if r.name in nd and r.node in nd)  # fmt: skip
+
+
+def _ring_variables(ds: xr.Dataset, rings: tuple, Y: np.ndarray) -> None:
+    """The liquid rings' displacements on ``t`` x ``ring`` (named by the rings' names)."""
+    names = [r[0] for r in rings]
+    ds.coords["ring"] = ("ring", names, {"long_name": "liquid ring"})
+    ds.coords["ring_node"] = ("ring", [r[1] for r in rings],
+                              {"long_name": "the node the ring sits on"})  # fmt: skip
+    rx = np.array([r[2][0] for r in rings], dtype=int)
+    ry = np.array([r[2][1] for r in rings], dtype=int)
+    hx = np.array([r[3][0] for r in rings], dtype=int)
+    hy = np.array([r[3][1] for r in rings], dtype=int)
+    tr = ("t", "ring")
+    ds["ring_x"] = (tr, Y[:, rx], {"units": "m", "long_name": "ring displacement x (down)"})
+    ds["ring_y"] = (tr, Y[:, ry], {"units": "m", "long_name": "ring displacement y"})
+    ds["ring_offset"] = (tr, np.hypot(Y[:, rx] - Y[:, hx], Y[:, ry] - Y[:, hy]),
+                         {"units": "m", "long_name": "ring centre's distance from its node"})
 
 
 def _given_state(setup: _Setup, state0) -> np.ndarray:
@@ -700,6 +801,7 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     ds["h_min"] = (ts, film * p.clear, {"units": "m", "long_name": "minimum film thickness"})
     ds["disk_x"] = (tk, Y[:, p.ddof[:, 0]], {"units": "m", "long_name": "disk displacement x"})
     ds["disk_y"] = (tk, Y[:, p.ddof[:, 1]], {"units": "m", "long_name": "disk displacement y"})
+    _ring_variables(ds, setup.rings, Y)
     env = obs.envelope
     e = slice(0, ig.close_envelope(env))
     ns = len(tags)

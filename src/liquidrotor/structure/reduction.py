@@ -32,6 +32,14 @@ assembles the bearings per speed directly on the reduced model, which is exactly
 projection of the full model's matrices at that speed. A nonlinear bearing force f(q_b, q_b')
 likewise reads and writes the physical boundary coordinates.
 
+Liquid rings (:class:`~liquidrotor.structure.RingFilling`) are boundary too, always: the ring's
+own two translations and the x, y of the node it sits on. Their coupling to the node is all
+speed-dependent or dissipative (k_R + k_R2 Omega^2, the circulatory Omega terms, the
+friction), so it stays out of the static blocks like a bearing's, and a ring dof in the interior
+would leave K_ii singular (a ring held by nothing once the bearings are left out); on the
+boundary its blocks are placed per speed on physical rows like a bearing's, exactly the
+projection, and a run-up reads the ring's displacement directly.
+
 What is exact: the static response to loads on boundary dofs (whatever N), and the boundary
 deflection under any static load (the reduced boundary stiffness is the exact Schur
 complement and the modal equations decouple in K); the interior deflection under a
@@ -201,7 +209,8 @@ class ReducedModel:
     boundary : tuple of str
         The boundary dofs, kept physical: the first ``len(boundary)`` reduced coordinates.
     nodes : tuple of str
-        The boundary nodes (bearing stations, their supports, and the named nodes).
+        The boundary nodes (bearing stations, their supports, and the named nodes), then the
+        liquid rings (their names) with the nodes they sit on.
     omega : numpy.ndarray
         The kept fixed-interface modes' natural frequencies, rad/s, ascending.
     cutoff : float
@@ -446,6 +455,9 @@ def _boundary_nodes(structure: Structure, nodes) -> tuple[str, ...]:
         want.add(b.node)
         if b.link is not None:
             want.add(b.link)
+    for r in structure.rings:  # the ring and its disk node: boundary (module docstring)
+        want.update((r.node, r.name))
+    known += [r.name for r in structure.rings]
     return tuple(nd for nd in known if nd in want)
 
 
@@ -497,7 +509,8 @@ def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_spe
         The full structure.
     nodes : sequence of str, optional
         Further boundary nodes (contact and liquid stations, forced or observed nodes); the
-        bearing stations and their supports are always boundary nodes.
+        bearing stations and their supports, and every liquid ring with its node, are always
+        boundary nodes.
     top_speed : float or pint.Quantity, optional
         The top speed of the analyses (plain numbers rad/s): the cut-off is ``factor`` times it.
     cutoff : float or pint.Quantity, optional
@@ -541,7 +554,7 @@ def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_spe
     if not isinstance(structure, Structure):
         raise ParameterError(f"reduce_structure: structure must be a Structure, "
                              f"got {type(structure).__name__}")  # fmt: skip
-    structure._refuse_lumped("reduce_structure")
+    structure._refuse_lumped("reduce_structure", allow=("rings",))
     if method not in _METHODS:
         raise ParameterError(f"reduce_structure: method must be one of {_METHODS}, "
                              f"got {method!r}")  # fmt: skip
