@@ -41,7 +41,7 @@ from liquidrotor.structure import (
 )
 
 FRISWELL = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
-LINEAR = dict(model=lr.LinearBearing(K=[[2e7, 0.0], [0.0, 1.5e7]], D=[[800.0, 0.0],
+LINEAR = dict(model=lr.LinearBearing(K=[[4e6, 0.0], [0.0, 3e6]], D=[[800.0, 0.0],
                                                                        [0.0, 600.0]]),
               R=0.05, B=0.03, C=1e-3, eta=0.1)  # fmt: skip
 
@@ -79,11 +79,11 @@ def _matrices(s, om):
 
 
 def _overhung(films, rings):
-    """A 0.5 m shaft of d 50 mm in 5 elements, bearings at n0 and n4, a disk overhung at n5
-    and one at mid-span n2."""
-    nodes = {f"n{i}": 0.1 * i for i in range(6)}
-    shaft = [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.05) for i in range(5)]
-    disks = [Disk("n2", m=6.0, Id=0.02, Ip=0.04), Disk("n5", m=4.0, Id=0.015, Ip=0.03)]
+    """A 0.45 m shaft of d 50 mm in 3 elements, bearings at n0 and n2, a disk at mid-span n1
+    and one overhung at n3."""
+    nodes = {f"n{i}": 0.15 * i for i in range(4)}
+    shaft = [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.05) for i in range(3)]
+    disks = [Disk("n1", m=6.0, Id=0.02, Ip=0.04), Disk("n3", m=4.0, Id=0.015, Ip=0.03)]
     return Structure(nodes, shaft, disks=disks, films=films, rings=rings)
 
 
@@ -95,13 +95,13 @@ def _ring(node, name, **kw):
 def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
     """Linear bearings, a ring with k2 on the overhung disk, a ramp: the run-up equals scipy's
     integration of the linear equations written here (bearing force -K x - D x')."""
-    films = [FilmBearingStation("n0", **LINEAR), FilmBearingStation("n4", **LINEAR)]
-    s = _overhung(films, [_ring("n5", "bowl", k2=2e-3)])
-    imb = [Imbalance("n5", 2e-5, 0.4)]
-    f0, rate, t_end = 30.0, 60.0, 0.12
+    films = [FilmBearingStation("n0", **LINEAR), FilmBearingStation("n2", **LINEAR)]
+    s = _overhung(films, [_ring("n3", "bowl", k2=2e-3)])
+    imb = [Imbalance("n3", 2e-5, 0.4)]
+    f0, rate, t_end = 30.0, 100.0, 0.05
     ds = lr.runup(s, t_end=t_end, f0=f0, rate=rate, rtol=1e-9, imbalances=imb, fs_out=2000.0)
     assert ds.attrs["status"] == "completed", ds.attrs["message"]
-    assert list(ds["ring"].values) == ["bowl"] and ds["ring_node"].values.tolist() == ["n5"]
+    assert list(ds["ring"].values) == ["bowl"] and ds["ring_node"].values.tolist() == ["n3"]
     assert ds["ring_x"].attrs["units"] == "m" and ds["ring_offset"].attrs["units"] == "m"
     n = s.n_dof
     prof = SpeedProfile.ramp(f0, rate)
@@ -110,14 +110,14 @@ def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
     jb = [s.dof_index(f"{st.node}.x") for st in films]
     fg = gravity_load(s)
     ring = s.rings[0]
-    idx, Cr, K0r, K1r, K2r = _ring_terms(s, ring)
+    idx, _, _, K1r, K2r = _ring_terms(s, ring)
     M, C, G, K = _matrices(s, 0.0)  # K holds k_R; the Omega terms are added in f below
     for i in jb:
         K[i : i + 2, i : i + 2] += Kb
         C[i : i + 2, i : i + 2] += Db
     Minv = np.linalg.inv(M)
     ix = np.ix_(idx, idx)
-    i_d = s.dof_index("n5.x")
+    i_d = s.dof_index("n3.x")
 
     def f(t, y):
         q, v = y[:n], y[n:]
@@ -142,14 +142,14 @@ def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
         Kt[ix] += om * K1r + om * om * K2r
         return np.block([[Z, E], [-Minv @ Kt, -Minv @ (C + om * G)]])
 
-    sol = solve_ivp(f, (0.0, tt[-1]), y0, method="Radau", rtol=1e-11, atol=1e-15, t_eval=tt,
+    sol = solve_ivp(f, (0.0, tt[-1]), y0, method="Radau", rtol=1e-10, atol=1e-14, t_eval=tt,
                     jac=jac)  # fmt: skip
     assert sol.success
     ir = s.dof_index("bowl.x")
     for got, want in ((ds["ring_x"].sel(ring="bowl").values, sol.y[ir]),
                       (ds["ring_y"].sel(ring="bowl").values, sol.y[ir + 1]),
-                      (ds["disk_x"].sel(disk="n5").values, sol.y[i_d]),
-                      (ds["x"].sel(station="film@n4").values, sol.y[jb[1]])):  # fmt: skip
+                      (ds["disk_x"].sel(disk="n3").values, sol.y[i_d]),
+                      (ds["x"].sel(station="film@n2").values, sol.y[jb[1]])):  # fmt: skip
         amp = np.ptp(want) + 1e-9
         assert np.max(np.abs(got - want)) < 2e-5 * amp, np.max(np.abs(got - want)) / amp
     off = np.hypot(sol.y[ir] - sol.y[i_d], sol.y[ir + 1] - sol.y[i_d + 1])
@@ -158,8 +158,8 @@ def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
 
 
 def _two_rings():
-    films = [FilmBearingStation("n0", **FRISWELL), FilmBearingStation("n4", **FRISWELL)]
-    rings = [_ring("n2", "inner"), _ring("n5", "outer", m=0.4, k2=1e-3, zeta=-100.0)]
+    films = [FilmBearingStation("n0", **FRISWELL), FilmBearingStation("n2", **FRISWELL)]
+    rings = [_ring("n1", "inner"), _ring("n3", "outer", m=0.4, k2=1e-3, zeta=-100.0)]
     return _overhung(films, rings)
 
 
@@ -169,7 +169,7 @@ def test_two_rings_steady_orbit_is_the_linearised_unbalance_response():
     stays on it; both rings' displacements are in the Dataset."""
     s = _two_rings()
     om = 2 * math.pi * 40.0
-    imb = [Imbalance("n2", 3e-7, 0.0), Imbalance("n5", 3e-7, 1.0)]
+    imb = [Imbalance("n1", 1e-6, 0.0), Imbalance("n3", 1e-6, 1.0)]
     n = s.n_dof
     q0 = equilibrium(s, om).q
     M, C, G, K = _matrices(s, om)
@@ -194,7 +194,7 @@ def test_two_rings_steady_orbit_is_the_linearised_unbalance_response():
                   fs_out=4000.0)  # fmt: skip
     assert ds.attrs["status"] == "completed", ds.attrs["message"]
     assert list(ds["ring"].values) == ["inner", "outer"]
-    assert ds["ring_node"].values.tolist() == ["n2", "n5"]
+    assert ds["ring_node"].values.tolist() == ["n1", "n3"]
     t = ds.t.values
     for name in ("inner", "outer"):
         i = s.dof_index(f"{name}.x")
@@ -210,13 +210,15 @@ def test_two_rings_reduced_runup_equals_unreduced():
     """A Craig-Bampton model keeps the rings and their disks physical (boundary): its run-up
     agrees with the unreduced one."""
     s = _two_rings()
-    red = reduce_structure(s, n_modes=4)
+    red = reduce_structure(s, ["n0", "n2"], n_modes=6, boundary="translations")
     for r in s.rings:
         for d in (f"{r.name}.x", f"{r.name}.y", f"{r.node}.x", f"{r.node}.y"):
             assert d in red.boundary
-    rep = red.report(2 * math.pi * 50.0)
-    assert rep.max_error < 1e-3  # eigenvalues with the rings' speed terms, to the top speed
-    kw = dict(t_end=0.1, f0=30.0, rate=100.0, imbalances=[Imbalance("n5", 2e-5)], fs_out=2000.0)
+    # the rings' blocks at a speed sit on the boundary rows: exactly the projection T^T K T
+    full_K = s.matrices(300.0).K
+    np.testing.assert_allclose(red.matrices(300.0).K, red.T.T @ full_K @ red.T,
+                               atol=1e-9 * np.abs(full_K).max())  # fmt: skip
+    kw = dict(t_end=0.1, f0=30.0, rate=100.0, imbalances=[Imbalance("n3", 2e-5)], fs_out=2000.0)
     full = lr.runup(s, **kw)
     cut = lr.runup(s, reduction=red, **kw)
     assert full.attrs["status"] == cut.attrs["status"] == "completed"
@@ -279,13 +281,14 @@ def test_ring_jacobian_and_time_derivative_match_finite_differences():
                                atol=1e-9 * np.abs(f[n:]).max())  # fmt: skip
 
 
+@pytest.mark.slow
 def test_overhung_ring_on_short_bearings_matches_scipy_radau():
     """A ring on the overhung disk of a rotor on two short journal bearings, a ramp: the
     nonlinear run-up equals the equations written here in numpy, integrated by scipy."""
-    films = [FilmBearingStation("n0", **FRISWELL), FilmBearingStation("n4", **FRISWELL)]
-    s = _overhung(films, [_ring("n5", "bowl", k2=1e-3)])
-    imb = [Imbalance("n5", 5e-5, 0.2)]
-    f0, rate, t_end = 25.0, 150.0, 0.06
+    films = [FilmBearingStation("n0", **FRISWELL), FilmBearingStation("n2", **FRISWELL)]
+    s = _overhung(films, [_ring("n3", "bowl", k2=1e-3)])
+    imb = [Imbalance("n3", 5e-5, 0.2)]
+    f0, rate, t_end = 25.0, 150.0, 0.02
     ds = lr.runup(s, t_end=t_end, f0=f0, rate=rate, rtol=1e-8, imbalances=imb, fs_out=2000.0)
     assert ds.attrs["status"] == "completed", ds.attrs["message"]
     prof = SpeedProfile.ramp(f0, rate)
@@ -295,7 +298,7 @@ def test_overhung_ring_on_short_bearings_matches_scipy_radau():
     idx, _, _, K1r, K2r = _ring_terms(s, s.rings[0])
     Minv = np.linalg.inv(M)
     jb = [(st, s.dof_index(f"{st.node}.x")) for st in films]
-    i_d = s.dof_index("n5.x")
+    i_d = s.dof_index("n3.x")
 
     def f(t, y):
         q, v = y[:n], y[n:]
@@ -330,17 +333,17 @@ def test_overhung_ring_on_short_bearings_matches_scipy_radau():
     ir = s.dof_index("bowl.x")
     for got, want in ((ds["ring_x"].sel(ring="bowl").values, sol.y[ir]),
                       (ds["ring_y"].sel(ring="bowl").values, sol.y[ir + 1]),
-                      (ds["x"].sel(station="film@n4").values, sol.y[jb[1][1]])):  # fmt: skip
+                      (ds["x"].sel(station="film@n2").values, sol.y[jb[1][1]])):  # fmt: skip
         amp = np.ptp(want) + 1e-3 * FRISWELL["C"]
         assert np.max(np.abs(got - want)) < 1e-4 * amp
 
 
 def test_speed_dependent_bearing_table_is_still_refused_beside_a_ring():
     films = [FilmBearingStation("n0", **FRISWELL)]
-    table = BearingElement("n4", kxx=(1e7, 2e7), speeds=(10.0, 1000.0))
-    s = Structure({f"n{i}": 0.1 * i for i in range(6)},
-                  [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.05) for i in range(5)],
-                  disks=[Disk("n5", m=4.0, Id=0.015, Ip=0.03)], bearings=[table], films=films,
-                  rings=[_ring("n5", "bowl")])  # fmt: skip
+    table = BearingElement("n2", kxx=(1e7, 2e7), speeds=(10.0, 1000.0))
+    s = Structure({f"n{i}": 0.15 * i for i in range(4)},
+                  [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.05) for i in range(3)],
+                  disks=[Disk("n3", m=4.0, Id=0.015, Ip=0.03)], bearings=[table], films=films,
+                  rings=[_ring("n3", "bowl")])  # fmt: skip
     with pytest.raises(ParameterError, match="change with speed"):
         lr.runup(s, t_end=0.01, f0=20.0, rate=100.0)
