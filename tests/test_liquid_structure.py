@@ -240,14 +240,3 @@ def test_the_drawing_shows_the_fillings():
     assert len(hatched) == 2  # the band above and below the axis
     assert math.isclose(hatched[0].get_width(), min(s.liquids[0].length, 0.2 * 0.8))
 
-
-def test_a_run_up_of_a_rotor_with_a_ring_says_the_engine_lacks_its_speed_terms():
-    """The ring's K(Omega) has Omega and Omega^2 terms; the engine takes constant matrices, so it
-    refuses the ring by name instead of freezing its stiffness at one speed."""
-    b = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
-    s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.05)],
-                  films=[lr.structure.FilmBearingStation("A", **b),
-                         lr.structure.FilmBearingStation("B", **b)],
-                  rings=[RingFilling("B", m=0.2, k=1e5, xi=1.0, zeta=0.5, R=0.03)])
-    with pytest.raises(lr.ParameterError, match=r"ring 'ring_B'.*changes with speed"):
-        lr.runup(s, f0=10.0, rate=1.0, t_end=0.1)

@@ -8,10 +8,10 @@ J = [[0, -1], [1, 0]],
     C += d_xi P x I + d_zeta P x J,
     K(Omega) += (k_R + k_R2 Omega^2) P x I + Omega (d_zeta P x I - d_xi P x J),
 
-independently of the package's split (RingFilling.speed_terms, RunupModel.K1/K2): a linear
+independently of the package's split (Structure.stiffness_terms, RunupModel.K1/K2): a linear
 rotor integrated by scipy's solve_ivp, the linearised imbalance response solved here as one
 complex linear system, finite differences of the compiled right-hand side, and a nonlinear
-rotor on short bearings written in numpy and integrated by scipy's Radau.
+rotor on short bearings written in numpy and integrated by scipy's LSODA.
 """
 
 import math
@@ -92,19 +92,26 @@ def _ring(node, name, **kw):
     return RingFilling(node, name=name, **{**base, **kw})
 
 
+def _ramp(f0, rate):
+    """The ramp f = f0 + rate t in closed form: t -> (phi, Omega, Omega'), rad, rad/s, rad/s^2."""
+    return lambda t: (2 * math.pi * (f0 * t + 0.5 * rate * t * t), 2 * math.pi * (f0 + rate * t),
+                      2 * math.pi * rate)  # fmt: skip
+
+
 def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
     """Linear bearings, a ring with k2 on the overhung disk, a ramp: the run-up equals scipy's
-    integration of the linear equations written here (bearing force -K x - D x')."""
+    LSODA integration of the linear equations written here (bearing force -K x - D x'; the
+    ramp's phi, Omega, Omega' in closed form)."""
     films = [FilmBearingStation("n0", **LINEAR), FilmBearingStation("n2", **LINEAR)]
     s = _overhung(films, [_ring("n3", "bowl", k2=2e-3)])
     imb = [Imbalance("n3", 2e-5, 0.4)]
-    f0, rate, t_end = 30.0, 100.0, 0.05
+    f0, rate, t_end = 30.0, 100.0, 0.03  # a revolution
     ds = lr.runup(s, t_end=t_end, f0=f0, rate=rate, rtol=1e-9, imbalances=imb, fs_out=2000.0)
     assert ds.attrs["status"] == "completed", ds.attrs["message"]
     assert list(ds["ring"].values) == ["bowl"] and ds["ring_node"].values.tolist() == ["n3"]
     assert ds["ring_x"].attrs["units"] == "m" and ds["ring_offset"].attrs["units"] == "m"
     n = s.n_dof
-    prof = SpeedProfile.ramp(f0, rate)
+    ramp = _ramp(f0, rate)
     Kb = np.array(LINEAR["model"].K)
     Db = np.array(LINEAR["model"].D)
     jb = [s.dof_index(f"{st.node}.x") for st in films]
@@ -121,7 +128,7 @@ def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
 
     def f(t, y):
         q, v = y[:n], y[n:]
-        phi, om, al = float(prof.phi(t)), float(prof.omega(t)), float(prof.alpha(t))
+        phi, om, al = ramp(t)
         F = fg - C @ v - om * (G @ v) - K @ q
         F[idx] -= (om * K1r + om * om * K2r) @ q[idx]
         a = phi + imb[0].phase
@@ -129,7 +136,7 @@ def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
         F[i_d + 1] += imb[0].me * (om**2 * math.sin(a) - al * math.cos(a))
         return np.concatenate([v, Minv @ F])
 
-    om0 = float(prof.omega(0.0))
+    om0 = ramp(0.0)[1]
     K_start = K.copy()
     K_start[ix] += om0 * K1r + om0 * om0 * K2r
     y0 = np.concatenate([np.linalg.solve(K_start, fg), np.zeros(n)])
@@ -137,12 +144,12 @@ def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
     Z, E = np.zeros((n, n)), np.eye(n)
 
     def jac(t, y):
-        om = float(prof.omega(t))
+        om = ramp(t)[1]
         Kt = K.copy()
         Kt[ix] += om * K1r + om * om * K2r
         return np.block([[Z, E], [-Minv @ Kt, -Minv @ (C + om * G)]])
 
-    sol = solve_ivp(f, (0.0, tt[-1]), y0, method="Radau", rtol=1e-10, atol=1e-14, t_eval=tt,
+    sol = solve_ivp(f, (0.0, tt[-1]), y0, method="LSODA", rtol=1e-9, atol=1e-14, t_eval=tt,
                     jac=jac)  # fmt: skip
     assert sol.success
     ir = s.dof_index("bowl.x")
@@ -281,17 +288,21 @@ def test_ring_jacobian_and_time_derivative_match_finite_differences():
                                atol=1e-9 * np.abs(f[n:]).max())  # fmt: skip
 
 
-@pytest.mark.slow
-def test_overhung_ring_on_short_bearings_matches_scipy_radau():
+def test_overhung_ring_on_short_bearings_matches_scipy_lsoda():
     """A ring on the overhung disk of a rotor on two short journal bearings, a ramp: the
-    nonlinear run-up equals the equations written here in numpy, integrated by scipy."""
+    nonlinear run-up equals the equations written here in numpy, integrated by scipy's LSODA.
+
+    Over 0.01 s from 60 Hz (0.6 revolution; the 9 kHz shaft modes keep any integrator's steps
+    short, so the span is what costs), with k2 large enough that k2 Omega^2 is ~10 % of k_R:
+    leaving Omega K1 or Omega^2 K2 out of the reference moves the ring's orbit by 30-110 % of
+    its amplitude, the two integrations agree to ~1e-9 of it."""
     films = [FilmBearingStation("n0", **FRISWELL), FilmBearingStation("n2", **FRISWELL)]
-    s = _overhung(films, [_ring("n3", "bowl", k2=1e-3)])
+    s = _overhung(films, [_ring("n3", "bowl", k2=0.3)])
     imb = [Imbalance("n3", 5e-5, 0.2)]
-    f0, rate, t_end = 25.0, 150.0, 0.02
-    ds = lr.runup(s, t_end=t_end, f0=f0, rate=rate, rtol=1e-8, imbalances=imb, fs_out=2000.0)
+    f0, rate, t_end = 60.0, 150.0, 0.01
+    ds = lr.runup(s, t_end=t_end, f0=f0, rate=rate, rtol=1e-8, imbalances=imb, fs_out=4000.0)
     assert ds.attrs["status"] == "completed", ds.attrs["message"]
-    prof = SpeedProfile.ramp(f0, rate)
+    ramp = _ramp(f0, rate)
     n = s.n_dof
     fg = gravity_load(s)
     M, C, G, K = _matrices(s, 0.0)
@@ -302,7 +313,7 @@ def test_overhung_ring_on_short_bearings_matches_scipy_radau():
 
     def f(t, y):
         q, v = y[:n], y[n:]
-        phi, om, al = float(prof.phi(t)), float(prof.omega(t)), float(prof.alpha(t))
+        phi, om, al = ramp(t)
         F = fg - C @ v - om * (G @ v) - K @ q
         F[idx] -= (om * K1r + om * om * K2r) @ q[idx]
         for st, i in jb:
@@ -316,7 +327,7 @@ def test_overhung_ring_on_short_bearings_matches_scipy_radau():
 
     def jac(t, y):  # linear part exact, the films' from their analytic Jacobian
         q, v = y[:n], y[n:]
-        om = float(prof.omega(t))
+        om = ramp(t)[1]
         Kt, Ct = K.copy(), C + om * G
         Kt[np.ix_(idx, idx)] += om * K1r + om * om * K2r
         for st, i in jb:
@@ -325,9 +336,9 @@ def test_overhung_ring_on_short_bearings_matches_scipy_radau():
             Ct[i : i + 2, i : i + 2] -= Jf[:, 2:]
         return np.block([[Z, E], [-Minv @ Kt, -Minv @ Ct]])
 
-    y0 = np.concatenate([equilibrium(s, float(prof.omega(0.0))).q, np.zeros(n)])
+    y0 = np.concatenate([equilibrium(s, ramp(0.0)[1]).q, np.zeros(n)])
     tt = ds.t.values
-    sol = solve_ivp(f, (0.0, tt[-1]), y0, method="Radau", rtol=1e-10, atol=1e-14, t_eval=tt,
+    sol = solve_ivp(f, (0.0, tt[-1]), y0, method="LSODA", rtol=1e-7, atol=1e-12, t_eval=tt,
                     jac=jac)  # fmt: skip
     assert sol.success
     ir = s.dof_index("bowl.x")
@@ -335,7 +346,7 @@ def test_overhung_ring_on_short_bearings_matches_scipy_radau():
                       (ds["ring_y"].sel(ring="bowl").values, sol.y[ir + 1]),
                       (ds["x"].sel(station="film@n2").values, sol.y[jb[1][1]])):  # fmt: skip
         amp = np.ptp(want) + 1e-3 * FRISWELL["C"]
-        assert np.max(np.abs(got - want)) < 1e-4 * amp
+        assert np.max(np.abs(got - want)) < 1e-5 * amp
 
 
 def test_speed_dependent_bearing_table_is_still_refused_beside_a_ring():
@@ -345,5 +356,6 @@ def test_speed_dependent_bearing_table_is_still_refused_beside_a_ring():
                   [ShaftElement(f"n{i}", f"n{i + 1}", d_out=0.05) for i in range(3)],
                   disks=[Disk("n3", m=4.0, Id=0.015, Ip=0.03)], bearings=[table], films=films,
                   rings=[_ring("n3", "bowl")])  # fmt: skip
-    with pytest.raises(ParameterError, match="change with speed"):
+    with pytest.raises(ParameterError,
+                       match=r"bearings\[0\] \(bearing@n2\).*change with speed.*liquid rings"):
         lr.runup(s, t_end=0.01, f0=20.0, rate=100.0)

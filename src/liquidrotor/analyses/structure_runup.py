@@ -531,9 +531,11 @@ def _model_and_start(structure, model, reduction, state0, omega0, omega_max, imb
     if model is None:  # the rings' Omega, Omega^2 terms are carried; bearings must be constant
         for i, b in enumerate(structure.bearings if structure.rings else ()):
             if b.is_table:
-                raise ParameterError(f"runup: bearings[{i}] ({b.tag}) has coefficients against "
-                                     "the speed, which a rotor with liquid rings cannot take "
-                                     "(model the bearing as a FilmBearingStation)")  # fmt: skip
+                raise ParameterError(f"runup: bearings[{i}] ({b.tag}): its coefficients "
+                                     "change with speed (a table), which a run-up with liquid "
+                                     "rings cannot take (their stiffness is carried as a "
+                                     "polynomial in the speed; model the bearing as a "
+                                     "FilmBearingStation)")  # fmt: skip
         m0, m1 = structure.matrices(omega0), structure.matrices(omega_max)
         R1, R2 = _ring_terms(structure)
         K0 = m0.K - omega0 * R1 - omega0**2 * R2
