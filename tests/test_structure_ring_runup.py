@@ -16,7 +16,6 @@ rotor on short bearings written in numpy and integrated by scipy's LSODA.
 
 import math
 
-import numba as nb
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -25,7 +24,6 @@ import liquidrotor as lr
 from liquidrotor.analyses.runup import RunupOptions
 from liquidrotor.analyses.structure_runup import RunupModel, _setup
 from liquidrotor.errors import ParameterError
-from liquidrotor.integrate import problem as pb
 from liquidrotor.model.profiles import SpeedProfile
 from liquidrotor.structure import (
     BearingElement,
@@ -39,6 +37,7 @@ from liquidrotor.structure import (
     gravity_load,
     reduce_structure,
 )
+from structure_checks import check_jacobian_and_time_derivative
 
 FRISWELL = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
 LINEAR = dict(model=lr.LinearBearing(K=[[4e6, 0.0], [0.0, 3e6]], D=[[800.0, 0.0],
@@ -98,6 +97,46 @@ def _ramp(f0, rate):
                       2 * math.pi * rate)  # fmt: skip
 
 
+def _reference(s, ramp, imb, K, C, films=()):
+    """y' and its Jacobian of the equations written here, at the ramp's speed: M, G and the
+    ring's Omega terms from the paper's formulae (:func:`_matrices`, :func:`_ring_terms`), the
+    constant stiffness K (with k_R) and damping C given, the nonlinear force of each
+    (station, x dof) in ``films`` and its analytic Jacobian, one imbalance ``imb``."""
+    n = s.n_dof
+    M, _, G, _ = _matrices(s, 0.0)
+    Minv = np.linalg.inv(M)
+    fg = gravity_load(s)
+    idx, _, _, K1r, K2r = _ring_terms(s, s.rings[0])
+    ix = np.ix_(idx, idx)
+    i_d = s.dof_index(f"{imb.node}.x")
+    Z, E = np.zeros((n, n)), np.eye(n)
+
+    def f(t, y):
+        q, v = y[:n], y[n:]
+        phi, om, al = ramp(t)
+        F = fg - C @ v - om * (G @ v) - K @ q
+        F[idx] -= (om * K1r + om * om * K2r) @ q[idx]
+        for st, i in films:
+            F[i : i + 2] += st.force(q[i], q[i + 1], v[i], v[i + 1], speed=om)
+        a = phi + imb.phase
+        F[i_d] += imb.me * (om**2 * math.cos(a) + al * math.sin(a))
+        F[i_d + 1] += imb.me * (om**2 * math.sin(a) - al * math.cos(a))
+        return np.concatenate([v, Minv @ F])
+
+    def jac(t, y):
+        q, v = y[:n], y[n:]
+        om = ramp(t)[1]
+        Kt, Ct = K.copy(), C + om * G
+        Kt[ix] += om * K1r + om * om * K2r
+        for st, i in films:
+            Jf = st.jacobian(q[i], q[i + 1], v[i], v[i + 1], speed=om)
+            Kt[i : i + 2, i : i + 2] -= Jf[:, :2]
+            Ct[i : i + 2, i : i + 2] -= Jf[:, 2:]
+        return np.block([[Z, E], [-Minv @ Kt, -Minv @ Ct]])
+
+    return f, jac
+
+
 def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
     """Linear bearings, a ring with k2 on the overhung disk, a ramp: the run-up equals scipy's
     LSODA integration of the linear equations written here (bearing force -K x - D x'; the
@@ -112,47 +151,22 @@ def test_linear_rotor_with_a_ring_runup_matches_solve_ivp():
     assert ds["ring_x"].attrs["units"] == "m" and ds["ring_offset"].attrs["units"] == "m"
     n = s.n_dof
     ramp = _ramp(f0, rate)
-    Kb = np.array(LINEAR["model"].K)
-    Db = np.array(LINEAR["model"].D)
     jb = [s.dof_index(f"{st.node}.x") for st in films]
-    fg = gravity_load(s)
-    ring = s.rings[0]
-    idx, _, _, K1r, K2r = _ring_terms(s, ring)
-    M, C, G, K = _matrices(s, 0.0)  # K holds k_R; the Omega terms are added in f below
+    _, C, _, K = _matrices(s, 0.0)  # K holds k_R; the Omega terms are added in the reference
     for i in jb:
-        K[i : i + 2, i : i + 2] += Kb
-        C[i : i + 2, i : i + 2] += Db
-    Minv = np.linalg.inv(M)
-    ix = np.ix_(idx, idx)
-    i_d = s.dof_index("n3.x")
-
-    def f(t, y):
-        q, v = y[:n], y[n:]
-        phi, om, al = ramp(t)
-        F = fg - C @ v - om * (G @ v) - K @ q
-        F[idx] -= (om * K1r + om * om * K2r) @ q[idx]
-        a = phi + imb[0].phase
-        F[i_d] += imb[0].me * (om**2 * math.cos(a) + al * math.sin(a))
-        F[i_d + 1] += imb[0].me * (om**2 * math.sin(a) - al * math.cos(a))
-        return np.concatenate([v, Minv @ F])
-
+        K[i : i + 2, i : i + 2] += np.array(LINEAR["model"].K)
+        C[i : i + 2, i : i + 2] += np.array(LINEAR["model"].D)
+    f, jac = _reference(s, ramp, imb[0], K, C)
+    idx, _, _, K1r, K2r = _ring_terms(s, s.rings[0])
     om0 = ramp(0.0)[1]
     K_start = K.copy()
-    K_start[ix] += om0 * K1r + om0 * om0 * K2r
-    y0 = np.concatenate([np.linalg.solve(K_start, fg), np.zeros(n)])
+    K_start[np.ix_(idx, idx)] += om0 * K1r + om0 * om0 * K2r
+    y0 = np.concatenate([np.linalg.solve(K_start, gravity_load(s)), np.zeros(n)])
     tt = ds.t.values
-    Z, E = np.zeros((n, n)), np.eye(n)
-
-    def jac(t, y):
-        om = ramp(t)[1]
-        Kt = K.copy()
-        Kt[ix] += om * K1r + om * om * K2r
-        return np.block([[Z, E], [-Minv @ Kt, -Minv @ (C + om * G)]])
-
     sol = solve_ivp(f, (0.0, tt[-1]), y0, method="LSODA", rtol=1e-9, atol=1e-14, t_eval=tt,
                     jac=jac)  # fmt: skip
     assert sol.success
-    ir = s.dof_index("bowl.x")
+    ir, i_d = s.dof_index("bowl.x"), s.dof_index("n3.x")
     for got, want in ((ds["ring_x"].sel(ring="bowl").values, sol.y[ir]),
                       (ds["ring_y"].sel(ring="bowl").values, sol.y[ir + 1]),
                       (ds["disk_x"].sel(disk="n3").values, sol.y[i_d]),
@@ -234,16 +248,6 @@ def test_two_rings_reduced_runup_equals_unreduced():
         assert np.max(np.abs(a - b)) < 1e-3 * np.abs(a).max(), var
 
 
-@nb.njit
-def _rhs(p, t, y, out):
-    return pb.rhs(p, t, y, out)
-
-
-@nb.njit
-def _rhs_jac_dt(p, t, y, f, J, dT):
-    return pb.rhs_jac_dt(p, t, y, f, J, dT)
-
-
 def test_ring_jacobian_and_time_derivative_match_finite_differences():
     s = _two_rings()
     prof = SpeedProfile.ramp(30.0, 400.0)
@@ -257,25 +261,7 @@ def test_ring_jacobian_and_time_derivative_match_finite_differences():
         i = s.dof_index(f"{st.node}.x")
         z[i], z[i + 1] = 3e-5, 2e-5
     t = 0.21
-    f, J, dT = np.zeros(2 * n), np.zeros((2 * n, 2 * n)), np.zeros(2 * n)
-    assert _rhs_jac_dt(p, t, z, f, J, dT) == 0
-    Jfd = np.zeros_like(J)
-    for j in range(2 * n):
-        h = 1e-7 * max(abs(z[j]), 1e-6)
-        zp, zm = z.copy(), z.copy()
-        zp[j] += h
-        zm[j] -= h
-        fp, fm = np.zeros(2 * n), np.zeros(2 * n)
-        _rhs(p, t, zp, fp)
-        _rhs(p, t, zm, fm)
-        Jfd[:, j] = (fp - fm) / (2 * h)
-    scale = np.abs(J).max(axis=1, keepdims=True) + 1e-300
-    assert np.max(np.abs(J - Jfd) / scale) < 1e-6
-    h = 1e-6
-    fp, fm = np.zeros(2 * n), np.zeros(2 * n)
-    _rhs(p, t + h, z, fp)
-    _rhs(p, t - h, z, fm)
-    np.testing.assert_allclose(dT, (fp - fm) / (2 * h), rtol=1e-5, atol=1e-6 * np.abs(dT).max())
+    f = check_jacobian_and_time_derivative(p, t, z)
     # the rings' stiffness at the speed: the right-hand side is M^-1 of the terms above
     om = float(prof.omega(t))
     M, C, G, K = _matrices(s, om)
@@ -304,38 +290,9 @@ def test_overhung_ring_on_short_bearings_matches_scipy_lsoda():
     assert ds.attrs["status"] == "completed", ds.attrs["message"]
     ramp = _ramp(f0, rate)
     n = s.n_dof
-    fg = gravity_load(s)
-    M, C, G, K = _matrices(s, 0.0)
-    idx, _, _, K1r, K2r = _ring_terms(s, s.rings[0])
-    Minv = np.linalg.inv(M)
+    _, C, _, K = _matrices(s, 0.0)
     jb = [(st, s.dof_index(f"{st.node}.x")) for st in films]
-    i_d = s.dof_index("n3.x")
-
-    def f(t, y):
-        q, v = y[:n], y[n:]
-        phi, om, al = ramp(t)
-        F = fg - C @ v - om * (G @ v) - K @ q
-        F[idx] -= (om * K1r + om * om * K2r) @ q[idx]
-        for st, i in jb:
-            F[i : i + 2] += st.force(q[i], q[i + 1], v[i], v[i + 1], speed=om)
-        a = phi + imb[0].phase
-        F[i_d] += imb[0].me * (om**2 * math.cos(a) + al * math.sin(a))
-        F[i_d + 1] += imb[0].me * (om**2 * math.sin(a) - al * math.cos(a))
-        return np.concatenate([v, Minv @ F])
-
-    Z, E = np.zeros((n, n)), np.eye(n)
-
-    def jac(t, y):  # linear part exact, the films' from their analytic Jacobian
-        q, v = y[:n], y[n:]
-        om = ramp(t)[1]
-        Kt, Ct = K.copy(), C + om * G
-        Kt[np.ix_(idx, idx)] += om * K1r + om * om * K2r
-        for st, i in jb:
-            Jf = st.jacobian(q[i], q[i + 1], v[i], v[i + 1], speed=om)
-            Kt[i : i + 2, i : i + 2] -= Jf[:, :2]
-            Ct[i : i + 2, i : i + 2] -= Jf[:, 2:]
-        return np.block([[Z, E], [-Minv @ Kt, -Minv @ Ct]])
-
+    f, jac = _reference(s, ramp, imb[0], K, C, jb)
     y0 = np.concatenate([equilibrium(s, ramp(0.0)[1]).q, np.zeros(n)])
     tt = ds.t.values
     sol = solve_ivp(f, (0.0, tt[-1]), y0, method="LSODA", rtol=1e-7, atol=1e-12, t_eval=tt,

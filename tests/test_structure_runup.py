@@ -9,7 +9,6 @@ of the simulated journal motion.
 
 import math
 
-import numba as nb
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -19,7 +18,6 @@ from liquidrotor.analyses.runup import RunupOptions
 from liquidrotor.analyses.structure_integrator import StructureRunupParams
 from liquidrotor.analyses.structure_runup import RunupModel, _setup
 from liquidrotor.errors import ParameterError
-from liquidrotor.integrate import problem as pb
 from liquidrotor.integrate.driver import engine_for
 from liquidrotor.model.profiles import SpeedProfile
 from liquidrotor.structure import (
@@ -33,6 +31,7 @@ from liquidrotor.structure import (
     gravity_load,
     stability_margin,
 )
+from structure_checks import check_jacobian_and_time_derivative
 
 FRISWELL = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
 
@@ -53,16 +52,6 @@ def _whirl_rotor():
                             FilmBearingStation("B", **FRISWELL)])  # fmt: skip
 
 
-@nb.njit
-def _rhs(p, t, y, out):
-    return pb.rhs(p, t, y, out)
-
-
-@nb.njit
-def _rhs_jac_dt(p, t, y, f, J, dT):
-    return pb.rhs_jac_dt(p, t, y, f, J, dT)
-
-
 def _params(s, prof, imbalances):
     model = RunupModel.from_structure(s, float(prof.omega(0.0)))
     return _setup(s, model, prof, RunupOptions(), 1.0, float(prof.omega(1.0)), imbalances)
@@ -80,31 +69,7 @@ def test_jacobian_and_time_derivative_match_finite_differences():
     for i in jx:  # journals at eps ~ 0.5, moving
         q[i], q[i + 1] = 4e-5, 3e-5
     z = np.concatenate([q, rng.normal(size=n) * 1e-3])
-    t = 0.37
-    f = np.zeros(2 * n)
-    J = np.zeros((2 * n, 2 * n))
-    dT = np.zeros(2 * n)
-    assert _rhs_jac_dt(p, t, z, f, J, dT) == 0
-    f1 = np.zeros(2 * n)
-    assert _rhs(p, t, z, f1) == 0
-    np.testing.assert_allclose(f1, f, rtol=1e-13, atol=1e-12 * np.abs(f).max())
-    Jfd = np.zeros_like(J)
-    for j in range(2 * n):
-        h = 1e-7 * max(abs(z[j]), 1e-6)
-        zp, zm = z.copy(), z.copy()
-        zp[j] += h
-        zm[j] -= h
-        fp, fm = np.zeros(2 * n), np.zeros(2 * n)
-        _rhs(p, t, zp, fp)
-        _rhs(p, t, zm, fm)
-        Jfd[:, j] = (fp - fm) / (2 * h)
-    scale = np.abs(J).max(axis=1, keepdims=True) + 1e-300
-    assert np.max(np.abs(J - Jfd) / scale) < 1e-6
-    h = 1e-6
-    fp, fm = np.zeros(2 * n), np.zeros(2 * n)
-    _rhs(p, t + h, z, fp)
-    _rhs(p, t - h, z, fm)
-    np.testing.assert_allclose(dT, (fp - fm) / (2 * h), rtol=1e-5, atol=1e-6 * np.abs(dT).max())
+    check_jacobian_and_time_derivative(p, 0.37, z)
 
 
 def _reference(s, prof, imbalances, y0, t_eval):
