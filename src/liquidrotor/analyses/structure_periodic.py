@@ -157,7 +157,10 @@ def _forced_model(structure, reduction, imbs, gravity, g, w0, w1) -> RunupModel:
                                  "stiffness changes with the speed): give the structure")
     if reduction is not None or not structure.rings:  # state0 (): no equilibrium solved
         return _model_and_start(structure, None, reduction, (), w0, w1, imbs, gravity, g)[0]
-    return RunupModel.from_structure(structure, w0, gravity, g)
+    model = RunupModel.from_structure(structure, w0, gravity, g)
+    # the whole stiffness is taken again at every speed (_args_at), so the record carries no
+    # K1, K2 of the rings (the run-up's split): K at w0, as the guess has always used
+    return dataclasses.replace(model, K=structure.matrices(w0).K, K1=None, K2=None)
 
 
 def _setup(rotor, imbalances, gravity, g, reduction, f_lo, f_hi, *, lscale=None,
