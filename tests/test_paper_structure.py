@@ -199,8 +199,8 @@ def test_a_dimensionless_rotor_gets_its_structure_in_table_1_units(paper):
     assert K[4, 5] == pytest.approx(3.0 * q.d_xi, rel=1e-15)  # circulatory: F_x = -d_xi w y
     assert s.films[0].scale == pytest.approx(q.sigma, rel=1e-15)  # film force S_m f
     linear = q.replace(bearing=lr.LinearBearing(K=[[4.0, 0], [0, 4.0]], units="dimensionless"))
-    with pytest.raises(ParameterError, match="Dimensionless rotor on a linear bearing"):
-        structure_of(linear)
+    st = structure_of(linear).films[0]  # Table 1's coefficients are the structure's own
+    assert st.force(0.25, 0.0, speed=3.0) == pytest.approx((-1.0, 0.0), rel=1e-15)  # -K x
     assert lr.matrices(linear).K0[2, 2] == q.k_D + q.k_R  # its matrices need no film
     with pytest.raises(ParameterError, match="Dimensional or Dimensionless"):
         structure_of("rotor")

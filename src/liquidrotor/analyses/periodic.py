@@ -64,8 +64,9 @@ def paper_setup(p: Dimensionless, rho: float | None = None):
     Raises
     ------
     ParameterError
-        For a bearing model with coefficients of its own (linear, contact), which has no film
-        geometry in Table 1's units.
+        For a bearing model with coefficients of its own that cannot be carried in Table 1's
+        units (:func:`~liquidrotor.model.paper_structure.structure_of`; linear and contact
+        bearings are carried).
 
     Examples
     --------

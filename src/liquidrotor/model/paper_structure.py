@@ -32,8 +32,13 @@ those of eqs. (16)-(18). Its ring has the unit contact line (R = 1/(2 pi), L = 1
 and zeta are d_xi and d_zeta themselves; the ring's radius and inertia do not enter the
 translations. Its film station has R = C = 1 and B = B/R (0.5 for a short bearing, whose
 force does not depend on it) with eta = 2 sigma / B^3, so that the station's force scale is
-sigma and its force S_m f; a model with coefficients of its own (linear, contact) has them in
-Table 1's units already and no geometry to carry (:func:`structure_of` refuses it there).
+sigma and its force S_m f. A model with coefficients of its own (linear, contact) has them in
+Table 1's units already (``units="dimensionless"``), which are the coherent units of this
+structure: the station takes them as its own (a linear bearing's force is -(K x + D x') in
+m g, as the paper's Laval kernel had it), and a wall's R_B / C is the
+station's R (C = 1, B = (B/R) R and eta = 2 sigma / (R B^3), so the force scale stays sigma)
+for the journal's surface speed R_B omega in the friction law. A model with coefficients of
+its own and no unit system to declare is refused by name.
 :func:`~liquidrotor.model.matrices.matrices` takes the paper's M, D, G, K0, K1, K2 from this
 structure (:meth:`~liquidrotor.structure.Structure.matrices` and
 :meth:`~liquidrotor.structure.Structure.stiffness_terms`): the paper's rotor has no assembly of
@@ -42,8 +47,10 @@ its own.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
+from ..bearings.base import BearingModel
 from ..errors import ParameterError
 from ..structure import Damper, Disk, FilmBearingStation, PointMass, RingFilling, Spring, Structure
 from .parameters import Dimensional, Dimensionless
@@ -76,7 +83,8 @@ def structure_of(rotor: Dimensional | Dimensionless) -> Structure:
     ------
     ParameterError
         For anything that is not a rotor, or a Dimensionless rotor on a bearing model with
-        coefficients of its own (linear, contact: no geometry in Table 1's units).
+        coefficients of its own that are not declared in Table 1's units
+        (``units="dimensionless"``).
 
     Examples
     --------
@@ -113,7 +121,8 @@ def _structure(rotor: Dimensional | Dimensionless, film: bool) -> Structure:
         rings = (RingFilling("disk", name="ring", k2=rotor.k_R2 or 0.0, **ring),)
     films = ()
     if station is not None:
-        films = (FilmBearingStation("journal", rotor.bearing, tag="bearing", **station),)
+        station.setdefault("model", rotor.bearing)
+        films = (FilmBearingStation("journal", tag="bearing", **station),)
     return Structure(
         {"journal": 0.0, "disk": 0.5},
         (),
@@ -128,12 +137,30 @@ def _structure(rotor: Dimensional | Dimensionless, film: bool) -> Structure:
 
 
 def _table1_station(q: Dimensionless) -> dict:
-    """R, B, C, eta of the film station in Table 1's units: force scale sigma (module doc)."""
-    b = q.bearing
-    if b.dimensional_parameters:
+    """Model, R, B, C, eta of the film station in Table 1's units: force scale sigma (module
+    doc); a wall's R / C is the station's R (C = 1) for the journal's surface speed."""
+    model = _in_structure_units(q.bearing)
+    roc = getattr(model, "R_over_C", None) or 1.0
+    film = getattr(model, "film", None)
+    b_r = getattr(model, "B_over_R", None) or getattr(film, "B_over_R", None) or 0.5
+    B = b_r * roc
+    return dict(model=model, R=roc, B=B, C=1.0, eta=2.0 * q.sigma / (roc * B**3))
+
+
+def _in_structure_units(b: BearingModel) -> BearingModel:
+    """A Dimensionless rotor's bearing in its structure's units (mass m, length C, time
+    sqrt(C/g)): a model whose coefficients are in Table 1's units (``units="dimensionless"``)
+    has them in that structure's coherent units, which a station reads as its own ("SI");
+    wrapped models (a wall's film) likewise. A model with coefficients of its own but no unit
+    system to declare cannot be carried and is refused by name."""
+    if not b.dimensional_parameters:
+        return b
+    if getattr(b, "units", None) != "dimensionless" or not dataclasses.is_dataclass(b):
         raise ParameterError(
-            f"structure_of: a Dimensionless rotor on a {b.model} bearing (coefficients of its "
-            "own) has no film geometry in Table 1's units; give the Dimensional rotor"
+            f"structure_of: the {b.model} bearing ({type(b).__name__}) of a Dimensionless "
+            "rotor has coefficients of its own without units='dimensionless': they cannot be "
+            "carried into the structure in Table 1's units; give the Dimensional rotor"
         )
-    B = getattr(b, "B_over_R", None) or 0.5
-    return dict(R=1.0, B=B, C=1.0, eta=2.0 * q.sigma / B**3)
+    inner = {f.name: _in_structure_units(getattr(b, f.name)) for f in dataclasses.fields(b)
+             if isinstance(getattr(b, f.name), BearingModel)}  # fmt: skip
+    return dataclasses.replace(b, units="SI", **inner)
