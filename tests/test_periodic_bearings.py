@@ -67,6 +67,12 @@ def test_contact_bearing_off_the_wall_is_the_plain_film():
         np.testing.assert_allclose(orb.z0, plain.z0, rtol=0, atol=1e-12)
         np.testing.assert_allclose(np.sort_complex(orb.multipliers),
                                    np.sort_complex(plain.multipliers), atol=1e-10)  # fmt: skip
+    # a branch in a Table 1 group (the codim-2 problems' setups): the film's branch too
+    plain, walled = (lr.continue_periodic(r, 4.0, 5.0, parameter="sigma", omega_bar=2.5,
+                                          ds_max=0.25) for r in (empty, walled))  # fmt: skip
+    assert walled.status == plain.status == "completed"
+    np.testing.assert_allclose(walled.param, plain.param, rtol=1e-12)
+    np.testing.assert_allclose(walled.max_eps, plain.max_eps, rtol=1e-12)
 
 
 def test_contact_bearing_on_the_wall_converges():
@@ -105,7 +111,7 @@ class _UnitlessSpring(BearingModel):
 
 def test_a_bearing_that_cannot_be_carried_is_refused_by_name():
     q = presets.paper().variant("empty").to_dimensionless().replace(bearing=_UnitlessSpring())
-    with pytest.raises(ParameterError, match="test_unitless_spring bearing"):
+    with pytest.raises(ParameterError, match="test_unitless_spring bearing.*without units="):
         lr.find_periodic_orbit(q, 2.0)
-    with pytest.raises(ParameterError, match="test_unitless_spring bearing"):
+    with pytest.raises(ParameterError, match="test_unitless_spring bearing.*without units="):
         lr.continue_periodic(q, 2.0, 3.0)
