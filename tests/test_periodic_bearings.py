@@ -111,7 +111,7 @@ class _UnitlessSpring(BearingModel):
 
 def test_a_bearing_that_cannot_be_carried_is_refused_by_name():
     q = presets.paper().variant("empty").to_dimensionless().replace(bearing=_UnitlessSpring())
-    with pytest.raises(ParameterError, match="test_unitless_spring bearing.*without units="):
+    with pytest.raises(ParameterError, match=r"test_unitless_spring bearing.*without units="):
         lr.find_periodic_orbit(q, 2.0)
-    with pytest.raises(ParameterError, match="test_unitless_spring bearing.*without units="):
+    with pytest.raises(ParameterError, match=r"test_unitless_spring bearing.*without units="):
         lr.continue_periodic(q, 2.0, 3.0)
