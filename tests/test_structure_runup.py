@@ -73,7 +73,8 @@ def test_jacobian_and_time_derivative_match_finite_differences():
 
 
 def _reference(s, prof, imbalances, y0, t_eval):
-    """The same equations in numpy, integrated by scipy's Radau at rtol 1e-10."""
+    """The same equations in numpy, integrated by scipy's LSODA at rtol 1e-10 (its Radau took
+    ~2 min here for the same check)."""
     m = s.matrices(0.0)
     Minv = np.linalg.inv(m.M)
     fg = gravity_load(s)
@@ -93,13 +94,13 @@ def _reference(s, prof, imbalances, y0, t_eval):
             F[i + 1] += im.me * (om**2 * math.sin(a) - al * math.cos(a))
         return np.concatenate([v, Minv @ F])
 
-    sol = solve_ivp(f, (0.0, t_eval[-1]), y0, method="Radau", rtol=1e-10,
+    sol = solve_ivp(f, (0.0, t_eval[-1]), y0, method="LSODA", rtol=1e-10,
                     atol=1e-14, t_eval=t_eval)  # fmt: skip
     assert sol.success
     return sol.y
 
 
-def test_short_runup_agrees_with_scipy_radau_on_the_same_equations():
+def test_short_runup_agrees_with_scipy_on_the_same_equations():
     s = _fe_rotor(2)
     imb = [Imbalance("n1", 2e-4, 0.7)]
     ds = lr.runup(s, t_end=0.08, f0=25.0, rate=100.0, rtol=1e-8, imbalances=imb, fs_out=2000.0)
