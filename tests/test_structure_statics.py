@@ -148,6 +148,29 @@ def test_vertical_rotor_is_unloaded_and_whirls_at_half_speed():
     assert sm.to_dataset().attrs["status"] == "unstable"
 
 
+def test_a_vertical_rotor_file_is_vertical_in_every_analysis_without_a_gravity_argument(
+        tmp_path):  # fmt: skip
+    """``gravity = "along"`` in the rotor (its file) holds where no ``gravity=`` is given: the
+    journals are centred (no lateral load) and a centred short-bearing journal whirls at half
+    the speed from the lowest speed on (the linearised film's closed form: K_xy / C_xx =
+    Omega / 2 at eps = 0); an explicit argument still wins."""
+    s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.1)],
+                  films=[FilmBearingStation("A", **FRISWELL), FilmBearingStation("B", **FRISWELL)],
+                  gravity="along")  # fmt: skip
+    path = tmp_path / "vertical.toml"
+    lr.save_rotor(s, path)
+    s = lr.load_rotor(path)
+    assert s.gravity == "along"
+    eq = equilibrium(s, 100.0)
+    assert np.all(eq.eps == 0.0) and eq.gravity == "along"
+    sm = stability_margin(s, lr.Q_([200, 1000, 3000], "rpm"))
+    assert sm.status == "unstable" and sm.whirl_ratio == pytest.approx(0.5, abs=0.02)
+    st = lr.balanced_stability(s, lr.Q_(500, "rpm"), lr.Q_(2000, "rpm"), n=4)
+    assert st.status == "unstable_at_start" and st.whirl_ratio == pytest.approx(0.5, abs=1e-3)
+    assert st.gravity == "along"
+    assert np.all(equilibrium(s, 100.0, gravity="across").eps > 0.0)
+
+
 def test_horizontal_rotor_onset_is_a_sign_change_of_the_log_dec():
     s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.1)],
                   point_masses=[PointMass("A", 5.0), PointMass("B", 5.0)],

@@ -115,7 +115,7 @@ class LiquidSystem:
     loads: tuple[float, ...] = ()
     mass: float = 1.0
     time: float = 1.0
-    gravity: str = "across"
+    gravity: str | None = None
     g: float = G_STANDARD
     paper: bool = False
 
@@ -636,7 +636,7 @@ def continuum_stability(
     model: str = "auto",
     n_cheb: int | None = None,
     min_growth: float = 0.0,
-    gravity: str = "across",
+    gravity: str | None = None,
     g: float = G_STANDARD,
 ) -> ContinuumStability:
     """Linear whirl stability of the balanced rotor with the continuous liquid (section 2.3).
@@ -675,6 +675,7 @@ def continuum_stability(
     gravity : {"across", "along", "off"}
         A structure's gravity for the equilibrium of its films (the paper's rotor: across,
         its own g).
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float
         A structure's gravity, m/s^2.
 
@@ -753,7 +754,7 @@ def _floor(min_growth) -> float:
 
 
 def ring_stability(rotor, ring: RingLiquid | None = None, f_min=None, f_max=None, n=200, *,
-                   unit="Hz", min_growth=0.0, gravity="across", g=G_STANDARD):
+                   unit="Hz", min_growth=0.0, gravity=None, g=G_STANDARD):
     """The scan of :func:`continuum_stability` for the discrete ring.
 
     Parameters
@@ -774,6 +775,7 @@ def ring_stability(rotor, ring: RingLiquid | None = None, f_min=None, f_max=None
         Growth per radian of rotation counted as stable (>= 0).
     gravity : {"across", "along", "off"}
         A structure's gravity for its films' equilibrium.
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float
         A structure's gravity, m/s^2.
 

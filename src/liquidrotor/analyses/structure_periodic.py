@@ -275,7 +275,7 @@ def structure_problem(
     rotor: Structure | ReducedModel,
     imbalances: Sequence[Imbalance] = (),
     *,
-    gravity: str = "across",
+    gravity: str | None = None,
     g: float = G_STANDARD,
     reduction: ReducedModel | Mapping[str, object] | None = None,
     speeds: tuple[float, float] = (1.0, 1.0),
@@ -290,6 +290,7 @@ def structure_problem(
         The forcing (none: the orbit is the static equilibrium).
     gravity, g : {"across", "along", "off"} and float, optional
         Gravity (as for the run-up).
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     reduction : ReducedModel or mapping, optional
         A reduction of ``rotor`` or the keywords of
         :func:`~liquidrotor.structure.reduce_structure` (as for the run-up).
@@ -355,7 +356,7 @@ def find_periodic_orbit_structure(
     imbalances: Sequence[Imbalance] = (),
     z_guess: np.ndarray | None = None,
     *,
-    gravity: str = "across",
+    gravity: str | None = None,
     g: float = G_STANDARD,
     reduction: ReducedModel | Mapping[str, object] | None = None,
     **kw,
@@ -517,7 +518,7 @@ def continue_periodic_structure(
     f_max,
     *,
     imbalances: Sequence[Imbalance] = (),
-    gravity: str = "across",
+    gravity: str | None = None,
     g: float = G_STANDARD,
     reduction: ReducedModel | Mapping[str, object] | None = None,
     start: np.ndarray | None = None,

@@ -209,7 +209,7 @@ class RunupModel:
         return self.K + w * self.K1 + w * w * self.K2
 
     @classmethod
-    def from_structure(cls, structure: Structure, speed: float = 0.0, gravity: str = "across",
+    def from_structure(cls, structure: Structure, speed: float = 0.0, gravity: str | None = None,
                        g: float = G_STANDARD) -> RunupModel:  # fmt: skip
         """The unreduced model of a structure: every dof, the matrices at ``speed``.
 
@@ -221,6 +221,8 @@ class RunupModel:
             Speed (rad/s) at which speed-dependent linear bearings are taken.
         gravity : {"across", "along", "off"}, optional
             The gravity load (:func:`~liquidrotor.structure.gravity_load`).
+            None (the default) takes the structure's own ``gravity`` (its file's;
+            "across" unless set).
         g : float, optional
             Gravity, m/s^2.
 
@@ -248,7 +250,7 @@ class RunupModel:
 
     @classmethod
     def from_reduced(cls, reduced: ReducedModel, structure: Structure | None = None,
-                     speed: float = 0.0, gravity: str = "across", g: float = G_STANDARD,
+                     speed: float = 0.0, gravity: str | None = None, g: float = G_STANDARD,
                      ) -> RunupModel:  # fmt: skip
         """The run-up model of a reduction: its matrices, stations on its boundary coordinates.
 
@@ -269,6 +271,8 @@ class RunupModel:
             Speed (rad/s) of the linear bearings and of the eigenvalue report.
         gravity : {"across", "along", "off"}, optional
             The gravity load (:func:`~liquidrotor.structure.gravity_load`).
+            None (the default) takes the structure's own ``gravity`` (its file's;
+            "across" unless set).
         g : float, optional
             Gravity, m/s^2.
 
@@ -413,7 +417,7 @@ def runup_structure(
     label: str | None = None,
     state0: Sequence[float] | None = None,
     imbalances: Sequence[Imbalance] = (),
-    gravity: str = "across",
+    gravity: str | None = None,
     g: float = G_STANDARD,
     model: RunupModel | None = None,
     reduction: ReducedModel | Mapping[str, object] | None = None,
@@ -448,6 +452,7 @@ def runup_structure(
         Imbalances at nodes (m e and phase, :class:`~liquidrotor.structure.Imbalance`).
     gravity, g : {"across", "along", "off"} and float, optional
         Gravity across the axis (+x), along it, or off; its value, m/s^2.
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     model : RunupModel, optional
         Other coordinates (e.g. a reduced model); default :meth:`RunupModel.from_structure`.
     reduction : ReducedModel or mapping, optional

@@ -68,7 +68,7 @@ from ..errors import ParameterError
 from ..limits import check_scan
 from ..structure import Structure, equilibrium
 from ..structure.modes import speed_rad_s
-from ..structure.statics import G_STANDARD, GRAVITY, gravity_load
+from ..structure.statics import G_STANDARD, GRAVITY, gravity_load, own_gravity
 
 __all__ = ["WHIRL_BAND", "StructureHopf", "StructureStability", "structure_balanced_stability"]
 
@@ -415,7 +415,7 @@ class StructureStability:
     station: str | None
     crossings: tuple = ()
     hopf: StructureHopf | None = None
-    gravity: str = "across"
+    gravity: str | None = None
     status: str = "onset"
     message: str = ""
     attrs: dict = field(default_factory=dict)
@@ -700,7 +700,7 @@ def _hz(w: float) -> str:
 
 
 def structure_balanced_stability(structure: Structure, omega_min, omega_max, n: int = 40, *,
-                                 gravity: str = "across", g: float = G_STANDARD,
+                                 gravity: str | None = None, g: float = G_STANDARD,
                                  ) -> StructureStability:  # fmt: skip
     """The balanced Hopf onset of a general rotor: oil whirl or whip, mode, station, l1.
 
@@ -721,6 +721,7 @@ def structure_balanced_stability(structure: Structure, omega_min, omega_max, n: 
     gravity : {"across", "along", "off"}, optional
         Gravity across the axis (horizontal rotor), along it (vertical rotor: the journals
         centred) or off.
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float, optional
         Gravity, m/s^2.
 
@@ -753,6 +754,7 @@ def structure_balanced_stability(structure: Structure, omega_min, omega_max, n: 
     >>> st.status, round(st.whirl_ratio, 3)
     ('unstable_at_start', 0.5)
     """
+    gravity = own_gravity(structure, gravity)
     lo, hi, n = _check(structure, omega_min, omega_max, n, gravity, g)
     rot = _Rotor(structure, gravity, g)
     grid = np.linspace(lo, hi, n)

@@ -96,7 +96,7 @@ def _record(setup, ref: float):
 def structure_whirl_problem(
     rotor: Structure | ReducedModel,
     *,
-    gravity: str = "across",
+    gravity: str | None = None,
     g: float = G_STANDARD,
     reduction: ReducedModel | Mapping[str, object] | None = None,
     speeds: tuple[float, float] = (1.0, 1.0),
@@ -281,7 +281,7 @@ def continue_whirl_cycle_structure(
     f_max=None,
     *,
     f_hopf=None,
-    gravity: str = "across",
+    gravity: str | None = None,
     g: float = G_STANDARD,
     reduction: ReducedModel | Mapping[str, object] | None = None,
     amplitude: float = 0.02,

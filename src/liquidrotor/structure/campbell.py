@@ -264,7 +264,7 @@ def _newton(band: _Band, M: np.ndarray, D: np.ndarray, lam: complex, v: np.ndarr
 
 
 def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto",
-             gravity: str = "across", g: float | None = None) -> CampbellDiagram:  # fmt: skip
+             gravity: str | None = None, g: float | None = None) -> CampbellDiagram:  # fmt: skip
     """The Campbell diagram: the lowest modes tracked by shape over a range of speeds.
 
     Parameters
@@ -282,6 +282,7 @@ def campbell(structure: Structure, speeds, n_modes: int = 6, method: str = "auto
     gravity : {"across", "along", "off"}, optional
         For film stations: the gravity of the equilibrium, re-solved at every speed (each
         from the last), at which they are linearised.
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float, optional
         Gravity of those equilibria, m/s^2 (default standard gravity, 9.80665).
 

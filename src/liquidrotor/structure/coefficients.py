@@ -207,7 +207,7 @@ class StationCoefficients:
         return fig
 
 
-def station_coefficients(structure: Structure, speeds, gravity: str = "across",
+def station_coefficients(structure: Structure, speeds, gravity: str | None = None,
                          g: float = G_STANDARD) -> StationCoefficients:  # fmt: skip
     """The linearised stiffness and damping of every film station at the equilibrium.
 
@@ -219,6 +219,7 @@ def station_coefficients(structure: Structure, speeds, gravity: str = "across",
         Rotor speeds (> 0; plain numbers rad/s).
     gravity : {"across", "along", "off"}, optional
         The gravity of the equilibrium (:func:`~liquidrotor.structure.equilibrium`).
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float, optional
         Gravity, m/s^2.
 

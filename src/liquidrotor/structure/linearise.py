@@ -23,7 +23,7 @@ from .stations import BearingElement
 __all__ = ["linearised"]
 
 
-def linearised(structure: Structure, speed: float, gravity: str = "across",
+def linearised(structure: Structure, speed: float, gravity: str | None = None,
                g: float = G_STANDARD, static: StaticEquilibrium | None = None,
                ) -> tuple[Structure, StaticEquilibrium | None]:  # fmt: skip
     """The structure with its film stations replaced by their coefficients at the equilibrium.
@@ -36,6 +36,7 @@ def linearised(structure: Structure, speed: float, gravity: str = "across",
         Rotor speed, rad/s.
     gravity : {"across", "along", "off"}, optional
         The gravity of the equilibrium (:func:`~liquidrotor.structure.equilibrium`).
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float, optional
         Gravity, m/s^2.
     static : StaticEquilibrium, optional

@@ -440,7 +440,7 @@ def solve(structure: Structure, speed: float, n_modes: int | None = None,
 
 
 def modes(structure: Structure, speed=0.0, n_modes: int | None = None,
-          method: str = "auto", gravity: str = "across", g: float | None = None,
+          method: str = "auto", gravity: str | None = None, g: float | None = None,
           ) -> Modes:  # fmt: skip
     """Damped modes of a structure at a speed, by ascending damped natural frequency.
 
@@ -459,6 +459,7 @@ def modes(structure: Structure, speed=0.0, n_modes: int | None = None,
     gravity : {"across", "along", "off"}, optional
         For a structure with film stations: the gravity of the static equilibrium at which
         they are linearised (:func:`~liquidrotor.structure.linearised`).
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float, optional
         Gravity of that equilibrium, m/s^2 (default standard gravity, 9.80665).
 

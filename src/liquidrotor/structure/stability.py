@@ -128,7 +128,7 @@ def _least(structure: Structure, w: float, gravity: str, g: float, n_modes, stat
     return m.log_dec[k], m.frequency[k], m.whirl[k], static
 
 
-def stability_margin(structure: Structure, speeds, gravity: str = "across",
+def stability_margin(structure: Structure, speeds, gravity: str | None = None,
                      g: float = G_STANDARD, n_modes: int | None = None,
                      ) -> StabilityMargin:  # fmt: skip
     """The least damped mode over speeds and the onset speed of instability.
@@ -141,6 +141,7 @@ def stability_margin(structure: Structure, speeds, gravity: str = "across",
         Increasing speeds (> 0; plain numbers rad/s) on which the sign change is sought.
     gravity : {"across", "along", "off"}, optional
         The gravity of the equilibria.
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float, optional
         Gravity, m/s^2.
     n_modes : int, optional

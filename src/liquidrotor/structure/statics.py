@@ -42,7 +42,8 @@ from ..errors import BearingContactError, ParameterError
 from .assembly import Structure
 from .modes import speed_rad_s
 
-__all__ = ["GRAVITY", "G_STANDARD", "StaticEquilibrium", "equilibrium", "gravity_load"]
+__all__ = ["GRAVITY", "G_STANDARD", "StaticEquilibrium", "equilibrium", "gravity_load",
+           "own_gravity"]
 
 #: The gravity options: across the axis (+x), along it, or none.
 GRAVITY = ("across", "along", "off")
@@ -51,7 +52,15 @@ G_STANDARD = 9.80665
 _MAX_NEWTON = 60
 
 
-def gravity_load(structure: Structure, gravity: str = "across", g: float = G_STANDARD,
+def own_gravity(structure, gravity: str | None) -> str | None:
+    """``gravity``, or for None the structure's own (``Structure.gravity``; of a reduced
+    model, its structure's), so that a rotor file's ``gravity = "along"`` holds everywhere."""
+    if gravity is not None:
+        return gravity
+    return getattr(getattr(structure, "structure", structure), "gravity", "across")
+
+
+def gravity_load(structure: Structure, gravity: str | None = None, g: float = G_STANDARD,
                  M: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
     """The gravity load vector g M r on the structure's dofs, N (N m on rotations).
 
@@ -61,6 +70,7 @@ def gravity_load(structure: Structure, gravity: str = "across", g: float = G_STA
         The rotor.
     gravity : {"across", "along", "off"}, optional
         Across the axis along +x (horizontal rotor), along the axis (no lateral load), off.
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float, optional
         Gravity, m/s^2 (> 0).
     M : numpy.ndarray, optional
@@ -87,6 +97,7 @@ def gravity_load(structure: Structure, gravity: str = "across", g: float = G_STA
     >>> float(round(f[x].sum() / 9.80665, 3)), round(s.mass, 3)  # the load is the weight
     (15.335, 15.335)
     """
+    gravity = own_gravity(structure, gravity)
     if gravity not in GRAVITY:
         raise ParameterError(f"gravity must be one of {GRAVITY}, got {gravity!r}")
     if isinstance(g, bool) or not isinstance(g, int | float) or not (math.isfinite(g) and g > 0):
@@ -342,7 +353,7 @@ def _newton(p: _Problem, z: np.ndarray, lam: float, tol: float):
     return (z, _MAX_NEWTON) if r0 <= 1e3 * tol * scale else (None, _MAX_NEWTON)
 
 
-def equilibrium(structure: Structure, speed, gravity: str = "across", g: float = G_STANDARD,
+def equilibrium(structure: Structure, speed, gravity: str | None = None, g: float = G_STANDARD,
                 start: np.ndarray | None = None, tol: float = 1e-12,
                 ) -> StaticEquilibrium:  # fmt: skip
     """The static equilibrium of any rotor under gravity, with a nonlinear film at every station.
@@ -356,6 +367,7 @@ def equilibrium(structure: Structure, speed, gravity: str = "across", g: float =
     gravity : {"across", "along", "off"}, optional
         Gravity across the axis (+x, horizontal rotor), along it (vertical rotor: the
         bearings carry no lateral load) or off.
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float, optional
         Gravity, m/s^2.
     start : numpy.ndarray, optional
@@ -400,6 +412,7 @@ def equilibrium(structure: Structure, speed, gravity: str = "across", g: float =
     if w.ndim:
         raise ParameterError("equilibrium: speed must be one speed")
     w = float(w)
+    gravity = own_gravity(structure, gravity)
     f = gravity_load(structure, gravity, g)
     p = _Problem(structure, w, f)
     if start is None:

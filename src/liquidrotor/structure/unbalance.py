@@ -222,7 +222,7 @@ class UnbalanceResponse:
         return fig
 
 
-def unbalance_response(structure: Structure, speeds, imbalances=None, gravity: str = "across",
+def unbalance_response(structure: Structure, speeds, imbalances=None, gravity: str | None = None,
                        g: float = G_STANDARD) -> UnbalanceResponse:  # fmt: skip
     """The synchronous response to one or more imbalances at a set of speeds.
 
@@ -236,6 +236,7 @@ def unbalance_response(structure: Structure, speeds, imbalances=None, gravity: s
         Default: the imbalances of the structure's disks (``Disk.imbalance``, ``phase``).
     gravity : {"across", "along", "off"}, optional
         The gravity of the equilibria (film stations only).
+        None (the default) takes the structure's own ``gravity`` (its file's; "across" unless set).
     g : float, optional
         Gravity, m/s^2.
 
