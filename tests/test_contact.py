@@ -181,21 +181,22 @@ def test_journal_pressed_by_its_load_settles_at_the_predicted_penetration():
 
 
 def _dry_whirl(mu: float, omega: float = 2.0):
-    """Empty rotor in a dry clearance at constant speed, the journal thrown at the wall."""
+    """Empty rotor in a dry clearance at constant speed, the journal thrown at the wall: the
+    run-up engine at constant speed from that state (scipy's Radau on the same equations took
+    ~40 s of CPU here; the reference is Black's closed form either way)."""
     p = lr.presets.paper().variant("empty")
     b = ContactBearing(film=None, stiffness=1e8, damping=50.0, friction=mu, v_slip=1e-4,
                        max_penetration=1e3)  # fmt: skip
     p = p.replace(bearing=b)
     z0 = np.array([0.9 * p.C, 0.0, 0.9 * p.C, 0.0, 0.05, 0.0, 0.05, 0.0])
-    sys_ = lr.DimensionalSystem(p)
-    sol = solve_ivp(
-        lambda t, z: sys_.rhs(t, z, omega * t, omega, 0.0), (0.0, 0.035), z0, method="Radau",
-        jac=lambda t, z: sys_.jac(t, z, omega * t, omega, 0.0), rtol=1e-6, atol=1e-11,
-        t_eval=np.linspace(0.025, 0.035, 1001),
-    )  # fmt: skip
-    assert sol.success
-    eps = np.hypot(sol.y[0], sol.y[1]) / p.C
-    rate = np.polyfit(sol.t, np.unwrap(np.arctan2(sol.y[1], sol.y[0])), 1)[0]
+    ds = lr.runup(p, t_end=0.035, f0=omega / (2 * math.pi), rate=0.0, state0=z0,
+                  fs_out=100_000.0, rtol=1e-6, snapshots=())  # fmt: skip
+    assert ds.attrs["status"] == "completed", ds.attrs["message"]
+    t = ds.t.values
+    m = t >= 0.025
+    x, y = ds["x_B"].values[m], ds["y_B"].values[m]
+    eps = np.hypot(x, y) / p.C
+    rate = np.polyfit(t[m], np.unwrap(np.arctan2(y, x)), 1)[0]
     return p, eps, rate
 
 
