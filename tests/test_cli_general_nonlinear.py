@@ -129,3 +129,13 @@ def test_liquid_of_a_general_rotor_scans_its_fillings(tmp_path):
     fill.write_text("[liquid]\nradius = 0.05\n")
     assert "--model applies to a general rotor" in one_error_line(
         run("liquid", fill, "--model", "viscous", "--out", tmp_path / "o"))
+
+
+def test_a_general_rotor_file_with_a_typo_is_reported_as_a_rotor_file(tmp_path):
+    """``liquid`` reads a file without a ``[liquid]`` table as a rotor: a misspelt element key
+    is named as such (before: the rotor's error was swallowed and the file was read as a
+    liquid file, whose message named keys the user never wrote)."""
+    bad = tmp_path / "bad.toml"
+    bad.write_text(ROTOR.replace('left = "a"', 'lef = "a"'))
+    line = one_error_line(run("liquid", bad, "--f-min", "10", "--f-max", "20"))
+    assert "shaft[0]" in line and "lef" in line and "liquid_dimensionless" not in line

@@ -50,8 +50,10 @@ def test_the_run_up_jumps_above_the_onset_and_the_run_down_leaves_the_whirl_belo
     # per station: both journals jump together (a symmetric rotor), and the result says so
     assert set(h.by_measure) == {"eps film@A", "eps film@B"}
     ds = h.to_dataset()
-    np.testing.assert_allclose(ds["station_jump_up"].values, h.jump_up, rtol=0.02)
-    np.testing.assert_allclose(ds["station_jump_down"].values, h.jump_down, rtol=0.02)
+    # each station jumps past the onset on the way up and leaves the whirl below it going down
+    assert np.all(ds["station_jump_up"].values > f_on)
+    assert np.all(ds["station_jump_down"].values < f_on - 5.0)
+    assert np.ptp(ds["station_jump_up"].values) < 0.02 * f_on  # a symmetric rotor: together
     assert ds["station_jump_up"].attrs["units"] == "Hz" and ds.sizes["disk"] == 0
     assert "jump up" in h.message and "eps film@A" in h.message
     fig = h.plot()

@@ -132,6 +132,22 @@ def test_a_structure_file_with_dotted_paths_and_units(tmp_path):
     assert got["least_log_dec"] == pytest.approx(m.log_dec[k], rel=1e-9)
 
 
+def test_a_vertical_rotor_file_sweeps_as_a_vertical_rotor(tmp_path):
+    """A sweep point of a ``gravity = "along"`` file without a gravity option: the journals
+    are centred, so the short-bearing films are unstable from the lowest speed (a centred
+    short-bearing journal whirls at half the speed: no onset, a negative log dec; before, the
+    point loaded the films across the axis, where this rotor is stable up to ~137 Hz)."""
+    film = 'R = "50 mm"\nB = "30 mm"\nC = "0.1 mm"\neta = "0.1 Pa*s"\n'
+    rotor = tmp_path / "vertical.toml"
+    rotor.write_text('gravity = "along"\n[nodes]\nA = 0.0\nB = 0.5\n'
+                     '[[shaft]]\nleft = "A"\nright = "B"\nd_out = "100 mm"\n'
+                     f'[[film]]\nnode = "A"\n{film}[[film]]\nnode = "B"\n{film}')  # fmt: skip
+    got = evaluate_point("onset", str(rotor), "structure", {},
+                         {"f_min": 5.0, "f_max": 50.0, "n": 4})  # fmt: skip
+    assert got["error"] == ""
+    assert math.isnan(got["onset_hz"]) and got["min_log_dec"] < 0.0
+
+
 @pytest.mark.parametrize(
     ("kw", "match"),
     [

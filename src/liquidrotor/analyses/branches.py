@@ -30,15 +30,6 @@ from .structure_periodic import _args_at, structure_flow, structure_forced_rhs
 __all__ = ["continue_ns_curve", "continue_period_doubled", "continue_periodic", "rotor_problem2"]
 
 
-def _refuse_structure(p, what: str, instead: str) -> None:
-    """ParameterError for a finite-element rotor in an analysis that takes only the paper's."""
-    from ..structure import ReducedModel, Structure
-
-    if isinstance(p, (Structure, ReducedModel)):
-        raise ParameterError(f"{what} of a finite-element rotor ({type(p).__name__}) is not "
-                             f"supported yet (only the paper's rotor); {instead}")  # fmt: skip
-
-
 def continue_periodic(
     p: Dimensional | Dimensionless,
     omega_min: float,

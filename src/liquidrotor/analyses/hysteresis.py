@@ -761,7 +761,8 @@ def hysteresis(
 
     if isinstance(rotor, ReducedModel):  # its structure, run on it
         if reduction is not None:
-            raise ParameterError("give a ReducedModel or a reduction, not both")
+            raise ParameterError("reduction: the rotor is already a ReducedModel; give one "
+                                 "or the other")  # fmt: skip
         rotor, reduction = rotor.structure, rotor
     structure_kw = dict(imbalances=imbalances, gravity=gravity, reduction=reduction)
     structure = _is_structure(rotor)
@@ -778,6 +779,10 @@ def hysteresis(
         branches = not structure
     if not isinstance(branches, bool):
         raise ParameterError(f"branches must be True or False, got {branches!r}")
+    if branches and structure and rotor.rings and reduction is not None:  # before the run
+        raise ParameterError(f"branches: the forced orbit of a reduced model with a liquid ring "
+                             f"({rotor.rings[0].name!r}) is not continued; give branches=False "
+                             "or the full structure")  # fmt: skip
     given = {k: v for k, v in structure_kw.items() if v is not None}
     if given and not structure:
         raise ParameterError(f"{', '.join(given)}: options of a finite-element rotor's run, "

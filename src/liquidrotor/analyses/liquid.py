@@ -102,8 +102,8 @@ class LiquidSystem:
     mass, time : float
         Units of the system: M / mass, C time / mass, K time^2 / mass, speeds and eigenvalues
         in 1 / time (1 and 1: SI; the paper's rotor: Table 1's m and sqrt(C/g)).
-    gravity : {"across", "along", "off"}
-        The equilibrium's gravity.
+    gravity : {"across", "along", "off"} or None
+        The equilibrium's gravity; None takes the structure's own (``Structure.gravity``).
     g : float
         Gravity, m/s^2.
     paper : bool

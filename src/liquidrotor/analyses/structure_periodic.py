@@ -122,8 +122,9 @@ def structure_flow(z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures,
 @dataclass(frozen=True, eq=False)
 class _Setup:
     """What the problem's hooks share: the model, its record, scales and measured names;
-    the structure whose matrices are taken at every speed (``speed_terms``: liquid rings, whose
-    stiffness is a polynomial in the speed) and the coordinates pinned by rigid bearings."""
+    the structure whose matrices are taken at every speed (``structure``: a rotor with liquid
+    rings, whose stiffness is a polynomial in the speed) and the coordinates pinned by rigid
+    bearings."""
 
     model: RunupModel
     params: object
@@ -140,7 +141,8 @@ def _as_structure(rotor, reduction):
     """(structure, reduction) of a Structure or a ReducedModel."""
     if isinstance(rotor, ReducedModel):
         if reduction is not None:
-            raise ParameterError("give a ReducedModel or a reduction, not both")
+            raise ParameterError("reduction: the rotor is already a ReducedModel; give one "
+                                 "or the other")  # fmt: skip
         return rotor.structure, rotor
     if not isinstance(rotor, Structure):
         raise ParameterError(f"expected a Structure or a ReducedModel, got {type(rotor).__name__}")
@@ -201,10 +203,12 @@ def _check_pins(model: RunupModel, pinned, pins) -> None:
             raise ParameterError(f"station {st.tag!r}: a {st.model.model} bearing on a support "
                                  "pins nothing: use a stiff BearingElement")  # fmt: skip
     M = model.M
+    owner = {i: st for st in pinned for i in model.node_dofs[st.node]}
     for i in pins:
         row = np.delete(M[i], i)
         if np.any(row != 0.0):
-            raise ParameterError(f"the {pinned[0].model.model} bearing's journal "
+            st = owner[int(i)]
+            raise ParameterError(f"station {st.tag!r}: the {st.model.model} bearing's journal "
                                  f"({model.dofs[i]}) is coupled by the mass matrix: pin it with "
                                  "a stiff BearingElement")  # fmt: skip
 
@@ -220,8 +224,16 @@ def _pairs(setup: _Setup) -> np.ndarray:
     return np.array(rows, dtype=np.int64)
 
 
+def _model_at(setup: _Setup, om: float) -> RunupModel:
+    """The setup's model with its stiffness at the speed om: a ring rotor's K is taken again
+    (its record carries no K1, K2: :func:`_forced_model`)."""
+    if setup.structure is None:
+        return setup.model
+    return dataclasses.replace(setup.model, K=setup.structure.matrices(om).K)
+
+
 def _equilibrium(setup: _Setup, om: float) -> np.ndarray:
-    model = setup.model
+    model = _model_at(setup, om)
     if not model.stations:
         return np.linalg.solve(model.stiffness(om), model.f_gravity)
     return _model_equilibrium(model, om)
@@ -229,7 +241,7 @@ def _equilibrium(setup: _Setup, om: float) -> np.ndarray:
 
 def _linear_guess(setup: _Setup, om: float) -> np.ndarray:
     """The linearised imbalance response about the static equilibrium, scaled (tau = 0)."""
-    model, p = setup.model, setup.params
+    model, p = _model_at(setup, om), setup.params
     q0 = _equilibrium(setup, om)
     K = model.stiffness(om).astype(complex)
     C = model.C + om * model.G
@@ -308,8 +320,9 @@ def structure_problem(
     Raises
     ------
     ParameterError
-        For a bad rotor, imbalance or reduction, a speed-dependent linear bearing or a rigid
-        station.
+        For a bad rotor, imbalance or reduction, a speed-dependent linear bearing (except
+        beside liquid rings, whose whole matrices are taken at every speed), a reduced model
+        with a liquid ring, or a rigid station on a support or coupled by the mass matrix.
 
     Examples
     --------

@@ -11,6 +11,7 @@ path (``ns-curve --param disk.bowl.m``), and scans the liquid-induced instabilit
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import typer
@@ -154,13 +155,17 @@ def general_or_none(path):
 
     if str(path).startswith("example:"):
         return load(path, general=True)
-    from ..io import load_rotor
+    import tomllib
+
     from .structure_commands import is_general
 
     try:
-        p = load_rotor(path)
-    except Exception:  # not a rotor file: the caller reads it as what it is
-        return None
+        tables = tomllib.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
+        return None  # the caller reads it as what it says it is, and reports why not
+    if isinstance(tables.get("liquid"), dict) or "liquid_dimensionless" in tables:
+        return None  # a liquid file ([liquid]; a rotor's fillings are [[liquid]] tables)
+    p = load(Path(path), general=True)  # a rotor file: its own errors are the message (exit 2)
     return p if is_general(p) else None
 
 

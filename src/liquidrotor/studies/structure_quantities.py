@@ -151,7 +151,7 @@ class StructureQuantity(Quantity):
         gravity = opts.get("gravity")
         if "gravity" in opts and gravity is not None and gravity not in _GRAVITY:
             raise ParameterError(f"options.gravity must be one of {_GRAVITY} (or left out: "
-                                 f"'across'), got {gravity!r}")  # fmt: skip
+                                 f"the rotor's own), got {gravity!r}")  # fmt: skip
         return opts
 
 
@@ -183,7 +183,7 @@ class StructureOnset(StructureQuantity):
         from ..structure import stability_margin
 
         speeds = 2.0 * math.pi * np.linspace(float(o["f_min"]), float(o["f_max"]), int(o["n"]))
-        return stability_margin(rotor, speeds, gravity=o.get("gravity") or "across")
+        return stability_margin(rotor, speeds, gravity=o.get("gravity"))
 
     def extract(self, result, **o):
         onset = math.nan if result.onset is None else result.onset / (2.0 * math.pi)
@@ -214,7 +214,7 @@ class StructureModes(StructureQuantity):
         from ..structure import modes
 
         w = 2.0 * math.pi * float(o["speed"])
-        return modes(rotor, w, gravity=o.get("gravity") or "across")
+        return modes(rotor, w, gravity=o.get("gravity"))
 
     def extract(self, result, **o):
         f = np.asarray(result.frequency, dtype=float)
