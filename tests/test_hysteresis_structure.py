@@ -81,7 +81,7 @@ def test_structure_options_are_checked():
     with pytest.raises(lr.ParameterError, match="f_min"):
         lr.hysteresis(s, 110.0, 100.0)
     red = lr.structure.reduce_structure(s, ["A", "B"], top_speed=1000.0)
-    with pytest.raises(lr.ParameterError, match="not both"):
+    with pytest.raises(lr.ParameterError, match="reduction: the rotor is already a ReducedModel"):
         lr.hysteresis(red, 100.0, 110.0, reduction={})
 
 

@@ -757,7 +757,7 @@ def hysteresis(
     >>> h.status, h.jump_up is None
     ('completed', True)
     """
-    from ..structure import ReducedModel
+    from ..structure import ReducedModel, disk_imbalances
 
     if isinstance(rotor, ReducedModel):  # its structure, run on it
         if reduction is not None:
@@ -789,7 +789,7 @@ def hysteresis(
                              "not of the paper's rotor")  # fmt: skip
     if structure:
         imb = given.get("imbalances")
-        given.update(imbalances=_disk_imbalances(rotor) if imb is None else imb,
+        given.update(imbalances=disk_imbalances(rotor) if imb is None else imb,
                      gravity=given.get("gravity", rotor.gravity))  # fmt: skip
     else:
         given["snapshots"] = ()  # the paper's run: no orbit snapshots
@@ -840,13 +840,6 @@ def _is_structure(rotor) -> bool:
     from ..structure import Structure
 
     return isinstance(rotor, Structure)
-
-
-def _disk_imbalances(structure) -> list:
-    """The imbalances a structure's disks carry (its file's)."""
-    from ..structure import Imbalance
-
-    return [Imbalance(d.node, d.imbalance, d.phase) for d in structure.disks if d.imbalance > 0]
 
 
 class _Axis(NamedTuple):

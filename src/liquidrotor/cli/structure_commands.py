@@ -368,11 +368,11 @@ def campbell_general(s, speed_min, speed_max, n, at, threshold, speed_unit, fmt,
 
 
 def _imbalances(s, given):
-    from ..structure import Imbalance
+    from ..structure import Imbalance, disk_imbalances
     from ..units import Q_
 
     if not given:
-        return [Imbalance(d.node, d.imbalance, d.phase) for d in s.disks if d.imbalance > 0]
+        return disk_imbalances(s)
     out = []
     for text in given:
         with checking(f"--imbalance {text}: "):
@@ -472,14 +472,14 @@ def runup_general(s, t_end: float, f0: float, rate: float, rtol: float, fs_out: 
     """``runup`` on a general rotor: one run, its NetCDF file, envelopes and station orbits."""
     from ..analyses.runup import runup
     from ..plots import plot_station_envelopes, plot_station_orbit
-    from ..structure import Imbalance
+    from ..structure import disk_imbalances
 
     if not s.films:
         fail("a run-up of a general rotor needs film stations ([[film]]): a rotor on linear "
              "bearings only has no nonlinear dynamics to integrate")  # fmt: skip
     size = int((t_end * fs_out + 1) * (4 * len(s.films) + 2 * len(s.disks) + 2) * 8)
     o = Output(out, fmt, expected_bytes=size, figures=1 + len(s.films))
-    imb = [Imbalance(d.node, d.imbalance, d.phase) for d in s.disks if d.imbalance > 0]
+    imb = disk_imbalances(s)
     with interruptible(o), computing():
         with console.status("run-up of the general rotor (first run compiles its engine, "
                             "about a minute) ..."):  # fmt: skip

@@ -36,7 +36,7 @@ from .shaft import SHEAR_COEFFICIENTS, ShaftElement, shear_coefficient
 from .stability import StabilityMargin, stability_margin
 from .statics import GRAVITY, StaticEquilibrium, equilibrium, gravity_load
 from .stations import COEFFICIENTS, BearingElement, Support
-from .unbalance import Imbalance, UnbalanceResponse, unbalance_response
+from .unbalance import Imbalance, UnbalanceResponse, disk_imbalances, unbalance_response
 
 __all__ = [
     "COEFFICIENTS",
@@ -72,6 +72,7 @@ __all__ = [
     "UnbalanceResponse",
     "campbell",
     "critical_speed_map",
+    "disk_imbalances",
     "draw",
     "equilibrium",
     "get",

@@ -28,7 +28,7 @@ from .linearise import linearised
 from .modes import speed_rad_s
 from .statics import G_STANDARD
 
-__all__ = ["Imbalance", "UnbalanceResponse", "unbalance_response"]
+__all__ = ["Imbalance", "UnbalanceResponse", "disk_imbalances", "unbalance_response"]
 
 
 @dataclass(frozen=True)
@@ -63,6 +63,31 @@ class Imbalance:
         owner = f"Imbalance at node {self.node!r}"
         object.__setattr__(self, "me", number(owner, "me", self.me, lo=0.0, unit="kg m"))
         object.__setattr__(self, "phase", number(owner, "phase", self.phase, unit="rad"))
+
+
+def disk_imbalances(structure: Structure) -> list[Imbalance]:
+    """The imbalances the structure's disks carry (``Disk.imbalance`` > 0, with its phase).
+
+    Parameters
+    ----------
+    structure : Structure
+        The rotor.
+
+    Returns
+    -------
+    list of Imbalance
+        One per disk with an imbalance, in the disks' order (empty if none has one).
+
+    Examples
+    --------
+    >>> from liquidrotor.structure import Disk, ShaftElement, Structure, disk_imbalances
+    >>> s = Structure({"a": 0.0, "b": 1.0}, [ShaftElement("a", "b", d_out=0.05)],
+    ...               [Disk("a", m=5.0, Id=0.01, Ip=0.02, imbalance=1e-4), Disk("b", m=5.0,
+    ...                Id=0.01, Ip=0.02)])
+    >>> [(im.node, im.me) for im in disk_imbalances(s)]
+    [('a', 0.0001)]
+    """
+    return [Imbalance(d.node, d.imbalance, d.phase) for d in structure.disks if d.imbalance > 0]
 
 
 @dataclass(frozen=True, eq=False)
@@ -267,8 +292,7 @@ def unbalance_response(structure: Structure, speeds, imbalances=None, gravity: s
     if w.ndim != 1 or w.size == 0:
         raise ParameterError("unbalance_response: speeds must be one or more values")
     if imbalances is None:
-        imbalances = [Imbalance(d.node, d.imbalance, d.phase) for d in structure.disks
-                      if d.imbalance > 0]  # fmt: skip
+        imbalances = disk_imbalances(structure)
     if isinstance(imbalances, Imbalance):
         imbalances = [imbalances]
     imbalances = list(imbalances)
