@@ -76,11 +76,12 @@ def test_orbit_agrees_with_settled_runup_and_fd_monodromy():
     omega = rotor.rad_s(w)
     sim = np.r_[y[:n] / rotor.C, y[n : 2 * n] / (rotor.C * omega)]
     np.testing.assert_allclose(sim, orb.z0[0], atol=2e-6)
-    # 2. multipliers against finite differences of scipy's Radau (independent integrator)
+    # 2. multipliers against finite differences of scipy's LSODA (an independent integrator;
+    #    its Radau gives the same to 1e-8 at 14x the CPU)
     sys = lr.ConstantSpeedSystem(q, w)
 
     def flow(z):
-        sol = solve_ivp(sys.rhs, (0, 2 * math.pi), z, method="Radau", jac=sys.jac,
+        sol = solve_ivp(sys.rhs, (0, 2 * math.pi), z, method="LSODA", jac=sys.jac,
                         rtol=1e-11, atol=1e-13)  # fmt: skip
         return sol.y[:, -1]
 

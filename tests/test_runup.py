@@ -1,4 +1,4 @@
-"""Run-up simulation: accuracy against scipy Radau, the Laval limit, contact, refusals, output."""
+"""Run-up simulation: accuracy against scipy (LSODA), the Laval limit, contact, refusals, output."""
 
 import math
 
@@ -13,6 +13,8 @@ from liquidrotor.analyses.runup import initial_state
 
 
 def _scipy_reference(rotor, prof, t_end, t_eval, rtol=1e-10, y0=None):
+    """The same equations integrated by scipy's LSODA (its Radau agrees to 1e-9 C here at 5-8x
+    the CPU)."""
     sys = lr.DimensionalSystem(rotor)
     y0 = initial_state(rotor, float(prof.omega(0.0))) if y0 is None else np.asarray(y0)
 
@@ -23,7 +25,7 @@ def _scipy_reference(rotor, prof, t_end, t_eval, rtol=1e-10, y0=None):
     w = float(prof.omega(t_end))
     scale = np.r_[[rotor.C] * n, [rotor.C * w] * n, [1.0, w]][: y0.size]
     sol = solve_ivp(
-        lambda t, y: sys.rhs(t, y, *args(t)), (0.0, t_end), y0, method="Radau",
+        lambda t, y: sys.rhs(t, y, *args(t)), (0.0, t_end), y0, method="LSODA",
         rtol=rtol, atol=rtol * scale, jac=lambda t, y: sys.jac(t, y, *args(t)), t_eval=t_eval,
     )  # fmt: skip
     assert sol.status == 0
@@ -31,7 +33,7 @@ def _scipy_reference(rotor, prof, t_end, t_eval, rtol=1e-10, y0=None):
 
 
 @pytest.mark.parametrize("name", ["empty", "filled"])
-def test_short_run_agrees_with_scipy_radau(name):
+def test_short_run_agrees_with_scipy(name):
     rotor = presets.paper().variant(name)
     rtol = 1e-6
     ds = lr.runup(rotor, t_end=0.04, f0=300.0, rate=20.0, rtol=rtol, fs_out=20000)
@@ -45,9 +47,9 @@ def test_short_run_agrees_with_scipy_radau(name):
 
 
 @pytest.mark.parametrize("name", ["empty", "filled"])
-def test_a_run_from_a_given_state_agrees_with_scipy_radau_from_it(name):
+def test_a_run_from_a_given_state_agrees_with_scipy_from_it(name):
     """state0: a kick (journal and disk displaced and moving, the ring turned) integrated by
-    the package and by scipy Radau from the same state."""
+    the package and by scipy from the same state."""
     rotor = presets.paper().variant(name)
     labels = lr.DimensionalSystem(rotor).state_labels
     kick = {"x_B": 0.3 * rotor.C, "y_B": -0.2 * rotor.C, "x_D": 0.5 * rotor.C,
