@@ -157,7 +157,10 @@ def _forced_model(structure, reduction, imbs, gravity, g, w0, w1) -> RunupModel:
                                  "stiffness changes with the speed): give the structure")
     if reduction is not None or not structure.rings:  # state0 (): no equilibrium solved
         return _model_and_start(structure, None, reduction, (), w0, w1, imbs, gravity, g)[0]
-    return RunupModel.from_structure(structure, w0, gravity, g)
+    model = RunupModel.from_structure(structure, w0, gravity, g)
+    # the whole stiffness is taken again at every speed (_args_at), so the record carries no
+    # K1, K2 of the rings (the run-up's split): K at w0, as the guess has always used
+    return dataclasses.replace(model, K=structure.matrices(w0).K, K1=None, K2=None)
 
 
 def _setup(rotor, imbalances, gravity, g, reduction, f_lo, f_hi, *, lscale=None,
@@ -220,7 +223,7 @@ def _pairs(setup: _Setup) -> np.ndarray:
 def _equilibrium(setup: _Setup, om: float) -> np.ndarray:
     model = setup.model
     if not model.stations:
-        return np.linalg.solve(model.K, model.f_gravity)
+        return np.linalg.solve(model.stiffness(om), model.f_gravity)
     return _model_equilibrium(model, om)
 
 
@@ -228,7 +231,7 @@ def _linear_guess(setup: _Setup, om: float) -> np.ndarray:
     """The linearised imbalance response about the static equilibrium, scaled (tau = 0)."""
     model, p = setup.model, setup.params
     q0 = _equilibrium(setup, om)
-    K = model.K.astype(complex)
+    K = model.stiffness(om).astype(complex)
     C = model.C + om * model.G
     for k, st in enumerate(model.stations):
         (jx, jy), (sx, sy) = p.jdof[k], p.sdof[k]
