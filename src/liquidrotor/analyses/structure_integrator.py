@@ -125,102 +125,106 @@ def _pair(jdof, sdof, k, y, off):
     return a, b
 
 
-@nb.njit(cache=True, inline="always")
-def _spread(minv, jdof, sdof, k, fx, fy, out, off, sign):
-    """out[off + i] += sign (M^-1 B_k)[i] (fx, fy) for all i: the station's force, its time
-    derivative or a Jacobian column (``out`` a column of J) through M^-1 at the journal's dofs
-    minus the support's."""
-    n = minv.shape[0]
-    jx = jdof[k, 0]
-    jy = jdof[k, 1]
-    sx = sdof[k, 0]
-    sy = sdof[k, 1]
-    for i in range(n):
-        v = minv[i, jx] * fx + minv[i, jy] * fy
-        if sx >= 0:
-            v -= minv[i, sx] * fx + minv[i, sy] * fy
-        out[off + i] += sign * v
-
-
 @nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
-    """f = z', optionally J = df/dz and dT = df/dt; returns 0, or 1 outside a film's domain."""
+    """f = z', optionally J = df/dz and dT = df/dt; returns 0, or 1 outside a film's domain.
+
+    One pass over the rows per term (the structure, each imbalance, each station) computes
+    the force, its time derivative and its Jacobian columns together, each entry summed in
+    the order of separate passes (the same values to the last bit): fewer loop nests to
+    compile (docs/decisions.md, the structure run-up's cold compile).
+    """
     n = p.minv.shape[0]
     phi, om, al, je = _profile(t, p.breaks, p.coefs)
     ns = p.codes.size
+    minv, jdof, sdof, clear, codes, bdata = p.minv, p.jdof, p.sdof, p.clear, p.codes, p.bdata
     for k in range(ns):
-        X, Y = _pair(p.jdof, p.sdof, k, z, 0)
-        c = p.clear[k]
-        if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
+        X, Y = _pair(jdof, sdof, k, z, 0)
+        c = clear[k]
+        if outside(_wrap(p.family, codes[k]), bdata[k], X / c, Y / c):
             return 1
+    ag, aK, aC, aG = p.ag, p.aK, p.aC, p.aG
     kcol, aK1, aK2 = p.kcol, p.aK1, p.aK2
     om2 = om * om
     for i in range(n):
-        s = p.ag[i]
+        s = ag[i]
         for j in range(n):
-            s += p.aK[i, j] * z[j] + (p.aC[i, j] + om * p.aG[i, j]) * z[n + j]
+            s += aK[i, j] * z[j] + (aC[i, j] + om * aG[i, j]) * z[n + j]
         for c in range(kcol.size):
             s += (om * aK1[i, c] + om2 * aK2[i, c]) * z[kcol[c]]
         f[n + i] = s
         f[i] = z[n + i]
-    if want_dt:
-        for i in range(n):
+        if want_dt:
             s = 0.0
             for j in range(n):
-                s += p.aG[i, j] * z[n + j]
+                s += aG[i, j] * z[n + j]
             for c in range(kcol.size):
                 s += (aK1[i, c] + 2.0 * om * aK2[i, c]) * z[kcol[c]]
             dT[i] = 0.0
             dT[n + i] = al * s
-    if want_jac:
-        for i in range(n):
+        if want_jac:
             for j in range(n):
                 J[i, j] = 0.0
                 J[i, n + j] = 0.0
-                J[n + i, j] = p.aK[i, j]
-                J[n + i, n + j] = p.aC[i, j] + om * p.aG[i, j]
+                J[n + i, j] = aK[i, j]
+                J[n + i, n + j] = aC[i, j] + om * aG[i, j]
             J[i, n + i] = 1.0
             for c in range(kcol.size):
                 J[n + i, kcol[c]] += om * aK1[i, c] + om2 * aK2[i, c]
+    idof = p.idof
     for d in range(p.ime.size):
         me = p.ime[d]
         cs = math.cos(phi + p.iphase[d])
         sn = math.sin(phi + p.iphase[d])
         fx = me * (om * om * cs + al * sn)
         fy = me * (om * om * sn - al * cs)
-        ix = p.idof[d, 0]
-        iy = p.idof[d, 1]
+        gx = me * (3.0 * om * al * cs + (je - om * om * om) * sn)
+        gy = me * (3.0 * om * al * sn + (om * om * om - je) * cs)
+        ix = idof[d, 0]
+        iy = idof[d, 1]
         for i in range(n):
-            f[n + i] += p.minv[i, ix] * fx + p.minv[i, iy] * fy
-        if want_dt:
-            gx = me * (3.0 * om * al * cs + (je - om * om * om) * sn)
-            gy = me * (3.0 * om * al * sn + (om * om * om - je) * cs)
-            for i in range(n):
-                dT[n + i] += p.minv[i, ix] * gx + p.minv[i, iy] * gy
-    minv, jdof, sdof = p.minv, p.jdof, p.sdof
+            f[n + i] += minv[i, ix] * fx + minv[i, iy] * fy
+            if want_dt:
+                dT[n + i] += minv[i, ix] * gx + minv[i, iy] * gy
     for k in range(ns):
-        c = p.clear[k]
+        c = clear[k]
         X, Y = _pair(jdof, sdof, k, z, 0)
         U, V = _pair(jdof, sdof, k, z, n)
-        r = bearing_eval(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c, U / c, V / c,
+        r = bearing_eval(_wrap(p.family, codes[k]), bdata[k], X / c, Y / c, U / c, V / c,
                          om, want_jac)  # fmt: skip
         s = p.fscale[k]
-        _spread(minv, jdof, sdof, k, s * r[0], s * r[1], f, n, 1.0)
-        if want_dt:
-            _spread(minv, jdof, sdof, k, s * r[10] * al, s * r[11] * al, dT, n, 1.0)
-        if want_jac:
-            g = s / c
-            # dF/d(journal x, y, x', y'); the support's columns take the opposite sign
-            for a in range(4):
-                off = n if a >= 2 else 0
-                axis = a % 2
-                dfx = g * r[2 + a]
-                dfy = g * r[6 + a]
-                # a column of J is the spread of (dfx, dfy), as the force's is of (fx, fy)
-                _spread(minv, jdof, sdof, k, dfx, dfy, J[:, off + jdof[k, axis]], n, 1.0)
-                if sdof[k, axis] >= 0:
-                    _spread(minv, jdof, sdof, k, dfx, dfy, J[:, off + sdof[k, axis]], n, -1.0)
+        g = s / c
+        jx = jdof[k, 0]
+        jy = jdof[k, 1]
+        sx = sdof[k, 0]
+        sy = sdof[k, 1]
+        fx = s * r[0]
+        fy = s * r[1]
+        tx = s * r[10] * al
+        ty = s * r[11] * al
+        for i in range(n):
+            # row i of M^-1 B_k applied to the force, its time derivative and the 2 x 4
+            # film Jacobian dF/d(journal x, y, x', y') (the support's columns: opposite sign)
+            f[n + i] += _row(minv, i, jx, jy, sx, sy, fx, fy)
+            if want_dt:
+                dT[n + i] += _row(minv, i, jx, jy, sx, sy, tx, ty)
+            if want_jac:
+                for a in range(4):
+                    off = n if a >= 2 else 0
+                    v = _row(minv, i, jx, jy, sx, sy, g * r[2 + a], g * r[6 + a])
+                    J[n + i, off + jdof[k, a % 2]] += v
+                    if sx >= 0:
+                        J[n + i, off + sdof[k, a % 2]] -= v
     return 0
+
+
+@nb.njit(cache=True, inline="always")
+def _row(minv, i, jx, jy, sx, sy, fx, fy):
+    """(M^-1 B_k)[i] (fx, fy): the journal's columns minus the support's (sx < 0: none)."""
+    v = minv[i, jx] * fx + minv[i, jy] * fy
+    if sx >= 0:
+        v -= minv[i, sx] * fx + minv[i, sy] * fy
+    return v
 
 
 def _is_structure(p):
@@ -249,7 +253,7 @@ def structure_eom_jac(p, t, y, f, J, dT):
     return structure_eom(p, t, y, f, J, dT, yes, yes)
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def structure_outside(p, y):
     """Any journal outside its model's domain (not inlined: loops through an inlined overload
     upset numba's SSA reconstruction)."""
@@ -288,7 +292,7 @@ def _phase(p, t):
     return None
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def structure_measures(p, y, out):
     """eps of every station, then the radius (m) of every observed disk."""
     ns = p.codes.size
@@ -301,7 +305,7 @@ def structure_measures(p, y, out):
         out[ns + d] = math.sqrt(a * a + b * b)
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def structure_event(p, y):
     """max_k eps_k / eps_stop_k: the run stops where it reaches 1."""
     v = 0.0

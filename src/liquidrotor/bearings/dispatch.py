@@ -108,11 +108,16 @@ def _beyond_short(code, data, x, y, u, v, w, want_jac):
     raise TypeError("_beyond_short is compiled only")
 
 
-@overload(_beyond_short)
+@overload(_beyond_short, inline="always")
 def _beyond_short_family(code, data, x, y, u, v, w, want_jac):
-    """The models but the short bearing, as far as the code's family can hold them."""
+    """The models but the short bearing, as far as the code's family can hold them.
+
+    Inlined, so that each family's one out-of-line function is compiled once per signature:
+    an overload's own implementation compiled twice with the same signature (once for the
+    statics' :func:`bearing_force`, once inside the run-up engine).
+    """
     if isinstance(code, types.BaseNamedTuple) and code.instance_class is ClosedFormCode:
-        return lambda code, data, x, y, u, v, w, want_jac: closed_form_eval(
+        return lambda code, data, x, y, u, v, w, want_jac: _closed_form_models(
             code.code, data, x, y, u, v, w, want_jac
         )
     if isinstance(code, types.BaseNamedTuple) and code.instance_class is KernelCode:
@@ -120,6 +125,11 @@ def _beyond_short_family(code, data, x, y, u, v, w, want_jac):
             code.code, data, x, y, u, v, w, want_jac
         )
     return None
+
+
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+def _closed_form_models(code, data, x, y, u, v, w, want_jac):
+    return closed_form_eval(code, data, x, y, u, v, w, want_jac)
 
 
 @nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
