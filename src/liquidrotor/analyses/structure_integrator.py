@@ -231,7 +231,7 @@ def _is_structure(p):
     return pb.is_record(p, StructureRunupParams)
 
 
-@overload(pb.rhs)
+@overload(pb.rhs, inline="always")
 def _rhs(p, t, y, out):
     if _is_structure(p):
         return lambda p, t, y, out: structure_eom(p, t, y, out, p.nojac, out, y.size < 0,
@@ -239,7 +239,7 @@ def _rhs(p, t, y, out):
     return None
 
 
-@overload(pb.rhs_jac_dt)
+@overload(pb.rhs_jac_dt, inline="always")
 def _rhs_jac_dt(p, t, y, f, J, dT):
     if _is_structure(p):
         return lambda p, t, y, f, J, dT: structure_eom_jac(p, t, y, f, J, dT)
@@ -254,21 +254,44 @@ def structure_eom_jac(p, t, y, f, J, dT):
 
 
 @nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-def structure_outside(p, y):
-    """Any journal outside its model's domain (not inlined: loops through an inlined overload
-    upset numba's SSA reconstruction)."""
-    for k in range(p.codes.size):
-        X, Y = _pair(p.jdof, p.sdof, k, y, 0)
-        c = p.clear[k]
-        if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
-            return True
-    return False
+def structure_stations(p, y, out, what):
+    """The per-station observers in one compiled function (one compile instead of three).
+
+    ``what`` 0: 1.0 if any journal lies outside its model's domain, else 0.0; 1: the event
+    value max_k eps_k / eps_stop_k (the run stops where it reaches 1); 2: eps of every
+    station, then the radius (m) of every observed disk, into ``out`` (returns 0.0). The
+    callers pass ``what`` computed, not as a literal: numba compiles a function once per
+    literal. Not inlined: loops through an inlined overload upset numba's SSA
+    reconstruction.
+    """
+    v = 0.0
+    jdof, sdof, clear = p.jdof, p.sdof, p.clear
+    ns = p.codes.size
+    for k in range(ns):
+        X, Y = _pair(jdof, sdof, k, y, 0)
+        c = clear[k]
+        if what == 0:
+            if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
+                return 1.0
+        elif what == 1:
+            e = math.sqrt(X * X + Y * Y) / (c * p.eps_stop[k])
+            if e > v:
+                v = e
+        else:
+            out[k] = math.sqrt(X * X + Y * Y) / c
+    if what == 2:
+        ddof = p.ddof
+        for d in range(ddof.shape[0]):
+            a = y[ddof[d, 0]]
+            b = y[ddof[d, 1]]
+            out[ns + d] = math.sqrt(a * a + b * b)
+    return v
 
 
 @overload(pb.outside, inline="always")
 def _outside(p, y):
     if _is_structure(p):
-        return lambda p, y: structure_outside(p, y)
+        return lambda p, y: structure_stations(p, y, y, y.size * 0) > 0.0
     return None
 
 
@@ -292,42 +315,17 @@ def _phase(p, t):
     return None
 
 
-@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-def structure_measures(p, y, out):
-    """eps of every station, then the radius (m) of every observed disk."""
-    ns = p.codes.size
-    for k in range(ns):
-        X, Y = _pair(p.jdof, p.sdof, k, y, 0)
-        out[k] = math.sqrt(X * X + Y * Y) / p.clear[k]
-    for d in range(p.ddof.shape[0]):
-        a = y[p.ddof[d, 0]]
-        b = y[p.ddof[d, 1]]
-        out[ns + d] = math.sqrt(a * a + b * b)
-
-
-@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-def structure_event(p, y):
-    """max_k eps_k / eps_stop_k: the run stops where it reaches 1."""
-    v = 0.0
-    for k in range(p.codes.size):
-        X, Y = _pair(p.jdof, p.sdof, k, y, 0)
-        e = math.sqrt(X * X + Y * Y) / (p.clear[k] * p.eps_stop[k])
-        if e > v:
-            v = e
-    return v
-
-
 @overload(pb.measures, inline="always")
 def _measures(p, t, y, out):
     if _is_structure(p):
-        return lambda p, t, y, out: structure_measures(p, y, out)
+        return lambda p, t, y, out: structure_stations(p, y, out, y.size * 0 + 2)
     return None
 
 
 @overload(pb.event_value, inline="always")
 def _event_value(p, t, y):
     if _is_structure(p):
-        return lambda p, t, y: structure_event(p, y)
+        return lambda p, t, y: structure_stations(p, y, y, y.size * 0 + 1)
     return None
 
 
