@@ -231,6 +231,11 @@ def bearing_force(
             f"(eps {rel} {b.eps_limit:g})"
         )
     out = np.empty((flat[0].size, 12))
-    _eval_many(code, data, *flat, True, out)
+    if code.code == SHORT and out.shape[0] == 1:
+        # one point of the short bearing (a Newton step of the statics): the kernel every
+        # run-up engine inlines, without compiling the loop of _eval_many (~1 s cold)
+        out[0] = short_scaled(data, *(float(a[0]) for a in flat), True)
+    else:
+        _eval_many(code, data, *flat, True, out)
     out = out.reshape((*shape, 12))
     return out if with_jacobian else (shaped(out[..., 0], shape), shaped(out[..., 1], shape))
