@@ -108,11 +108,16 @@ def _beyond_short(code, data, x, y, u, v, w, want_jac):
     raise TypeError("_beyond_short is compiled only")
 
 
-@overload(_beyond_short)
+@overload(_beyond_short, inline="always")
 def _beyond_short_family(code, data, x, y, u, v, w, want_jac):
-    """The models but the short bearing, as far as the code's family can hold them."""
+    """The models but the short bearing, as far as the code's family can hold them.
+
+    Inlined, so that each family's one out-of-line function is compiled once per signature:
+    an overload's own implementation compiled twice with the same signature (once for the
+    statics' :func:`bearing_force`, once inside the run-up engine).
+    """
     if isinstance(code, types.BaseNamedTuple) and code.instance_class is ClosedFormCode:
-        return lambda code, data, x, y, u, v, w, want_jac: closed_form_eval(
+        return lambda code, data, x, y, u, v, w, want_jac: _closed_form_models(
             code.code, data, x, y, u, v, w, want_jac
         )
     if isinstance(code, types.BaseNamedTuple) and code.instance_class is KernelCode:
@@ -120,6 +125,11 @@ def _beyond_short_family(code, data, x, y, u, v, w, want_jac):
             code.code, data, x, y, u, v, w, want_jac
         )
     return None
+
+
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+def _closed_form_models(code, data, x, y, u, v, w, want_jac):
+    return closed_form_eval(code, data, x, y, u, v, w, want_jac)
 
 
 @nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
@@ -221,6 +231,11 @@ def bearing_force(
             f"(eps {rel} {b.eps_limit:g})"
         )
     out = np.empty((flat[0].size, 12))
-    _eval_many(code, data, *flat, True, out)
+    if code.code == SHORT and out.shape[0] == 1:
+        # one point of the short bearing (a Newton step of the statics): the kernel every
+        # run-up engine inlines, without compiling the loop of _eval_many (~1 s cold)
+        out[0] = short_scaled(data, *(float(a[0]) for a in flat), True)
+    else:
+        _eval_many(code, data, *flat, True, out)
     out = out.reshape((*shape, 12))
     return out if with_jacobian else (shaped(out[..., 0], shape), shaped(out[..., 1], shape))
