@@ -110,10 +110,12 @@ def _lines(stream, q):
     q.put(None)
 
 
-#: Run before the command: each continuation point of the forced orbit sleeps 0.2 s (no CPU),
-#: so that the continuation is still running however late a loaded machine lets the test send
-#: its signal (a real branch takes about a second here).
+#: Run before the command: SIGINT's default handler (a harness run as a background job starts
+#: its processes with SIGINT ignored, and Python then keeps it ignored), and each continuation
+#: point of the forced orbit sleeps 0.2 s (no CPU), so that the continuation is still running
+#: however late a loaded machine lets the test send its signal (a real branch takes ~1 s).
 _SLOW_CONTINUATIONS = (
+    "import signal; signal.signal(signal.SIGINT, signal.default_int_handler); "
     "import time, liquidrotor.analyses.hysteresis as h; cp = h.continue_periodic; "
     "h.continue_periodic = lambda *a, **k: cp(*a, progress=lambda pt: time.sleep(0.2), **k); "
 )

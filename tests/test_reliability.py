@@ -372,8 +372,13 @@ def test_ctrl_c_after_one_variant_finished_keeps_every_run_and_draws_the_figures
 #: Points a continuation has computed when the test interrupts it.
 _BEFORE = 50
 
-_HEAD = f"""import time
+_HEAD = f"""import signal
+import time
 import liquidrotor as lr
+
+# Python leaves SIGINT ignored when it started ignored (a harness run as a background job):
+# the default handler (KeyboardInterrupt), as in a terminal
+signal.signal(signal.SIGINT, signal.default_int_handler)
 
 def progress(pt, seen=[]):
     seen.append(pt)

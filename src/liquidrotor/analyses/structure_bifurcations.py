@@ -147,7 +147,7 @@ def structure_problem2(
     ...               films=[FilmBearingStation("A", **b), FilmBearingStation("B", **b)])
     >>> two = structure_problem2(s, "film.0.C", [Imbalance("A", 1e-5)])
     >>> two.names, two.n, len(two.make_args(30.0, 1.1))
-    (('f', 'film.0.C'), 16, 4)
+    (('f', 'film.0.C'), 16, 5)
     """
     structure, red = _as_structure(rotor, reduction)
     v0 = _check_path(structure, parameter)
