@@ -757,24 +757,15 @@ def hysteresis(
     >>> h.status, h.jump_up is None
     ('completed', True)
     """
-    from ..structure import ReducedModel, disk_imbalances
+    from ..structure import ReducedModel
 
     if isinstance(rotor, ReducedModel):  # its structure, run on it
         if reduction is not None:
             raise ParameterError("reduction: the rotor is already a ReducedModel; give one "
                                  "or the other")  # fmt: skip
         rotor, reduction = rotor.structure, rotor
-    structure_kw = dict(imbalances=imbalances, gravity=gravity, reduction=reduction)
     structure = _is_structure(rotor)
-    f_min, f_max = (check_scalar(speed_to_hz(f, n) if is_quantity(f) else f, n, lo=0.0,
-                                 lo_open=True, unit="Hz")
-                    for n, f in (("f_min", f_min), ("f_max", f_max)))  # fmt: skip
-    if not f_min < f_max:
-        raise ParameterError(f"need f_min < f_max, got f_min={f_min!r}, f_max={f_max!r}")
-    rate = check_scalar(rate_to_hz_s(rate) if is_quantity(rate) else rate, "rate", lo=0.0,
-                        lo_open=True, unit="Hz/s")  # fmt: skip
-    hold = check_scalar(hold, "hold", lo=0.0, unit="s")
-    rtol = check_scalar(rtol, "rtol", lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+    f_min, f_max, rate, hold, rtol = _checked(f_min, f_max, rate, hold, rtol)
     if branches is None:
         branches = not structure
     if not isinstance(branches, bool):
@@ -783,16 +774,8 @@ def hysteresis(
         raise ParameterError(f"branches: the forced orbit of a reduced model with a liquid ring "
                              f"({rotor.rings[0].name!r}) is not continued; give branches=False "
                              "or the full structure")  # fmt: skip
-    given = {k: v for k, v in structure_kw.items() if v is not None}
-    if given and not structure:
-        raise ParameterError(f"{', '.join(given)}: options of a finite-element rotor's run, "
-                             "not of the paper's rotor")  # fmt: skip
-    if structure:
-        imb = given.get("imbalances")
-        given.update(imbalances=disk_imbalances(rotor) if imb is None else imb,
-                     gravity=given.get("gravity", rotor.gravity))  # fmt: skip
-    else:
-        given["snapshots"] = ()  # the paper's run: no orbit snapshots
+    given = _run_options(rotor, structure, dict(imbalances=imbalances, gravity=gravity,
+                                                reduction=reduction))  # fmt: skip
     t1 = (f_max - f_min) / rate
     prof = SpeedProfile.piecewise_linear([0, t1, t1 + hold, 2 * t1 + hold],
                                          [f_min, f_max, f_max, f_min])  # fmt: skip
@@ -801,7 +784,6 @@ def hysteresis(
     out = Hysteresis(rotor, ds, t1 + 0.5 * hold, None, None, (None, None), (None, None),
                      float(rate), ds.attrs["status"], ds.attrs["message"])  # fmt: skip
     verdict = _judge(out, f_min, f_max)
-    f_up, f_down = out.simulated
     if branches and out.status != "interrupted":
         try:
             _predict(out, f_min, f_max, stage, given if structure else None)
@@ -812,6 +794,45 @@ def hysteresis(
     elif branches:
         out.message = f"{out.message}; the branches were not continued"
     out.message = f"{out.message}; {verdict} ({CRITERION})"
+    _add_notes(out, structure)
+    return out
+
+
+def _checked(f_min, f_max, rate, hold, rtol) -> tuple[float, ...]:
+    """The run's speeds (Hz), rate (Hz/s), hold (s) and rtol, checked; quantities converted."""
+    f_min, f_max = (check_scalar(speed_to_hz(f, n) if is_quantity(f) else f, n, lo=0.0,
+                                 lo_open=True, unit="Hz")
+                    for n, f in (("f_min", f_min), ("f_max", f_max)))  # fmt: skip
+    if not f_min < f_max:
+        raise ParameterError(f"need f_min < f_max, got f_min={f_min!r}, f_max={f_max!r}")
+    rate = check_scalar(rate_to_hz_s(rate) if is_quantity(rate) else rate, "rate", lo=0.0,
+                        lo_open=True, unit="Hz/s")  # fmt: skip
+    hold = check_scalar(hold, "hold", lo=0.0, unit="s")
+    rtol = check_scalar(rtol, "rtol", lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+    return f_min, f_max, rate, hold, rtol
+
+
+def _run_options(rotor, structure: bool, structure_kw: dict) -> dict:
+    """The run-up's options: a structure's imbalances (default its disks') and gravity
+    (default its own); none of them for the paper's rotor (no orbit snapshots)."""
+    from ..structure import disk_imbalances
+
+    given = {k: v for k, v in structure_kw.items() if v is not None}
+    if given and not structure:
+        raise ParameterError(f"{', '.join(given)}: options of a finite-element rotor's run, "
+                             "not of the paper's rotor")  # fmt: skip
+    if not structure:
+        return {"snapshots": ()}
+    imb = given.get("imbalances")
+    given.update(imbalances=disk_imbalances(rotor) if imb is None else imb,
+                 gravity=given.get("gravity", rotor.gravity))  # fmt: skip
+    return given
+
+
+def _add_notes(out: Hysteresis, structure: bool) -> None:
+    """What a reader should know about the jumps: a run-down far from the fold, a jump up that
+    came late, no jump up at all."""
+    f_up, f_down = out.simulated
     pred_down = out.predicted[1]
     if pred_down is not None and f_down is not None and abs(f_down - pred_down) > 0.05 * pred_down:
         out.notes.append(
@@ -828,7 +849,6 @@ def hysteresis(
         out.notes.append("no jump up in the simulated range (the "
                          f"{'envelopes' if structure else 'disk envelope'} changed "
                          "continuously)")  # fmt: skip
-    return out
 
 
 def _first(jumps: list[Jump], direction: str) -> float:

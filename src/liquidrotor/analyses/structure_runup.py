@@ -508,12 +508,7 @@ def runup_structure(
         raise ParameterError(f"t_end must be a finite time > 0 s, got {t_end!r}")
     given = {k: v for k, v in (("rtol", rtol), ("atol", atol)) if v is not None}
     opts = replace_options(options or RunupOptions(), "runup", **given, **option_kw)
-    prof = _speed_profile(profile, f0, rate, t_end)
-    omega0 = float(prof.omega(0.0))
-    if omega0 <= 0.0:
-        raise ParameterError("the run-up must start at a speed > 0 (a film carries no static "
-                             "load at rest)")  # fmt: skip
-    omega_max = float(np.max(prof.omega(np.linspace(0.0, t_end, 4001))))
+    prof, omega0, omega_max = _profile_speeds(profile, f0, rate, t_end)
     model, start = _model_and_start(structure, model, reduction, state0, omega0, omega_max,
                                     imbalances, gravity, g)  # fmt: skip
     setup = _setup(structure, model, prof, opts, t_end, omega_max, imbalances)
@@ -525,6 +520,17 @@ def runup_structure(
     ds.attrs.update({"reduction": "none", "states_full": 2 * structure.n_dof,
                      "states_reduced": 2 * model.n, **model.info})  # fmt: skip
     return ds
+
+
+def _profile_speeds(profile, f0, rate, t_end: float):
+    """The speed profile, its start speed (> 0: a film carries no static load at rest) and its
+    top speed over the run, rad/s."""
+    prof = _speed_profile(profile, f0, rate, t_end)
+    omega0 = float(prof.omega(0.0))
+    if omega0 <= 0.0:
+        raise ParameterError("the run-up must start at a speed > 0 (a film carries no static "
+                             "load at rest)")  # fmt: skip
+    return prof, omega0, float(np.max(prof.omega(np.linspace(0.0, t_end, 4001))))
 
 
 def _model_and_start(structure, model, reduction, state0, omega0, omega_max, imbalances,
