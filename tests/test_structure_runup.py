@@ -7,6 +7,7 @@ the oil-whirl onset of the linearised rotor (structure.stability_margin) against
 of the simulated journal motion.
 """
 
+import dataclasses
 import math
 
 import numpy as np
@@ -221,11 +222,19 @@ def test_reduced_runup_agrees_with_the_unreduced_one():
     # (the per-revolution envelopes are sampled at each run's own steps: not compared)
 
 
-def test_reduction_must_keep_the_stations_physical():
+def test_reduction_keeps_the_stations_physical():
+    """The film stations' nodes are boundary whatever nodes are named; a reduced model without
+    them (one whose boundary was cut by hand) is refused by station and node."""
     s = _friswell_shaft_rotor(4)
-    red = lr.structure.reduce_structure(s, ["n2"], n_modes=2)  # the films are not boundary
+    red = lr.structure.reduce_structure(s, ["n2"], n_modes=2)
+    for st in s.films:
+        assert f"{st.node}.x" in red.boundary and f"{st.node}.y" in red.boundary
+    model = RunupModel.from_reduced(red)
+    assert set(model.node_dofs) >= {st.node for st in s.films}
+    cut = dataclasses.replace(red, boundary=tuple(d for d in red.boundary
+                                                  if not d.startswith("n0.")))  # fmt: skip
     with pytest.raises(ParameterError, match="station 'film@n0': node 'n0' is not a boundary"):
-        RunupModel.from_reduced(red)
+        RunupModel.from_reduced(cut)
     with pytest.raises(ParameterError, match="not both"):
         lr.runup(s, t_end=0.01, f0=20.0, rate=0.0, model=RunupModel.from_structure(s),
                  reduction={})  # fmt: skip

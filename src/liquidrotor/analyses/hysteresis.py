@@ -770,10 +770,6 @@ def hysteresis(
         branches = not structure
     if not isinstance(branches, bool):
         raise ParameterError(f"branches must be True or False, got {branches!r}")
-    if branches and structure and rotor.rings and reduction is not None:  # before the run
-        raise ParameterError(f"branches: the forced orbit of a reduced model with a liquid ring "
-                             f"({rotor.rings[0].name!r}) is not continued; give branches=False "
-                             "or the full structure")  # fmt: skip
     given = _run_options(rotor, structure, dict(imbalances=imbalances, gravity=gravity,
                                                 reduction=reduction))  # fmt: skip
     t1 = (f_max - f_min) / rate

@@ -122,9 +122,10 @@ def structure_flow(z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures,
 @dataclass(frozen=True, eq=False)
 class _Setup:
     """What the problem's hooks share: the model, its record, scales and measured names;
-    the structure whose matrices are taken at every speed (``structure``: a rotor with liquid
-    rings, whose stiffness is a polynomial in the speed) and the coordinates pinned by rigid
-    bearings."""
+    what gives the matrices at every speed (``structure``: for a rotor with liquid rings,
+    whose stiffness and damping change with the speed, the structure or its reduced model,
+    each with ``matrices(speed)`` on the model's coordinates) and the coordinates pinned by
+    rigid bearings."""
 
     model: RunupModel
     params: object
@@ -132,7 +133,7 @@ class _Setup:
     tags: tuple
     clear: np.ndarray
     disks: tuple
-    structure: Structure | None = None
+    structure: Structure | ReducedModel | None = None
     minv: np.ndarray | None = None
     pins: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
 
@@ -150,19 +151,19 @@ def _as_structure(rotor, reduction):
 
 
 def _forced_model(structure, reduction, imbs, gravity, g, w0, w1) -> RunupModel:
-    """The model of a forced problem: the reduction's (by :func:`_model_and_start`), or the
-    structure's own matrices (rings: taken again at every speed, :func:`_args_at`)."""
-    if reduction is not None:
-        if structure.rings:
-            raise ParameterError(f"ring {structure.rings[0].name!r}: a reduced model with a "
-                                 "liquid ring is not supported by the forced problem (its "
-                                 "stiffness changes with the speed): give the structure")
+    """The model of a forced problem: the reduction's (by :func:`_model_and_start`) or the
+    structure's own matrices. With liquid rings the whole stiffness and damping are taken
+    again at every speed from the structure or the reduction (:func:`_args_at`; the rings sit
+    on the reduction's boundary, so its matrices at a speed are T^T K(Omega) T exactly), and
+    the record carries no K1, K2 (the run-up's split): K at w0, as the guess has always used."""
     if reduction is not None or not structure.rings:  # state0 (): no equilibrium solved
-        return _model_and_start(structure, None, reduction, (), w0, w1, imbs, gravity, g)[0]
-    model = RunupModel.from_structure(structure, w0, gravity, g)
-    # the whole stiffness is taken again at every speed (_args_at), so the record carries no
-    # K1, K2 of the rings (the run-up's split): K at w0, as the guess has always used
-    return dataclasses.replace(model, K=structure.matrices(w0).K, K1=None, K2=None)
+        model = _model_and_start(structure, None, reduction, (), w0, w1, imbs, gravity, g)[0]
+    else:
+        model = RunupModel.from_structure(structure, w0, gravity, g)
+    if not structure.rings:
+        return model
+    source = structure if reduction is None else reduction
+    return dataclasses.replace(model, K=source.matrices(w0).K, K1=None, K2=None)
 
 
 def _setup(rotor, imbalances, gravity, g, reduction, f_lo, f_hi, *, lscale=None,
@@ -188,7 +189,7 @@ def _setup(rotor, imbalances, gravity, g, reduction, f_lo, f_hi, *, lscale=None,
     breaks, coefs = np.zeros(1), np.zeros((5, 1))
     params, _, disks = structure_params(structure, model, breaks, coefs, None, imbs)
     L = min((st.C for st in model.stations), default=1e-4) if lscale is None else lscale
-    ring = structure if structure.rings else None
+    ring = (structure if reduction is None else reduction) if structure.rings else None
     minv = params.minv if ring is not None else None
     return _Setup(model, params, float(L), tuple(st.tag for st in model.stations),
                   np.array([st.C for st in model.stations]), disks, ring, minv,
@@ -321,8 +322,8 @@ def structure_problem(
     ------
     ParameterError
         For a bad rotor, imbalance or reduction, a speed-dependent linear bearing (except
-        beside liquid rings, whose whole matrices are taken at every speed), a reduced model
-        with a liquid ring, or a rigid station on a support or coupled by the mass matrix.
+        beside liquid rings, whose whole matrices are taken at every speed), or a rigid
+        station on a support or coupled by the mass matrix.
 
     Examples
     --------

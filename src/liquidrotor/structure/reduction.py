@@ -451,10 +451,11 @@ def _boundary_nodes(structure: Structure, nodes) -> tuple[str, ...]:
         if nd not in known:
             raise _unknown(f"reduce_structure: nodes[{i}]", str(nd), known)
     want = set(nodes)
-    for b in structure.bearings:
+    for b in (*structure.bearings, *structure.films):  # linear and nonlinear stations
         want.add(b.node)
         if b.link is not None:
             want.add(b.link)
+    want.update(f.node for f in structure.liquids)  # continuum fillings act on their node
     for r in structure.rings:  # the ring and its disk node: boundary (module docstring)
         want.update((r.node, r.name))
     known += [r.name for r in structure.rings]
@@ -508,9 +509,9 @@ def reduce_structure(structure: Structure, nodes: Sequence[str] = (), *, top_spe
     structure : Structure
         The full structure.
     nodes : sequence of str, optional
-        Further boundary nodes (contact and liquid stations, forced or observed nodes); the
-        bearing stations and their supports, and every liquid ring with its node, are always
-        boundary nodes.
+        Further boundary nodes (forced or observed nodes); the bearing stations (linear,
+        film and contact) and their supports, the nodes of liquid fillings, and every liquid
+        ring with its node, are always boundary nodes.
     top_speed : float or pint.Quantity, optional
         The top speed of the analyses (plain numbers rad/s): the cut-off is ``factor`` times it.
     cutoff : float or pint.Quantity, optional
