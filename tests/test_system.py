@@ -7,7 +7,7 @@ import pytest
 
 import liquidrotor as lr
 from liquidrotor import presets
-from liquidrotor.model.kernels import rhs_dimensional, rhs_dimensionless
+from liquidrotor.model.kernels import rhs_dimensional
 from liquidrotor.model.ring import ring_force
 
 
@@ -168,7 +168,12 @@ def test_contact_is_reported_not_nan():
         cs.rhs(0.0, z)
     dz = np.empty(z.size)
     jac = np.empty((z.size, z.size))
-    assert rhs_dimensionless(0.0, z, *cs.args(), dz, jac, False) == 1
+    # the structure path's compiled right-hand side (the periodic orbits') returns a status too
+    from liquidrotor.analyses.periodic import paper_setup
+    from liquidrotor.analyses.structure_periodic import _args_at, structure_forced_rhs
+
+    args = _args_at(paper_setup(cs.p), cs.omega_bar)
+    assert structure_forced_rhs(0.0, z, args, dz, jac, False) == 1
 
 
 def test_time_derivative_of_the_run_up_rhs_against_central_differences(variant):

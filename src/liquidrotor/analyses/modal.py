@@ -85,9 +85,7 @@ def linearise(p: Dimensional | Dimensionless, omega_bar: float) -> LinearisedRot
     sys = ConstantSpeedSystem(q, eq.omega_bar)
     A = sys.jac(0.0, eq.state)
     n = sys.n_dof
-    b = np.zeros(2 * n, dtype=complex)
-    force = sys.minv[2] * sys.imbalance
-    b[n + 2], b[n + 3] = force, -1j * force
+    b = sys.imbalance_forcing()
     keep = np.arange(2 * n)
     dofs = DOFS[:n]
     if not q.bearing.has_film:  # journal pinned at the centre: the rotor on rigid supports

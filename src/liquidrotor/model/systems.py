@@ -1,9 +1,12 @@
 """The rotor's first-order systems as Python objects: ``rhs`` and ``jac`` in solve_ivp's convention.
 
-* :class:`ConstantSpeedSystem` - dimensionless, constant omega_bar, time tau (eq. 15a);
+* :class:`ConstantSpeedSystem` - dimensionless, constant omega_bar, time tau (eq. 15a): the
+  equations of the rotor's structure (:func:`~liquidrotor.model.structure_of` in Table 1's
+  units: its matrices at the speed, its film station's force through the compiled bearing
+  dispatcher), the ones the structure's linear views and forced orbits solve;
 * :class:`DimensionalSystem` - SI units with a prescribed rotor angle (eqs. 11a,b).
 
-Both wrap the compiled kernels of :mod:`.kernels`.
+:class:`DimensionalSystem` wraps the compiled kernels of :mod:`.kernels`.
 """
 
 from __future__ import annotations
@@ -14,10 +17,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..bearings import bearing_scale
-from ..bearings.dispatch import kernel_data
+from ..bearings.dispatch import bearing_force, kernel_data
 from ..errors import BearingContactError
-from .kernels import STATUS_OK, rhs_dimensional, rhs_dimensionless
+from ..structure import Imbalance, Structure
+from ..structure.statics import _selector, gravity_load
+from .kernels import STATUS_OK, rhs_dimensional
 from .matrices import DOFS, matrices
+from .paper_structure import structure_of
 from .parameters import Dimensional, Dimensionless
 
 __all__ = ["ConstantSpeedSystem", "DimensionalSystem"]
@@ -33,12 +39,34 @@ def _contact_error(z: np.ndarray, lscale: float, bearing):
     )
 
 
+def _selection(sign: np.ndarray) -> np.ndarray:
+    """B of a station's rows (journal x, y, then its support's) with their signs: B^T q is the
+    journal's motion relative to the support."""
+    B = np.zeros((sign.size, 2))
+    B[0::2, 0], B[1::2, 1] = sign[0::2], sign[1::2]
+    return B
+
+
 @dataclass(frozen=True)
 class ConstantSpeedSystem:
     """Dimensionless first-order system (a) at constant omega_bar, time tau (eq. 15a).
 
-    States z = [x_B, y_B, x_D, y_D, (x_R, y_R), x_B', ...] in clearance units;
-    ``rhs`` and ``jac`` follow the ``solve_ivp`` convention ``f(tau, z)``.
+    States z = [x_B, y_B, x_D, y_D, (x_R, y_R), x_B', ...] in clearance units, velocities
+    d/dtau with tau = omega t (the rotor angle); ``rhs`` and ``jac`` follow the ``solve_ivp``
+    convention ``f(tau, z)``.
+
+    The equations are the rotor's structure's (:func:`~liquidrotor.model.structure_of` in
+    Table 1's units, where the speed is omega_bar and the length C = 1): with its matrices at
+    the speed, ``(M, C, G, K) = structure.matrices(omega_bar)``, its gravity load f_g, its
+    film station's force F (the bearing model through the compiled dispatcher, as every view
+    of a structure evaluates it) and the imbalance m_e rho on the disk,
+
+        M w^2 x'' + (C + w G) w x' + K x = f_g + B F(x, w x'; w)
+                                           + m_e rho w^2 (cos tau, sin tau) on the disk,
+
+    w = omega_bar and ' = d/dtau: eq. (15a), whose K is K0 + w K1 + w^2 K2. The Jacobian is
+    analytic (the film's from its kernel). A rigid bearing pins the journal with the rows
+    x_B'' = -(x_B + 2 x_B'), as the structure's forced problem has them, so x_B = 0 from rest.
 
     Parameters
     ----------
@@ -56,17 +84,22 @@ class ConstantSpeedSystem:
     --------
     >>> from liquidrotor import presets
     >>> sys = ConstantSpeedSystem(presets.paper().to_dimensionless(), 3.0)
-    >>> sys.n_states
-    12
+    >>> sys.n_states, sys.structure.dofs[:2]
+    (12, ('journal.x', 'journal.y'))
     """
 
     p: Dimensionless
     omega_bar: float
+    #: The rotor's structure in Table 1's units.
+    structure: Structure = field(init=False, repr=False)
+    #: M^-1 / omega_bar^2: forces (units m g) to accelerations d^2/dtau^2.
     minv: np.ndarray = field(init=False, repr=False)
-    Cm: np.ndarray = field(init=False, repr=False)
-    K0: np.ndarray = field(init=False, repr=False)
-    K1: np.ndarray = field(init=False, repr=False)
-    grav: np.ndarray = field(init=False, repr=False)
+    #: The linear part of dz/dtau = A z + c + ...: the structure's matrices at omega_bar.
+    A: np.ndarray = field(init=False, repr=False)
+    c: np.ndarray = field(init=False, repr=False)
+    _films: tuple = field(init=False, repr=False)
+    _pins: np.ndarray = field(init=False, repr=False)
+    _disk: int = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         p = self.p.to_dimensionless()
@@ -74,23 +107,34 @@ class ConstantSpeedSystem:
         w = float(self.omega_bar)
         if not (math.isfinite(w) and w > 0.0):
             raise ValueError(f"omega_bar must be a finite number > 0, got {self.omega_bar!r}")
-        mats = matrices(p)
-        w2 = w * w
-        object.__setattr__(self, "minv", 1.0 / (np.diag(mats.M) * w2))
-        object.__setattr__(self, "Cm", (mats.D + mats.G) * w)
-        object.__setattr__(self, "K0", mats.K0 + w2 * mats.K2)  # speed-dependent ring spring
-        object.__setattr__(self, "K1", mats.K1)
-        object.__setattr__(self, "grav", mats.gravity.copy())
+        s = structure_of(p)
+        M, C, G, K = s.matrices(w)
+        n = s.n_dof
+        minv = np.linalg.inv(M) / (w * w)
+        A = np.zeros((2 * n, 2 * n))
+        A[:n, n:] = np.eye(n)
+        A[n:, :n] = -minv @ K
+        A[n:, n:] = -w * (minv @ (C + w * G))
+        c = np.concatenate([np.zeros(n), minv @ gravity_load(s, "across", 1.0, M=M)])
+        for st in s.films:  # a model the compiled dispatcher does not know fails here
+            kernel_data(st.model, force_scale=st.scale, lscale=st.C, velocity_scale=1.0)
+        films = tuple((st, idx, _selection(sg)) for st in s.films if not st.pinned
+                      for idx, sg in (_selector(s, st),))
+        pins = [i for st in s.films if st.pinned for i in _selector(s, st)[0][:2]]
+        for name, value in (("structure", s), ("minv", minv), ("A", A), ("c", c),
+                            ("_films", films), ("_pins", np.array(pins, dtype=np.int64)),
+                            ("_disk", s.dof_index("disk.x"))):  # fmt: skip
+            object.__setattr__(self, name, value)
 
     @property
     def n_dof(self) -> int:
         """Number of coordinates: 6 (filled) or 4 (empty, equivalent mass)."""
-        return self.minv.size
+        return self.structure.n_dof
 
     @property
     def n_states(self) -> int:
         """Length of the state z = [x, x'], twice :attr:`n_dof`."""
-        return 2 * self.minv.size
+        return 2 * self.n_dof
 
     @property
     def state_labels(self) -> tuple[str, ...]:
@@ -105,7 +149,7 @@ class ConstantSpeedSystem:
         return self.p.m_e * self.p.rho * self.omega_bar**2
 
     def args(self, rho: float | None = None) -> tuple:
-        """Arguments of the compiled ``rhs_dimensionless`` after (tau, z).
+        """The structure problem this system is: rotor structure, speed and imbalances.
 
         Parameters
         ----------
@@ -115,30 +159,74 @@ class ConstantSpeedSystem:
         Returns
         -------
         tuple
-            (minv, C, K0, K1, omega_bar, S_m, gravity, imbalance, bearing code, bearing
-            data), in the kernel's order (:mod:`liquidrotor.model.kernels`).
+            (:attr:`structure`, omega_bar, imbalances): the structure in Table 1's units, its
+            speed (the structure's angular speed) and the
+            :class:`~liquidrotor.structure.Imbalance` of the disk, m_e rho (none for rho = 0),
+            as the structure's forced problem takes them.
 
         Examples
         --------
         >>> from liquidrotor import presets
         >>> sys = ConstantSpeedSystem(presets.paper(), 3.0)
-        >>> a = sys.args(rho=0.0)
-        >>> a[4], a[7]  # omega_bar and the imbalance amplitude m_e rho omega_bar^2
-        (3.0, 0.0)
+        >>> s, w, imbalances = sys.args(rho=0.0)
+        >>> w, imbalances  # omega_bar and no imbalance
+        (3.0, ())
         """
-        imb = self.imbalance if rho is None else self.p.m_e * rho * self.omega_bar**2
-        w = float(self.omega_bar)
-        fb = self.p.sigma * w
-        code, data = kernel_data(self.p.bearing, force_scale=fb, lscale=1.0, velocity_scale=w)
-        return (self.minv, self.Cm, self.K0, self.K1, w, fb, self.grav, imb, code, data)
+        me = self.p.m_e * (self.p.rho if rho is None else rho)
+        imbs = (Imbalance("disk", me),) if me > 0.0 else ()
+        return self.structure, float(self.omega_bar), imbs
+
+    def imbalance_forcing(self, rho: float | None = None) -> np.ndarray:
+        """The complex imbalance forcing b of dz/dtau = f(z) + Re(b e^{i tau}).
+
+        Parameters
+        ----------
+        rho : float, optional
+            Imbalance e_D / C to use instead of the rotor's.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex, shape (:attr:`n_states`,): m_e rho M^-1 (e_x - i e_y) on the accelerations
+            d^2/dtau^2 (e_x, e_y the disk's coordinates), zero on the positions.
+
+        Examples
+        --------
+        >>> from liquidrotor import presets
+        >>> q = presets.paper().variant("empty").to_dimensionless()
+        >>> b = ConstantSpeedSystem(q, 3.0).imbalance_forcing()
+        >>> bool(abs(b[6] - q.m_e * q.rho / q.m_D) < 1e-15), bool(abs(b[7] + 1j * b[6]) < 1e-15)
+        (True, True)
+        """
+        me = self.p.m_e * (self.p.rho if rho is None else rho)
+        n, i = self.n_dof, self._disk
+        return np.concatenate([np.zeros(n), me * (self.minv[:, i] - 1j * self.minv[:, i + 1])]
+                              ) * self.omega_bar**2  # fmt: skip
 
     def _eval(self, tau, z, want_jac, rho=None):
         z = np.ascontiguousarray(z, dtype=float)
-        dz = np.empty(self.n_states)
-        jac = np.empty((self.n_states, self.n_states))
-        st = rhs_dimensionless(float(tau), z, *self.args(rho), dz, jac, want_jac)
-        if st != STATUS_OK:
-            raise _contact_error(z, 1.0, self.p.bearing)
+        n, w = self.n_dof, float(self.omega_bar)
+        dz = self.A @ z + self.c + (self.imbalance_forcing(rho) * np.exp(1j * float(tau))).real
+        jac = self.A.copy() if want_jac else np.empty((2 * n, 2 * n))
+        for st, idx, B in self._films:  # journal minus support (if any): B^T z
+            dd, dv = B.T @ z[idx], w * (B.T @ z[n + idx])
+            try:
+                r = bearing_force(st.model, dd[0] / st.C, dd[1] / st.C, dv[0] / st.C,
+                                  dv[1] / st.C, w, with_jacobian=True, force_scale=st.scale,
+                                  lscale=st.C)  # fmt: skip
+            except BearingContactError:
+                raise _contact_error(z, 1.0, self.p.bearing) from None
+            mb = self.minv[:, idx] @ B
+            dz[n:] += mb @ (st.scale * r[:2])
+            if want_jac:
+                J = (st.scale / st.C) * r[2:10].reshape(2, 4)
+                jac[n:, idx] += mb @ J[:, :2] @ B.T
+                jac[n:, n + idx] += w * (mb @ J[:, 2:] @ B.T)
+        for i in self._pins:  # a rigid bearing's journal: x'' = -(x + 2 x'), x = 0 from rest
+            dz[n + i] = -(z[i] + 2.0 * z[n + i])
+            if want_jac:
+                jac[n + i] = 0.0
+                jac[n + i, i], jac[n + i, n + i] = -1.0, -2.0
         return dz, jac
 
     def rhs(self, tau: float, z: np.ndarray) -> np.ndarray:
