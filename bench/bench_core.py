@@ -1,5 +1,9 @@
 """Benchmark: cost of the compiled bearing force + Jacobian and of the full right-hand side.
 
+The right-hand side is the paper's rotor's structure (``structure_of`` in Table 1's units) as
+the forced problem's compiled ``structure_forced_rhs`` integrates it (eq. 15a at constant
+omega_bar, time tau = omega t).
+
 Baseline, measured in the same run: the same formulas executed by the Python
 interpreter with numpy for the matrix algebra (``bearing_kernel.py_func``, the
 undecorated source of the compiled kernel), i.e. what a plain Python/numpy code
@@ -17,8 +21,9 @@ import time
 import numpy as np
 
 import liquidrotor as lr
+from liquidrotor.analyses.periodic import paper_setup
+from liquidrotor.analyses.structure_periodic import _args_at, structure_forced_rhs
 from liquidrotor.bearings.short import bearing_kernel
-from liquidrotor.model.kernels import rhs_dimensionless
 
 
 def per_call_ns(fn, n_inner: int, repeats: int = 7) -> float:
@@ -32,10 +37,11 @@ def per_call_ns(fn, n_inner: int, repeats: int = 7) -> float:
 
 def main() -> None:
     p = lr.presets.paper().to_dimensionless()
-    sys = lr.ConstantSpeedSystem(p, 4.0)
+    w = 4.0
+    sys = lr.ConstantSpeedSystem(p, w)
     rng = np.random.default_rng(0)
     z = np.concatenate([rng.uniform(-0.3, 0.3, 6), rng.uniform(-0.1, 0.1, 6)])
-    args = sys.args()
+    args = _args_at(paper_setup(p), w)
     dz = np.empty(12)
     jac = np.empty((12, 12))
     x, y, u, v = z[0], z[1], z[6], z[7]
@@ -51,17 +57,15 @@ def main() -> None:
         return s
 
     @nb.njit(cache=False)
-    def loop_rhs(n, z, minv, Cm, K0, K1, wk, fb, grav, imb, bc, bd, dz, jac, want):
+    def loop_rhs(n, z, args, dz, jac, want):
         s = 0.0
         for i in range(n):
-            rhs_dimensionless(
-                1e-9 * i, z, minv, Cm, K0, K1, wk, fb, grav, imb, bc, bd, dz, jac, want
-            )
+            structure_forced_rhs(1e-9 * i, z, args, dz, jac, want)
             s += dz[7]
         return s
 
     loop_force(10, x, y, u, v)
-    loop_rhs(10, z, *args, dz, jac, True)
+    loop_rhs(10, z, args, dz, jac, True)
 
     # the interpreted baseline: the undecorated source, its helper interpreted too (the
     # compiled loops above were compiled already, so patching the module's globals is safe)
@@ -73,36 +77,26 @@ def main() -> None:
     def py_kernel(x, y, u, v, w):
         return _bearing._kernel.py_func(x, y, u, v, w, True)
 
-    minv, Cm, K0, K1, wk, fb, grav, imb, _bc, _bd = args
-    K = K0 + wk * K1
+    A, c, minv, b = sys.A, sys.c, sys.minv, sys.imbalance_forcing()
+    fb = p.sigma * w  # S_m: the film's force in m g with velocities d/dtau
 
     def numpy_rhs(tau, z):
-        q, qd = z[:6], z[6:]
-        r = py_kernel(q[0], q[1], qd[0], qd[1], 1.0)
-        f = grav.copy()
-        f[2] += imb * math.cos(tau)
-        f[3] += imb * math.sin(tau)
-        f[0] += fb * r[0]
-        f[1] += fb * r[1]
-        acc = minv * (f - Cm @ qd - K @ q)
-        J = np.zeros((12, 12))
-        J[:6, 6:] = np.eye(6)
-        J[6:, :6] = -minv[:, None] * K
-        J[6:, 6:] = -minv[:, None] * Cm
-        J[6, :2] += minv[0] * fb * np.array(r[2:4])
-        J[6, 6:8] += minv[0] * fb * np.array(r[4:6])
-        J[7, :2] += minv[1] * fb * np.array(r[6:8])
-        J[7, 6:8] += minv[1] * fb * np.array(r[8:10])
-        return np.concatenate([qd, acc]), J
+        r = py_kernel(z[0], z[1], z[6], z[7], 1.0)
+        dz = A @ z + c + (b * complex(math.cos(tau), math.sin(tau))).real
+        dz[6:] += minv[:, :2] @ (fb * np.array(r[:2]))
+        J = A.copy()
+        J[6:, :2] += minv[:, :2] @ (fb * np.array([r[2:4], r[6:8]]))
+        J[6:, 6:8] += minv[:, :2] @ (fb * np.array([r[4:6], r[8:10]]))
+        return dz, J
 
     # both implementations agree
     a, Ja = numpy_rhs(0.0, z)
-    rhs_dimensionless(0.0, z, *args, dz, jac, True)
+    structure_forced_rhs(0.0, z, args, dz, jac, True)
     assert np.allclose(a, dz) and np.allclose(Ja, jac)
 
     t_force_nb = per_call_ns(lambda n: loop_force(n, x, y, u, v), 200_000)
     t_force_py = per_call_ns(lambda n: [py_kernel(x, y, u, v, 1.0) for _ in range(n)], 20_000)
-    t_rhs_nb = per_call_ns(lambda n: loop_rhs(n, z, *args, dz, jac, True), 200_000)
+    t_rhs_nb = per_call_ns(lambda n: loop_rhs(n, z, args, dz, jac, True), 200_000)
     t_rhs_np = per_call_ns(lambda n: [numpy_rhs(0.0, z) for _ in range(n)], 5_000)
     states = rng.uniform(-0.6, 0.6, (100_000, 4))
     t_batch = per_call_ns(lambda n: lr.short_bearing_force(*states.T), 1, repeats=5) / len(states)

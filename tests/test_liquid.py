@@ -4,7 +4,7 @@ Every physics check is against an independent reference: closed forms of the lit
 (Kollmann's critical speed, the potential-flow wave frequencies), an added mass from the kinetic
 energy of a numerically solved Laplace problem, the exact Bessel-function solution of the
 linearised Navier-Stokes problem, and the package's own linear analysis of the equivalent-mass
-and ring rotors (a different code path: the compiled Jacobian of ConstantSpeedSystem).
+and ring rotors (a different code path: the Jacobian of ConstantSpeedSystem).
 """
 
 import math
@@ -450,7 +450,7 @@ def test_viscous_tends_to_rigid_rotation_of_the_whole_filling():
 
 def test_ring_assembly_matches_the_compiled_linear_analysis_with_the_speed_spring():
     """The ring (with the speed-squared spring k_R2 of the variant) in the liquid assembly has
-    the eigenvalues of lr.linear_eigenvalues of the same rotor (compiled Jacobian, K2 folded)."""
+    the eigenvalues of lr.linear_eigenvalues of the same rotor (its structure's Jacobian)."""
     p = lr.presets.paper()
     pv = p.replace(k_R=0.3 * p.k_R, k_R2=0.7 * p.k_R / p.rad_s(4.0) ** 2)
     q = pv.to_dimensionless()

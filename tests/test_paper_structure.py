@@ -2,11 +2,13 @@
 
 ``structure_of(rotor)`` builds the paper's half rotor from elements (journal point mass in a
 film station, shaft spring, disk with damper, liquid ring). Its linear results are compared with
-today's paper-specific functions, which stay independent of the new path: the fixed-bearing
-frequencies (also against the preset's closed form k_D C / (m_D g) = 4.52^2), the matrices of
-eqs. (16)-(18), the static equilibrium (the bearing's closed-form static journal position
-against the structure's Newton solution), the eigenvalues of the linearisation and the balanced
-onset of oil whirl.
+the paper's functions, which take the same structure's matrices and film station by another
+route (the bearing's closed-form static journal and the film's Jacobian in eq. 15a's
+first-order form, against the structure's Newton equilibrium and its linearised
+BearingElement): the fixed-bearing frequencies (also against the preset's closed form
+k_D C / (m_D g) = 4.52^2), the matrices of eqs. (16)-(18), the static equilibrium (the
+bearing's closed-form static journal position against the structure's Newton solution), the
+eigenvalues of the linearisation and the balanced onset of oil whirl.
 """
 
 import math

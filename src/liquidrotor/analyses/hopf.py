@@ -13,9 +13,12 @@ frequency). Its first Lyapunov coefficient l1 (Kuznetsov 2013, eq. 3.20, see
   rotor jumps to a large whirl, and when the speed falls it stays there down to the fold of the
   whirl cycle (:func:`liquidrotor.continue_whirl_cycle`): the hysteresis loop of oil whirl.
 
-The Jacobian of f is analytic (the compiled kernel's); the second and third derivatives are
-central differences of it along Re q and Im q (step 1e-4 in clearance units, checked at twice
-the step: ``error``).
+f is the rotor's structure's (:class:`~liquidrotor.model.ConstantSpeedSystem`: the matrices of
+:func:`~liquidrotor.model.structure_of` in Table 1's units at omega_bar and its film station's
+force through the compiled bearing dispatcher, the equations its forced orbits and whirl cycles
+solve). Its Jacobian is analytic (the film's from the bearing kernel); the second and third
+derivatives are central differences of it along Re q and Im q (step 1e-4 in clearance units,
+checked at twice the step: ``error``).
 """
 
 from __future__ import annotations

@@ -4,6 +4,13 @@ All speeds are omega_bar = omega sqrt(C/g) and all eigenvalues are returned in
 units of sqrt(g/C) (lambda_bar = omega_bar * lambda_tau), so that a whirl at
 frequency Omega has Im(lambda_bar) = Omega sqrt(C/g) and the whirl frequency
 ratio is Im(lambda_bar) / omega_bar.
+
+The linearisation is the rotor's structure's (:func:`~liquidrotor.model.structure_of` in
+Table 1's units, through :class:`~liquidrotor.model.ConstantSpeedSystem`): its matrices at
+omega_bar, K = K0 + omega_bar K1 + omega_bar^2 K2 of eqs. (16)-(18), with the film station's
+analytic Jacobian at the static journal position, the journal's closed-form equilibrium
+(the bearing model's ``static_journal``). A rigid bearing pins the journal (rows x_B'' =
+-(x_B + 2 x_B') in tau, eigenvalue -omega_bar twice in sqrt(g/C)).
 """
 
 from __future__ import annotations

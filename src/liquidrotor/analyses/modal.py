@@ -3,12 +3,13 @@
 At constant speed omega_bar the balanced rotor rests at the equilibrium of
 :func:`~liquidrotor.analyses.linear.equilibrium` (the journal where the film carries the weight,
 eq. 15a with rho = 0). Linearised there, the first-order system of
-:class:`~liquidrotor.model.ConstantSpeedSystem` reads z' = A z (time tau = omega t): the journal
-masses on the linearised film (the bearing model's stiffness and damping), the disk on the shaft
-and, when filled, the ring with its circulatory coupling (eqs. 16-18). Its eigenvalues, scaled
-to units of sqrt(g/C) (lambda_bar = omega_bar lambda_tau, as in :func:`linear_eigenvalues`), give
-the damped natural frequency Im(lambda_bar), the damping ratio -Re/|lambda| and the logarithmic
-decrement -2 pi Re/Im of every mode.
+:class:`~liquidrotor.model.ConstantSpeedSystem` (the equations of the rotor's structure,
+:func:`~liquidrotor.model.structure_of` in Table 1's units) reads z' = A z (time tau = omega t):
+the journal masses on the linearised film (the bearing model's stiffness and damping), the disk
+on the shaft and, when filled, the ring with its circulatory coupling (eqs. 16-18). Its
+eigenvalues, scaled to units of sqrt(g/C) (lambda_bar = omega_bar lambda_tau, as in
+:func:`linear_eigenvalues`), give the damped natural frequency Im(lambda_bar), the damping
+ratio -Re/|lambda| and the logarithmic decrement -2 pi Re/Im of every mode.
 
 A bearing without a film (:class:`~liquidrotor.RigidBearing`) pins the journal: its states are
 removed, leaving the rotor on rigid supports (the Laval rotor of section 3).

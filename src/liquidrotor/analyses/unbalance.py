@@ -8,10 +8,12 @@ imbalance force m_e rho omega_bar^2 (cos tau, sin tau) points along tau = 0 at t
   X = (i I - A)^{-1} b: the classic unbalance response of a linear rotordynamics code.
 * ``"nonlinear"`` - the stationary periodic solution of the full equations (15a) along the
   branch of :func:`~liquidrotor.continue_periodic`: each point's orbit is integrated over one
-  period from its shooting state and X_k = (1/pi) int_0^{2 pi} x_k e^{-i tau} d tau (the
-  trapezoidal rule on equally spaced samples, spectrally accurate for a periodic orbit). The
-  static offset and the harmonics are left out, so it tends to the linear X as rho -> 0 (the
-  film's quadratic terms feed the offset and 2x; the relative difference falls like rho^2).
+  period from its shooting state (scipy's Radau on the equations of the rotor's structure,
+  :class:`~liquidrotor.model.ConstantSpeedSystem`, those the branch solved) and
+  X_k = (1/pi) int_0^{2 pi} x_k e^{-i tau} d tau (the trapezoidal rule on equally spaced
+  samples, spectrally accurate for a periodic orbit). The static offset and the harmonics are
+  left out, so it tends to the linear X as rho -> 0 (the film's quadratic terms feed the offset
+  and 2x; the relative difference falls like rho^2).
 * ``"runup"`` - order tracking of a run-up: on windows of a few revolutions the decimated
   series is fitted by least squares with c0 + Re(X e^{i phi_D(t)}) (phi_D the rotor angle),
   weighted by a Hann window against the leakage of sub-synchronous whirl; it needs no
