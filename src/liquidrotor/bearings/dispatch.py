@@ -230,12 +230,49 @@ def bearing_force(
             f"journal eccentricity {e[bad].max():.6g} outside the {b.model} bearing's domain "
             f"(eps {rel} {b.eps_limit:g})"
         )
-    out = np.empty((flat[0].size, 12))
-    if code.code == SHORT and out.shape[0] == 1:
-        # one point of the short bearing (a Newton step of the statics): the kernel every
-        # run-up engine inlines, without compiling the loop of _eval_many (~1 s cold)
-        out[0] = short_scaled(data, *(float(a[0]) for a in flat), True)
+    if flat[0].size == 1:
+        out = bearing_point(code, data, *(float(a[0]) for a in flat))
     else:
+        out = np.empty((flat[0].size, 12))
         _eval_many(code, data, *flat, True, out)
     out = out.reshape((*shape, 12))
     return out if with_jacobian else (shaped(out[..., 0], shape), shaped(out[..., 1], shape))
+
+
+def bearing_point(code, data, x: float, y: float, u: float, v: float, w: float) -> np.ndarray:
+    """The kernel's 12 values at one state, from its kernel data (no checks).
+
+    For callers that evaluate one model many times (a right-hand side in Python): the
+    ``(code, data)`` of :func:`kernel_data` built once, the state inside the model's domain
+    (checked by the caller; :func:`bearing_force` checks it).
+
+    Parameters
+    ----------
+    code, data :
+        The model's kernel data (:func:`kernel_data`).
+    x, y, u, v, w : float
+        Journal centre and velocity in clearance units, rotor speed.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (12,): force (fx, fy), its Jacobian d(fx, fy)/d(x, y, u, v) by rows, and its
+        derivatives with respect to w.
+
+    Examples
+    --------
+    >>> from liquidrotor.bearings import ShortBearing
+    >>> code, data = kernel_data(ShortBearing(), force_scale=1.0, lscale=1.0, velocity_scale=1.0)
+    >>> r = bearing_point(code, data, 0.5, 0.0, 0.0, 0.0, 1.0)
+    >>> round(float(r[0]), 6), round(float(r[1]), 6)
+    (-0.888889, 1.2092)
+    """
+    out = np.empty((1, 12))
+    if code.code == SHORT:
+        # the short bearing (a Newton step of the statics, a linear view): the kernel every
+        # run-up engine inlines, without compiling the loop of _eval_many (~1 s cold)
+        out[0] = short_scaled(data, x, y, u, v, w, True)
+    else:
+        _eval_many(code, data, np.array([x]), np.array([y]), np.array([u]), np.array([v]),
+                   np.array([w]), True, out)  # fmt: skip
+    return out[0]

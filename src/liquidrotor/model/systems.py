@@ -13,11 +13,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
 from ..bearings import bearing_scale
-from ..bearings.dispatch import bearing_force, kernel_data
+from ..bearings.dispatch import bearing_point, kernel_data
 from ..errors import BearingContactError
 from ..structure import Imbalance, Structure
 from ..structure.statics import _selector, gravity_load
@@ -39,12 +40,27 @@ def _contact_error(z: np.ndarray, lscale: float, bearing):
     )
 
 
-def _selection(sign: np.ndarray) -> np.ndarray:
-    """B of a station's rows (journal x, y, then its support's) with their signs: B^T q is the
-    journal's motion relative to the support."""
-    B = np.zeros((sign.size, 2))
-    B[0::2, 0], B[1::2, 1] = sign[0::2], sign[1::2]
-    return B
+class _Film(NamedTuple):
+    """A film station of the system: its model's kernel data (built once: a model the compiled
+    dispatcher does not know fails here), its rows ``idx`` with B^T (the journal's motion
+    relative to its support, Bt @ q[idx]) and ``gain`` = M^-1 B scale / omega_bar^2, the
+    accelerations of the film's force in its kernel's units."""
+
+    model: object
+    code: object
+    data: np.ndarray
+    C: float
+    idx: np.ndarray
+    Bt: np.ndarray
+    gain: np.ndarray
+
+    @classmethod
+    def of(cls, structure: Structure, st, minv: np.ndarray) -> _Film:
+        idx, sign = _selector(structure, st)
+        B = np.zeros((sign.size, 2))
+        B[0::2, 0], B[1::2, 1] = sign[0::2], sign[1::2]
+        code, data = kernel_data(st.model, force_scale=st.scale, lscale=st.C, velocity_scale=1.0)
+        return cls(st.model, code, data, st.C, idx, B.T.copy(), st.scale * (minv[:, idx] @ B))
 
 
 @dataclass(frozen=True)
@@ -100,6 +116,7 @@ class ConstantSpeedSystem:
     _films: tuple = field(init=False, repr=False)
     _pins: np.ndarray = field(init=False, repr=False)
     _disk: int = field(init=False, repr=False)
+    _b: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         p = self.p.to_dimensionless()
@@ -116,15 +133,13 @@ class ConstantSpeedSystem:
         A[n:, :n] = -minv @ K
         A[n:, n:] = -w * (minv @ (C + w * G))
         c = np.concatenate([np.zeros(n), minv @ gravity_load(s, "across", 1.0, M=M)])
-        for st in s.films:  # a model the compiled dispatcher does not know fails here
-            kernel_data(st.model, force_scale=st.scale, lscale=st.C, velocity_scale=1.0)
-        films = tuple((st, idx, _selection(sg)) for st in s.films if not st.pinned
-                      for idx, sg in (_selector(s, st),))
+        films = tuple(_Film.of(s, st, minv) for st in s.films if not st.pinned)
         pins = [i for st in s.films if st.pinned for i in _selector(s, st)[0][:2]]
         for name, value in (("structure", s), ("minv", minv), ("A", A), ("c", c),
                             ("_films", films), ("_pins", np.array(pins, dtype=np.int64)),
                             ("_disk", s.dof_index("disk.x"))):  # fmt: skip
             object.__setattr__(self, name, value)
+        object.__setattr__(self, "_b", self.imbalance_forcing())
 
     @property
     def n_dof(self) -> int:
@@ -206,22 +221,20 @@ class ConstantSpeedSystem:
     def _eval(self, tau, z, want_jac, rho=None):
         z = np.ascontiguousarray(z, dtype=float)
         n, w = self.n_dof, float(self.omega_bar)
-        dz = self.A @ z + self.c + (self.imbalance_forcing(rho) * np.exp(1j * float(tau))).real
+        b = self._b if rho is None else self.imbalance_forcing(rho)
+        dz = self.A @ z + self.c + (b.real * math.cos(tau) - b.imag * math.sin(tau))
         jac = self.A.copy() if want_jac else np.empty((2 * n, 2 * n))
-        for st, idx, B in self._films:  # journal minus support (if any): B^T z
-            dd, dv = B.T @ z[idx], w * (B.T @ z[n + idx])
-            try:
-                r = bearing_force(st.model, dd[0] / st.C, dd[1] / st.C, dv[0] / st.C,
-                                  dv[1] / st.C, w, with_jacobian=True, force_scale=st.scale,
-                                  lscale=st.C)  # fmt: skip
-            except BearingContactError:
-                raise _contact_error(z, 1.0, self.p.bearing) from None
-            mb = self.minv[:, idx] @ B
-            dz[n:] += mb @ (st.scale * r[:2])
+        for f in self._films:  # the journal relative to its support (if any): B^T z
+            d, v = f.Bt @ z[f.idx], w * (f.Bt @ z[n + f.idx])
+            X, Y = d[0] / f.C, d[1] / f.C
+            if f.model.outside_domain(math.hypot(X, Y)):
+                raise _contact_error(z, 1.0, self.p.bearing)
+            r = bearing_point(f.code, f.data, X, Y, v[0] / f.C, v[1] / f.C, w)
+            dz[n:] += f.gain @ r[:2]
             if want_jac:
-                J = (st.scale / st.C) * r[2:10].reshape(2, 4)
-                jac[n:, idx] += mb @ J[:, :2] @ B.T
-                jac[n:, n + idx] += w * (mb @ J[:, 2:] @ B.T)
+                J = r[2:10].reshape(2, 4) / f.C
+                jac[n:, f.idx] += f.gain @ J[:, :2] @ f.Bt
+                jac[n:, n + f.idx] += w * (f.gain @ J[:, 2:] @ f.Bt)
         for i in self._pins:  # a rigid bearing's journal: x'' = -(x + 2 x'), x = 0 from rest
             dz[n + i] = -(z[i] + 2.0 * z[n + i])
             if want_jac:
