@@ -42,25 +42,29 @@ def _contact_error(z: np.ndarray, lscale: float, bearing):
 
 class _Film(NamedTuple):
     """A film station of the system: its model's kernel data (built once: a model the compiled
-    dispatcher does not know fails here), its rows ``idx`` with B^T (the journal's motion
-    relative to its support, Bt @ q[idx]) and ``gain`` = M^-1 B scale / omega_bar^2, the
-    accelerations of the film's force in its kernel's units."""
+    dispatcher does not know fails here), ``S`` (4 x 2 n) giving the journal's motion relative
+    to its support in clearances, (X, Y, X', Y') = S z, ``gain`` = M^-1 B scale / omega_bar^2
+    (n x 2: the accelerations of the film's force in its kernel's units) and ``cols`` scaling
+    the kernel's Jacobian columns to d/dz (1 for positions, omega_bar for the velocities)."""
 
     model: object
     code: object
     data: np.ndarray
-    C: float
-    idx: np.ndarray
-    Bt: np.ndarray
+    S: np.ndarray
     gain: np.ndarray
+    cols: np.ndarray
 
     @classmethod
-    def of(cls, structure: Structure, st, minv: np.ndarray) -> _Film:
+    def of(cls, structure: Structure, st, minv: np.ndarray, w: float) -> _Film:
+        n = structure.n_dof
         idx, sign = _selector(structure, st)
         B = np.zeros((sign.size, 2))
         B[0::2, 0], B[1::2, 1] = sign[0::2], sign[1::2]
+        S = np.zeros((4, 2 * n))
+        S[:2, idx] = S[2:, n + idx] = B.T / st.C
         code, data = kernel_data(st.model, force_scale=st.scale, lscale=st.C, velocity_scale=1.0)
-        return cls(st.model, code, data, st.C, idx, B.T.copy(), st.scale * (minv[:, idx] @ B))
+        return cls(st.model, code, data, S, st.scale * (minv[:, idx] @ B),
+                   np.array([1.0, 1.0, w, w]))  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -133,7 +137,7 @@ class ConstantSpeedSystem:
         A[n:, :n] = -minv @ K
         A[n:, n:] = -w * (minv @ (C + w * G))
         c = np.concatenate([np.zeros(n), minv @ gravity_load(s, "across", 1.0, M=M)])
-        films = tuple(_Film.of(s, st, minv) for st in s.films if not st.pinned)
+        films = tuple(_Film.of(s, st, minv, w) for st in s.films if not st.pinned)
         pins = [i for st in s.films if st.pinned for i in _selector(s, st)[0][:2]]
         for name, value in (("structure", s), ("minv", minv), ("A", A), ("c", c),
                             ("_films", films), ("_pins", np.array(pins, dtype=np.int64)),
@@ -224,17 +228,15 @@ class ConstantSpeedSystem:
         b = self._b if rho is None else self.imbalance_forcing(rho)
         dz = self.A @ z + self.c + (b.real * math.cos(tau) - b.imag * math.sin(tau))
         jac = self.A.copy() if want_jac else np.empty((2 * n, 2 * n))
-        for f in self._films:  # the journal relative to its support (if any): B^T z
-            d, v = f.Bt @ z[f.idx], w * (f.Bt @ z[n + f.idx])
-            X, Y = d[0] / f.C, d[1] / f.C
+        for f in self._films:  # the journal relative to its support (if any), in clearances
+            X, Y, U, V = f.S @ z
             if f.model.outside_domain(math.hypot(X, Y)):
                 raise _contact_error(z, 1.0, self.p.bearing)
-            r = bearing_point(f.code, f.data, X, Y, v[0] / f.C, v[1] / f.C, w)
+            r = bearing_point(f.code, f.data, X, Y, w * U, w * V, w)
             dz[n:] += f.gain @ r[:2]
             if want_jac:
-                J = r[2:10].reshape(2, 4) / f.C
-                jac[n:, f.idx] += f.gain @ J[:, :2] @ f.Bt
-                jac[n:, n + f.idx] += w * (f.gain @ J[:, 2:] @ f.Bt)
+                J = r[2:10].reshape(2, 4) * f.cols  # d/dx_tau = omega_bar d/du
+                jac[n:] += f.gain @ (J @ f.S)
         for i in self._pins:  # a rigid bearing's journal: x'' = -(x + 2 x'), x = 0 from rest
             dz[n + i] = -(z[i] + 2.0 * z[n + i])
             if want_jac:
