@@ -91,7 +91,7 @@ def test_killed_worker_loses_no_point(tmp_path, cluster):
     assert np.isfinite(ds["onset_omega_bar"]).all()
 
 
-def test_killed_client_resumes_and_recomputes_only_missing(tmp_path):
+def test_killed_client_resumes_and_recomputes_only_missing(tmp_path, cluster):
     store = tmp_path / "c.zarr"
     spec_path = tmp_path / "spec.toml"
     spec_path.write_text(SPEC_TOML.format(store=store, n=4, npts=300))
@@ -121,7 +121,8 @@ def test_killed_client_resumes_and_recomputes_only_missing(tmp_path):
     done = int((status == 1).sum())
     total = status.size
     assert 4 <= done < total
-    ds = sweep(load_spec(spec_path), resume=True, n_workers=2)
+    # the resume on the module's running cluster (a new store reader, not new workers)
+    ds = sweep(load_spec(spec_path), resume=True, scheduler=cluster.scheduler_address)
     assert ds.attrs["computed_this_run"] == total - done
     assert int((ds["status"] == 1).sum()) == total
 
@@ -189,15 +190,19 @@ def _order_spec(path, store, first, second):
     return path
 
 
-def test_a_resume_with_the_parameters_in_another_order_keeps_each_value_at_its_point(tmp_path):
+def test_a_resume_with_the_parameters_in_another_order_keeps_each_value_at_its_point(
+    tmp_path, cluster
+):
     """The stored points follow the order of the parameters of the run that made the store; a
     resume that lists them in another order reads them at their true coordinates (before, 44
-    of 48 values sat at the wrong coordinates)."""
+    of 48 values sat at the wrong coordinates). The store is made on the module's cluster, the
+    resume is the command line's."""
     store = tmp_path / "o.zarr"
     a = _order_spec(tmp_path / "a.toml", store, "sigma", "k_D")
     b = _order_spec(tmp_path / "b.toml", store, "k_D", "sigma")
-    res = _cli("sweep", a, "--workers", "1", "--out", tmp_path / "a", timeout=600)
-    assert res.returncode == 0, res.stderr
+    first = sweep(load_spec(a), scheduler=cluster.scheduler_address)
+    assert first["status"].dims == ("variant", "sigma", "k_D")  # the order of a.toml
+    assert int((first["status"] == 1).sum()) == 12
     res = _cli("sweep", b, "--resume", "--workers", "1", "--out", tmp_path / "b", timeout=600)
     assert res.returncode == 0, res.stderr
     assert "0 computed in this run" in res.stdout
