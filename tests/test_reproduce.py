@@ -13,7 +13,17 @@ from liquidrotor.cli import app
 from liquidrotor.studies.report_text import FIGURES
 
 
-def test_reproduce_quick_writes_every_figure_and_the_report(tmp_path):
+def test_reproduce_quick_writes_every_figure_and_the_report(tmp_path, monkeypatch):
+    """The command end to end with --quick's run-ups (32 s: fig. 3's snapshot at omega_bar
+    3.87 needs 30 s), its continuations shortened as the README's reproduce block's are
+    (omega_bar 2.0-2.4, sigma x 1.05): every file and figure, a report row for every number
+    of ERRATA.md, the eigenfrequencies."""
+    import functools
+
+    from liquidrotor.studies import reproduce as study
+
+    short = functools.partial(study.reproduce, omega_range=(2.0, 2.4), sigma_factor_quick=1.05)
+    monkeypatch.setattr(study, "reproduce", short)  # the command imports it when it runs
     out = tmp_path / "rep"
     res = CliRunner().invoke(app, ["reproduce", "--quick", "--jobs", "1", "--out", str(out)])
     assert res.exit_code == 0, res.output
