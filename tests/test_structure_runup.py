@@ -158,11 +158,13 @@ def test_runup_through_the_oil_whirl_onset_shows_half_frequency_whirl():
     assert 0.4 < r_hi < 0.6
 
 
-def test_rigid_station_and_bad_imbalance_are_refused():
+def test_coupled_rigid_station_and_bad_imbalance_are_refused():
+    """A rigid station pins its journal only where the mass matrix couples it to nothing: a
+    shaft element's consistent mass couples its end node to the other one."""
     s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.1)],
                   films=[FilmBearingStation("A", **FRISWELL),
                          FilmBearingStation("B", **{**FRISWELL, "model": lr.RigidBearing()})])
-    with pytest.raises(ParameterError, match="without a film"):
+    with pytest.raises(ParameterError, match="station 'film@B'.*coupled by the mass matrix"):
         lr.runup(s, t_end=0.01, f0=20.0, rate=0.0)
     s = _whirl_rotor()
     with pytest.raises(ParameterError, match="imbalances\\[0\\]: node 'C'"):

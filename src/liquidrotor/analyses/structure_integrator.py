@@ -41,7 +41,13 @@ node's), so the record holds the columns of -M^-1 K_1 and -M^-1 K_2 at those coo
 is phi'' (K_1 + 2 phi' K_2) q.
 
 The first-order state is z = [q, q'] (the layout of :mod:`liquidrotor.integrate.linalg` with
-nd = number of coordinates). M is factorised once in Python: the record holds M^-1 and the
+nd = number of coordinates), followed by the spin (phi_R, phi_R') of every ring the record
+gives a rate for (``spin``; eq. 11b of the paper: phi_R'' = s_R (phi' - phi_R'), s_R =
+xi L R_R^2 / J_R): they enter no acceleration, so the layout's ne extra states hold them. A
+station whose model is rigid (no film) pins its journal, q'' = -(q + 2 q') on its rows (q = 0
+from rest), where M^-1 couples the journal to no other coordinate (checked in Python).
+
+M is factorised once in Python: the record holds M^-1 and the
 premultiplied constant blocks -M^-1 K, -M^-1 C, -M^-1 G, so that the Jacobian
 d(q'')/d(q, q') is the constant structural part plus, per station, the 2 x 4 film Jacobian
 spread through the two columns of M^-1 B_k at the journal's (and support's) dofs. The exact
@@ -51,7 +57,8 @@ and the films' speed derivative dF/dOmega phi''.
 This module is the record :data:`StructureRunupParams` and its implementation of the generic
 functions of :mod:`liquidrotor.integrate.problem` (numba overloads): ``outside`` is any
 journal outside its model's domain, ``phase`` the rotor angle (envelope per revolution),
-``measures`` the eccentricity of every station then the radius of every disk (m),
+``measures`` the eccentricity of every station, the radius of every disk (m), then the
+swirl (x y' - y x') / C^2 of every station (1/s),
 ``event_value`` the largest eps_k / eps_stop_k (the run stops at 1), no ``channels``. All
 stations share one kernel family (:func:`liquidrotor.bearings.codes.kernel_code`): the
 record's ``family`` is a wrapper instance whose type chooses the compiled dispatcher.
@@ -65,7 +72,7 @@ from collections import namedtuple
 import numba as nb
 from numba.extending import overload
 
-from ..bearings.codes import ClosedFormCode, KernelCode
+from ..bearings.codes import RIGID, ClosedFormCode, KernelCode
 from ..bearings.dispatch import bearing_eval, outside
 from ..integrate import problem as pb
 from .runup_integrator import _profile
@@ -89,11 +96,13 @@ __all__ = ["StructureRunupParams"]
 #: * per imbalance: ``idof`` (ni x 2, int64) its x, y coordinates, ``ime`` (ni) m e (kg m),
 #:   ``iphase`` (ni) its phase (rad);
 #: * ``ddof`` (nk x 2, int64): the x, y coordinates of the observed disks (measures);
+#: * ``spin`` (nr): the relaxation rates (1/s) of the ring spin states after z = [q, q']
+#:   (empty: none);
 #: * ``nojac``: an unused (0, 0) matrix for the right-hand side without Jacobian.
 StructureRunupParams = namedtuple(
     "StructureRunupParams",
     "breaks coefs minv aK aC aG ag kcol aK1 aK2 jdof sdof codes bdata fscale clear eps_stop family "
-    "idof ime iphase ddof nojac",
+    "idof ime iphase ddof spin nojac",
 )
 
 
@@ -132,9 +141,11 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
     One pass over the rows per term (the structure, each imbalance, each station) computes
     the force, its time derivative and its Jacobian columns together, each entry summed in
     the order of separate passes (the same values to the last bit): fewer loop nests to
-    compile (docs/decisions.md, the structure run-up's cold compile).
+    compile (docs/decisions.md, the structure run-up's cold compile). Then the rows of the
+    journals a rigid bearing pins (:func:`_pin_and_spin`) and the ring spin states.
     """
     n = p.minv.shape[0]
+    m = z.size
     phi, om, al, je = _profile(t, p.breaks, p.coefs)
     ns = p.codes.size
     minv, jdof, sdof, clear, codes, bdata = p.minv, p.jdof, p.sdof, p.clear, p.codes, p.bdata
@@ -171,6 +182,9 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
             J[i, n + i] = 1.0
             for c in range(kcol.size):
                 J[n + i, kcol[c]] += om * aK1[i, c] + om2 * aK2[i, c]
+            for j in range(2 * n, m):  # the ring spin states enter no acceleration
+                J[i, j] = 0.0
+                J[n + i, j] = 0.0
     idof = p.idof
     for d in range(p.ime.size):
         me = p.ime[d]
@@ -215,7 +229,47 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
                     J[n + i, off + jdof[k, a % 2]] += v
                     if sx >= 0:
                         J[n + i, off + sdof[k, a % 2]] -= v
+    _pin_and_spin(z, f, J, dT, n, codes, jdof, p.spin, om, al, want_jac, want_dt)
     return 0
+
+
+@nb.njit(cache=True, inline="always")
+def _pin_and_spin(z, f, J, dT, n, codes, jdof, spin, om, al, want_jac, want_dt):
+    """The rows of pinned journals and of the ring spin states (loops, no slices).
+
+    A station whose model is rigid (:func:`~liquidrotor.bearings.dispatch.journal_pinned`)
+    holds its journal: q'' = -(q + 2 q') on its x, y rows, which keeps q = 0 from rest (the
+    caller checks that M^-1 couples those coordinates to nothing, so the other rows do not
+    see the force that holds it). Ring r's spin (phi_R, phi_R') after z = [q, q'] (eq. 11b):
+    phi_R'' = spin_r (Omega - phi_R'), Jacobian -spin_r, time derivative spin_r Omega'.
+    """
+    m = z.size
+    for k in range(codes.size):
+        if codes[k] == RIGID:
+            for a in range(2):
+                i = jdof[k, a]
+                f[n + i] = -(z[i] + 2.0 * z[n + i])
+                if want_dt:
+                    dT[n + i] = 0.0
+                if want_jac:
+                    for j in range(m):
+                        J[n + i, j] = 0.0
+                    J[n + i, i] = -1.0
+                    J[n + i, n + i] = -2.0
+    for r in range(spin.size):
+        a = 2 * n + 2 * r
+        b = a + 1
+        f[a] = z[b]
+        f[b] = spin[r] * (om - z[b])
+        if want_dt:
+            dT[a] = 0.0
+            dT[b] = spin[r] * al
+        if want_jac:
+            for j in range(m):
+                J[a, j] = 0.0
+                J[b, j] = 0.0
+            J[a, b] = 1.0
+            J[b, b] = -spin[r]
 
 
 @nb.njit(cache=True, inline="always")
@@ -259,7 +313,9 @@ def structure_stations(p, y, out, what):
 
     ``what`` 0: 1.0 if any journal lies outside its model's domain, else 0.0; 1: the event
     value max_k eps_k / eps_stop_k (the run stops where it reaches 1); 2: eps of every
-    station, then the radius (m) of every observed disk, into ``out`` (returns 0.0). The
+    station, then the radius (m) of every observed disk, then every station's swirl
+    (x y' - y x') / C^2 (1/s, = eps^2 gamma': its sign is the instantaneous whirl direction),
+    into ``out`` (returns 0.0). The
     callers pass ``what`` computed, not as a literal: numba compiles a function once per
     literal. Not inlined: loops through an inlined overload upset numba's SSA
     reconstruction.
@@ -279,6 +335,8 @@ def structure_stations(p, y, out, what):
                 v = e
         else:
             out[k] = math.sqrt(X * X + Y * Y) / c
+            U, V = _pair(jdof, sdof, k, y, p.minv.shape[0])
+            out[ns + p.ddof.shape[0] + k] = (X * V - Y * U) / (c * c)
     if what == 2:
         ddof = p.ddof
         for d in range(ddof.shape[0]):

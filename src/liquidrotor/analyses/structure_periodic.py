@@ -53,6 +53,8 @@ from .structure_runup import (
     _model_and_start,
     _model_equilibrium,
     _reduction,
+    check_pins,
+    pinned_coordinates,
     structure_params,
 )
 
@@ -179,12 +181,11 @@ def _setup(rotor, imbalances, gravity, g, reduction, f_lo, f_hi, *, lscale=None,
     if isinstance(reduction, Mapping):
         reduction = _reduction(structure, reduction, w1, imbs)
     model = _forced_model(structure, reduction, imbs, gravity, g, w0, w1)
-    pinned = [st for st in model.stations if st.pinned]
-    pins = np.array([i for st in pinned for i in model.node_dofs[st.node]], dtype=np.int64)
+    pinned, pins = pinned_coordinates(model)
     if pinned:
+        check_pins(model, pinned, pins)
         model = dataclasses.replace(model, stations=tuple(st for st in model.stations
                                                           if not st.pinned))  # fmt: skip
-        _check_pins(model, pinned, pins)
     breaks, coefs = np.zeros(1), np.zeros((5, 1))
     params, _, disks = structure_params(structure, model, breaks, coefs, None, imbs)
     L = min((st.C for st in model.stations), default=1e-4) if lscale is None else lscale
@@ -193,24 +194,6 @@ def _setup(rotor, imbalances, gravity, g, reduction, f_lo, f_hi, *, lscale=None,
     return _Setup(model, params, float(L), tuple(st.tag for st in model.stations),
                   np.array([st.C for st in model.stations]), disks, ring, minv,
                   pins)  # fmt: skip
-
-
-def _check_pins(model: RunupModel, pinned, pins) -> None:
-    """A rigid bearing pins its journal only where the mass matrix couples it to nothing (the
-    paper's point mass on a rigid bearing); a link to a support is refused."""
-    for st in pinned:
-        if st.link is not None:
-            raise ParameterError(f"station {st.tag!r}: a {st.model.model} bearing on a support "
-                                 "pins nothing: use a stiff BearingElement")  # fmt: skip
-    M = model.M
-    owner = {i: st for st in pinned for i in model.node_dofs[st.node]}
-    for i in pins:
-        row = np.delete(M[i], i)
-        if np.any(row != 0.0):
-            st = owner[int(i)]
-            raise ParameterError(f"station {st.tag!r}: the {st.model.model} bearing's journal "
-                                 f"({model.dofs[i]}) is coupled by the mass matrix: pin it with "
-                                 "a stiff BearingElement")  # fmt: skip
 
 
 def _pairs(setup: _Setup) -> np.ndarray:

@@ -358,6 +358,12 @@ def _model_equilibrium(model: RunupModel, omega: float) -> np.ndarray:
         J = K.copy()
         for k, st in enumerate(model.stations):
             (jx, jy), (sx, sy) = sel[k]
+            if st.pinned:  # a rigid bearing holds its journal at the centre
+                for i in (jx, jy):
+                    R[i] = q[i]
+                    J[i] = 0.0
+                    J[i, i] = 1.0
+                continue
             d = q[[jx, jy]] - (q[[sx, sy]] if sx >= 0 else 0.0)
             F = np.array(st.force(d[0], d[1], speed=omega))
             Jf = st.jacobian(d[0], d[1], speed=omega)[:, :2]
@@ -587,7 +593,7 @@ def _run(setup, opts, y0, omega_max, progress):
     tab = ig.method_named(opts.method).tableau()
     method = ig.Method(tab, ig.controller(opts.controller, tab.expo, h_max=np.inf),
                        ig.Tolerances(opts.rtol, setup.atol))  # fmt: skip
-    run = ig.new_run(y0, min(1e-6, 0.01 / max(omega_max, 1.0)), y0.size // 2, method)
+    run = ig.new_run(y0, min(1e-6, 0.01 / max(omega_max, 1.0)), setup.model.n, method)
     status, wall = _integrate(setup, method, run, obs, progress)
     y = np.array(run.y)
     if status == "step_size_collapse" and _films(setup, y)[2].min() < FILM_VALIDITY_FRACTION:
@@ -640,25 +646,60 @@ def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup
             big = np.abs(model.T[tr]).max(axis=0)
             modal = np.array([d.startswith("mode") for d in model.dofs]) & (big > 0.0)
             scale[modal] = c_min / big[modal]
-        atol = opts.rtol * np.concatenate([scale, scale * max(omega_max, 1.0)])
+        spin = [1.0, max(omega_max, 1.0)] * params.spin.size  # ring angle (rad) and spin
+        atol = opts.rtol * np.concatenate([scale, scale * max(omega_max, 1.0), spin])
     else:
-        atol = np.broadcast_to(np.asarray(opts.atol, dtype=float), (2 * n,)).copy()
+        m = 2 * n + 2 * params.spin.size
+        atol = np.broadcast_to(np.asarray(opts.atol, dtype=float), (m,)).copy()
     return _Setup(model, prof, opts, t_end, atol, omega_max, np.array(eps_stop), disks, params,
                   _ring_dofs(structure, model))  # fmt: skip
 
 
+def check_pins(model: RunupModel, pinned, pins) -> None:
+    """A rigid bearing pins its journal only where the mass matrix couples it to nothing (the
+    paper's point mass on a rigid bearing); a link to a support is refused."""
+    for st in pinned:
+        if st.link is not None:
+            raise ParameterError(f"station {st.tag!r}: a {st.model.model} bearing on a support "
+                                 "pins nothing: use a stiff BearingElement")  # fmt: skip
+    M = model.M
+    owner = {i: st for st in pinned for i in model.node_dofs[st.node]}
+    for i in pins:
+        row = np.delete(M[i], i)
+        if np.any(row != 0.0):
+            st = owner[int(i)]
+            raise ParameterError(f"station {st.tag!r}: the {st.model.model} bearing's journal "
+                                 f"({model.dofs[i]}) is coupled by the mass matrix: pin it with "
+                                 "a stiff BearingElement")  # fmt: skip
+
+
+def pinned_coordinates(model: RunupModel) -> tuple[list, np.ndarray]:
+    """The stations whose rigid bearing pins their journal, and those journals' coordinates."""
+    pinned = [st for st in model.stations if st.pinned]
+    pins = np.array([i for st in pinned for i in model.node_dofs[st.node]], dtype=np.int64)
+    return pinned, pins
+
+
+def ring_spin_rates(structure: Structure) -> np.ndarray:
+    """The spin relaxation rate xi L R^2 / J (L = 2 pi R, 1/s) of every ring of a structure,
+    eq. (11b): the ring's spin phi_R'' = rate (Omega - phi_R'), in the order of its rings."""
+    return np.array([r.xi * (2.0 * math.pi * r.R) * r.R**2 / r.J for r in structure.rings],
+                    dtype=float)  # fmt: skip
+
+
 def structure_params(structure: Structure, model: RunupModel, breaks, coefs, eps_contact,
-                     imbalances) -> tuple[StructureRunupParams, list, tuple]:  # fmt: skip
+                     imbalances, spin=()) -> tuple[StructureRunupParams, list, tuple]:  # fmt: skip
     """The compiled record of a model's equations (stations, imbalances, observed disks) at
     the speed profile (breaks, coefs); (record, eps_stop per station, observed disk nodes).
+    Stations with a rigid bearing pin their journals (refused where the mass matrix couples
+    them, :func:`check_pins`); ``spin`` the rates of the ring spin states (none by default).
     Shared by the run-up and the forced periodic problem (:mod:`.structure_periodic`)."""
     stations = model.stations
+    pinned, pins = pinned_coordinates(model)
+    if pinned:
+        check_pins(model, pinned, pins)
     codes, datas, eps_stop = [], [], []
     for st in stations:
-        if st.pinned:
-            raise ParameterError(f"runup: station {st.tag!r} is a {st.model.model} bearing "
-                                 "without a film, which pins its journal: run-ups take film "
-                                 "models only (use a stiff BearingElement instead)")  # fmt: skip
         code, data = kernel_data(st.model, force_scale=st.scale, lscale=st.C, velocity_scale=1.0)
         codes.append(code.code)
         datas.append(data)
@@ -707,7 +748,7 @@ def structure_params(structure: Structure, model: RunupModel, breaks, coefs, eps
         eps_stop=np.array(eps_stop, dtype=float), family=family, idof=idof,
         ime=np.array([im.me for im in imbs], dtype=float),
         iphase=np.array([im.phase for im in imbs], dtype=float), ddof=ddof,
-        nojac=np.empty((0, 0)),
+        spin=np.array(spin, dtype=float).reshape(-1), nojac=np.empty((0, 0)),
     )  # fmt: skip
     return params, eps_stop, disks
 
@@ -766,15 +807,16 @@ def _films(setup: _Setup, Y: np.ndarray):
 def _observers(setup: _Setup) -> ig.Observers:
     opts = setup.opts
     n = math.floor(setup.t_end * opts.fs_out + 1e-9) + 1
-    size = n * 2 * setup.model.n * 8
+    m = 2 * setup.model.n + 2 * setup.params.spin.size  # the states
+    size = n * m * 8
     if size > 2e9:
         raise ParameterError(f"the run-up's series would take {size / 1e9:.3g} GB: lower fs_out "
                              "or t_end")  # fmt: skip
     n_rev = int(float(setup.prof.phi(setup.t_end)) / (2 * math.pi)) + 4
     ns, nk = len(setup.model.stations), len(setup.disks)
     return ig.Observers(ig.Sampling(16.0, 8), ig.ThresholdEvent(1.0, 60),
-                        ig.envelope(n_rev, ns + nk),
-                        ig.streams([0.0], [1.0 / opts.fs_out], [n], 2 * setup.model.n))  # fmt: skip
+                        ig.envelope(n_rev, 2 * ns + nk),
+                        ig.streams([0.0], [1.0 / opts.fs_out], [n], m))  # fmt: skip
 
 
 def _integrate(setup: _Setup, method, run, obs, progress) -> tuple[str, float]:
@@ -827,9 +869,15 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     rs, rk = ("revolution", "station"), ("revolution", "disk")
     ds["eps_max"] = (rs, vals[:, 0 : 2 * ns : 2], {"units": "1", "long_name": "max eps"})
     ds["eps_min"] = (rs, vals[:, 1 : 2 * ns : 2], {"units": "1", "long_name": "min eps"})
-    ds["disk_max"] = (rk, vals[:, 2 * ns :: 2], {"units": "m", "long_name": "max disk radius"})
-    ds["disk_min"] = (rk, vals[:, 2 * ns + 1 :: 2], {"units": "m",
-                                                     "long_name": "min disk radius"})
+    nk = len(setup.disks)
+    dk = slice(2 * ns, 2 * (ns + nk), 2)
+    ds["disk_max"] = (rk, vals[:, dk], {"units": "m", "long_name": "max disk radius"})
+    ds["disk_min"] = (rk, vals[:, 2 * ns + 1 : 2 * (ns + nk) : 2],
+                      {"units": "m", "long_name": "min disk radius"})  # fmt: skip
+    for j, name in enumerate(("swirl_max", "swirl_min")):
+        ds[name] = (rs, vals[:, 2 * (ns + nk) + j :: 2], {
+            "units": "1/s", "long_name": f"journal swirl (x y' - y x') / C^2, {name[-3:]} over "
+            "the revolution: > 0 forward, < 0 backward whirl"})  # fmt: skip
     _, eps_f, film_f = _films(setup, y)
     f_end = float(prof.f_hz(t_final))
     where = f"t = {t_final:.6g} s, {f_end:.6g} Hz"
