@@ -164,7 +164,7 @@ def test_coupled_rigid_station_and_bad_imbalance_are_refused():
     s = Structure({"A": 0.0, "B": 0.5}, [ShaftElement("A", "B", d_out=0.1)],
                   films=[FilmBearingStation("A", **FRISWELL),
                          FilmBearingStation("B", **{**FRISWELL, "model": lr.RigidBearing()})])
-    with pytest.raises(ParameterError, match="station 'film@B'.*coupled by the mass matrix"):
+    with pytest.raises(ParameterError, match=r"station 'film@B'.*coupled by the mass matrix"):
         lr.runup(s, t_end=0.01, f0=20.0, rate=0.0)
     s = _whirl_rotor()
     with pytest.raises(ParameterError, match="imbalances\\[0\\]: node 'C'"):

@@ -3,7 +3,8 @@
 :func:`runup` starts, as the paper does, at the initial speed from the static
 equilibrium of the balanced rotor, integrates eqs. (11a,b) with the compiled
 Rosenbrock integrator of :mod:`liquidrotor.integrate` (RODAS4 by default; the rotor's side
-is :mod:`.runup_integrator`) in chunks of simulated time
+is the structure engine of :mod:`.structure_integrator` on the rotor's
+:func:`~liquidrotor.model.paper_structure.structure_of` in SI) in chunks of simulated time
 (progress reports and Ctrl-C between chunks keep what was computed), and
 returns an xarray Dataset with:
 
@@ -50,7 +51,7 @@ from ..model.systems import DimensionalSystem
 from ..units import OMEGA_BAR_RANGE, check_scalar, is_quantity, rate_to_hz_s, speed_to_hz
 from .linear import equilibrium
 from .runup_dataset import Outcome, Setup, runup_dataset
-from .runup_integrator import STATUS_NAMES, RunupParams
+from .structure_integrator import STATUS_NAMES
 
 __all__ = ["FILM_VALIDITY_FRACTION", "RunupOptions", "initial_state", "runup"]
 
@@ -284,7 +285,8 @@ def runup(
     method = _method(opts, setup.atol)
     y0 = initial_state(rotor, omega0) if state0 is None else _given_state(setup, state0)
     run = ig.new_run(y0, _first_step(setup), setup.sys.n_dof, method)
-    outcome = _integrate(setup, method, run, obs, progress)
+    outcome = _integrate(setup, _structure_record(rotor, prof, opts), method, run, obs,
+                         progress)  # fmt: skip
     if t_liquid is not None and outcome.status == "completed":
         outcome = replace(outcome, status="liquid_limit")
     if outcome.status == "step_size_collapse" and _film_exhausted(rotor, outcome.y):
@@ -469,7 +471,9 @@ def _observers(setup: Setup) -> ig.Observers:
         n.append(opts.snapshot_revs * opts.samples_per_rev)
     n_rev = int(float(setup.prof.phi(setup.t_end)) / (2 * math.pi)) + 4
     return ig.Observers(
-        ig.Sampling(16.0, 8), ig.ThresholdEvent(setup.eps_stop, 60), ig.envelope(n_rev, 3),
+        # the structure engine's event value is eps / eps_stop, its measures the journal's
+        # eps, the disk's radius and the journal's swirl
+        ig.Sampling(16.0, 8), ig.ThresholdEvent(1.0, 60), ig.envelope(n_rev, 3),
         ig.streams(t0, dt, n, setup.sys.n_states),
     )  # fmt: skip
 
@@ -480,11 +484,25 @@ def _method(opts: RunupOptions, atol: np.ndarray) -> ig.Method:
                      ig.Tolerances(opts.rtol, atol))  # fmt: skip
 
 
-def _integrate(setup: Setup, method: ig.Method, run: ig.Run, obs: ig.Observers,
+def _structure_record(rotor: Dimensional, prof: SpeedProfile, opts: RunupOptions):
+    """The rotor's equations as the structure engine's record: :func:`structure_of` (SI) with
+    its imbalance m_e e_D on the disk (phase 0), gravity ``rotor.g`` across, the ring's spin
+    states (eq. 11b) and, on a rigid bearing, the journal pinned."""
+    from ..model.paper_structure import structure_of
+    from ..structure import Imbalance
+    from .structure_runup import RunupModel, ring_spin_rates, structure_params
+
+    s = structure_of(rotor)
+    model = RunupModel.from_structure(s, 0.0, "across", rotor.g)
+    imb = [Imbalance("disk", rotor.m_e * rotor.e_D)]
+    return structure_params(s, model, prof.breaks, prof.coefs, opts.eps_contact, imb,
+                            ring_spin_rates(s))[0]  # fmt: skip
+
+
+def _integrate(setup: Setup, params, method: ig.Method, run: ig.Run, obs: ig.Observers,
                progress) -> Outcome:  # fmt: skip
     """Chunks of simulated time through the compiled engine; Ctrl-C keeps what was computed."""
     prof, opts, t_end = setup.prof, setup.opts, setup.t_end
-    params = RunupParams(prof.breaks, prof.coefs, setup.sys.args(), np.empty((0, 0)))
     status = ig.RUNNING
     wall0 = time.perf_counter()
     try:

@@ -129,8 +129,11 @@ def _envelope(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
     ds["rev_f_D"] = ("revolution", rev_f, {"units": "Hz", "long_name": "mean rotor speed"})
     ds["rev_omega_bar"] = ("revolution", 2 * math.pi * rev_f * _time_scale(setup.rotor), {
         "units": "1", "long_name": "mean rotor speed omega sqrt(C/g)"})  # fmt: skip
+    # the structure engine's measures of station 0 and disk 0: the journal's eps, the disk's
+    # radius (m), the journal's swirl (:mod:`.structure_integrator`)
     for q, name in enumerate(("journal_max", "journal_min", "disk_max", "disk_min")):
-        ds[name] = ("revolution", env.vals[e, q] / setup.rotor.C,
+        scale = 1.0 if q < 2 else 1.0 / setup.rotor.C
+        ds[name] = ("revolution", env.vals[e, q] * scale,
                     {"units": "1", "long_name": f"{name} radius / C"})  # fmt: skip
     for q, name in ((4, "journal_swirl_max"), (5, "journal_swirl_min")):
         ds[name] = ("revolution", env.vals[e, q], {

@@ -74,10 +74,14 @@ from numba.extending import overload
 
 from ..bearings.codes import RIGID, ClosedFormCode, KernelCode
 from ..bearings.dispatch import bearing_eval, outside
+from ..integrate import DONE, EVENT, OUTSIDE, STEP_COLLAPSE
 from ..integrate import problem as pb
-from .runup_integrator import _profile
 
-__all__ = ["StructureRunupParams"]
+__all__ = ["STATUS_NAMES", "StructureRunupParams"]
+
+#: engine status -> run-up status (leaving the model's domain at an accepted state is contact)
+STATUS_NAMES = {DONE: "completed", EVENT: "contact", OUTSIDE: "contact",
+                STEP_COLLAPSE: "step_size_collapse"}  # fmt: skip
 
 #: The compiled problem of a structure's run-up (all arrays float64 unless said):
 #:
@@ -104,6 +108,42 @@ StructureRunupParams = namedtuple(
     "breaks coefs minv aK aC aG ag kcol aK1 aK2 jdof sdof codes bdata fscale clear eps_stop family "
     "idof ime iphase ddof spin nojac",
 )
+
+
+@nb.njit(cache=True)
+def _segment(breaks, t):
+    """The last i with breaks[i] <= t (0 before the first break), by bisection.
+
+    The same as ``max(np.searchsorted(breaks, t, side="right") - 1, 0)``, whose generic
+    implementation added 0.4 s to the first run-up's compile. Not inlined: numba's SSA
+    reconstruction mishandles the loop's variables inlined through the ``phase`` overload.
+    """
+    lo = 0
+    hi = breaks.size
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if breaks[mid] <= t:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo - 1 if lo > 0 else 0
+
+
+@nb.njit(cache=True, inline="always")
+def _profile(t, breaks, coefs):
+    """phi, phi', phi'', phi''' of the piecewise quartic profile at t."""
+    i = _segment(breaks, t)
+    s = t - breaks[i]
+    c0 = coefs[0, i]
+    c1 = coefs[1, i]
+    c2 = coefs[2, i]
+    c3 = coefs[3, i]
+    c4 = coefs[4, i]
+    phi = (((c0 * s + c1) * s + c2) * s + c3) * s + c4
+    om = ((4.0 * c0 * s + 3.0 * c1) * s + 2.0 * c2) * s + c3
+    al = (12.0 * c0 * s + 6.0 * c1) * s + 2.0 * c2
+    je = 24.0 * c0 * s + 6.0 * c1
+    return phi, om, al, je
 
 
 def _wrap(family, c):

@@ -66,8 +66,7 @@ from ..structure import (
 from ..structure.linearise import linearised
 from ..structure.statics import G_STANDARD
 from .runup import FILM_VALIDITY_FRACTION, RunupOptions, _speed_profile
-from .runup_integrator import STATUS_NAMES
-from .structure_integrator import StructureRunupParams
+from .structure_integrator import STATUS_NAMES, StructureRunupParams
 
 __all__ = ["RunupModel", "runup_structure"]
 

@@ -89,10 +89,10 @@ def kernels_cached(module=None) -> bool | None:
     whether their cache index files exist (numba writes them once per installation).
     """
     if module is None:  # the run-up's compiled engine (one dispatcher per problem record)
-        from ..analyses.runup_integrator import RunupParams
+        from ..analyses.structure_integrator import StructureRunupParams
         from ..integrate.driver import engine_for
 
-        objects = [engine_for(RunupParams)]
+        objects = [engine_for(StructureRunupParams)]
     else:
         objects = list(vars(module).values())
     found = []
