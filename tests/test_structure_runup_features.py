@@ -103,3 +103,24 @@ def test_swirl_envelope_holds_the_series_swirl_of_each_revolution():
         assert sw[sel].max() <= smax[r] + 2e-3 * scale
         assert sw[sel].min() >= smin[r] - 2e-3 * scale
     assert smax.max() > 0.0
+
+
+def test_contact_channels_per_station_on_a_structure():
+    """The paper's filled rotor on a contact bearing as a structure: the wall's channels per
+    station (the journal in contact exactly where eps > 1, no force off the wall, friction
+    braking the rotor) and the contact state per revolution (oil whip rides forward around
+    the wall, as the paper model's run-up on the same bearing shows in test_contact)."""
+    p = lr.presets.paper().variant("filled")
+    rotor = p.replace(bearing=lr.ContactBearing(film=p.bearing))
+    s = structure_of(rotor)
+    ds = lr.runup(s, t_end=1.0, f0=950.0, rate=0.0, fs_out=2048.0, g=rotor.g,
+                  imbalances=[Imbalance("disk", rotor.m_e * rotor.e_D)])  # fmt: skip
+    assert ds.attrs["status"] == "completed", ds.attrs["message"]
+    assert ds.attrs["eps_contact"][0] == pytest.approx(rotor.bearing.eps_limit)
+    eps = ds["eps"].sel(station="bearing").values
+    inc = ds["in_contact"].sel(station="bearing").values.astype(bool)
+    assert inc.any() and np.array_equal(inc, eps > 1.0)
+    assert np.all(ds["contact_force"].sel(station="bearing").values[~inc] == 0.0)
+    assert np.all(ds["friction_torque"].sel(station="bearing").values[inc] < 0.0)
+    states = np.bincount(ds["rev_contact"].sel(station="bearing").values, minlength=5)
+    assert states[2] > 0.5 * states.sum()

@@ -171,15 +171,33 @@ def test_contact_is_reported_not_nan():
     assert rhs_dimensionless(0.0, z, *cs.args(), dz, jac, False) == 1
 
 
+def _run_up_record(rotor, breaks, coefs):
+    """The paper run-up's compiled problem: ``structure_of(rotor)`` on the structure engine."""
+    from liquidrotor.analyses.runup import RunupOptions, _structure_record
+    from liquidrotor.model.profiles import SpeedProfile
+
+    prof = SpeedProfile(breaks, coefs, "test")
+    return _structure_record(rotor, prof, RunupOptions())
+
+
+def _eval_record(p, t, z):
+    from structure_checks import _rhs_jac_dt
+
+    f, J, dT = np.empty(z.size), np.empty((z.size, z.size)), np.empty(z.size)
+    assert _rhs_jac_dt(p, t, z, f, J, dT) == 0
+    return f, J, dT
+
+
 def test_time_derivative_of_the_run_up_rhs_against_central_differences(variant):
-    """rhs_dimensional_jac_dt: J as DimensionalSystem.jac, df/dt as a difference along phi(t).
+    """The run-up's compiled problem (the structure engine on ``structure_of``): f and J as
+    DimensionalSystem's eqs. (11a,b) (to round-off: dense premultiplied blocks against a
+    diagonal M^-1), df/dt as a difference of DimensionalSystem.rhs along phi(t).
 
     The profile is a spline through a table, so speed, acceleration and jerk all vary.
     """
-    from liquidrotor.model.kernels import rhs_dimensional_jac_dt
-
     ds = lr.DimensionalSystem(variant)
     prof = lr.SpeedProfile.table([0.0, 0.5, 1.0, 1.5], [300.0, 420.0, 380.0, 500.0])
+    p = _run_up_record(variant, prof.breaks, prof.coefs)
     n = ds.n_dof
     rng = np.random.default_rng(5)
     C, om = variant.C, 2500.0
@@ -188,34 +206,31 @@ def test_time_derivative_of_the_run_up_rhs_against_central_differences(variant):
         z = np.concatenate([z, [0.4, 2400.0]])
 
     def args(t):
-        i = max(int(np.searchsorted(prof.breaks, t, side="right")) - 1, 0)
-        c = prof.coefs[:, i]
-        s = t - prof.breaks[i]
-        jerk = 24.0 * c[0] * s + 6.0 * c[1]
-        return float(prof.phi(t)), float(prof.omega(t)), float(prof.alpha(t)), jerk
+        return float(prof.phi(t)), float(prof.omega(t)), float(prof.alpha(t))
 
     t0 = 0.7
-    phi, w, al, jerk = args(t0)
-    f, J, dT = np.empty(z.size), np.empty((z.size, z.size)), np.empty(z.size)
-    assert rhs_dimensional_jac_dt(t0, z, phi, w, al, jerk, ds.args(), f, J, dT) == 0
-    np.testing.assert_allclose(f, ds.rhs(t0, z, phi, w, al), rtol=1e-14)
-    np.testing.assert_allclose(J, ds.jac(t0, z, phi, w, al), rtol=1e-14)
+    f, J, dT = _eval_record(p, t0, z)
+    f_ref, J_ref = ds.rhs(t0, z, *args(t0)), ds.jac(t0, z, *args(t0))
+    np.testing.assert_allclose(f, f_ref, rtol=1e-12, atol=1e-13 * np.abs(f_ref).max())
+    row = np.abs(J_ref).max(axis=1, keepdims=True)
+    assert np.all(np.abs(J - J_ref) <= 1e-13 * row)
     h = 2e-7  # omega h = 5e-4 rad: the difference's truncation error ~ (omega h)^2 / 6
-    fd = (ds.rhs(t0 + h, z, *args(t0 + h)[:3]) - ds.rhs(t0 - h, z, *args(t0 - h)[:3])) / (2 * h)
+    fd = (ds.rhs(t0 + h, z, *args(t0 + h)) - ds.rhs(t0 - h, z, *args(t0 - h))) / (2 * h)
     np.testing.assert_allclose(dT, fd, rtol=1e-6, atol=1e-8 * np.abs(fd).max())
 
 
 def test_explicit_time_derivative_against_central_differences():
-    """rhs_dimensional_jac_dt's df/dt along a speed profile (Rosenbrock methods need it),
-    including the omega^2 K2 term of the speed-dependent ring spring."""
-    from liquidrotor.model.kernels import rhs_dimensional_jac_dt
-
+    """The run-up problem's df/dt along a speed profile (Rosenbrock methods need it),
+    including the omega^2 K2 term of the speed-dependent ring spring, against a difference of
+    the Laval equations (rhs_dimensional)."""
     p = speed_spring_rotor()
     sys = lr.DimensionalSystem(p)
     args = sys.args()
     rng = np.random.default_rng(11)
     z = np.concatenate([rng.normal(0, 2e-6, 6), rng.normal(0, 1e-2, 6), [0.2, 300.0]])
     phi0, om0, al, jerk = 0.4, 2500.0, 150.0, 3.0
+    coefs = np.array([[0.0], [jerk / 6.0], [al / 2.0], [om0], [phi0]])
+    rec = _run_up_record(p, np.array([0.0, 1.0]), coefs)
 
     def f(t):
         om = om0 + al * t + 0.5 * jerk * t * t
@@ -226,7 +241,5 @@ def test_explicit_time_derivative_against_central_differences():
 
     h = 1e-6
     fd = (f(h) - f(-h)) / (2 * h)
-    out = np.empty(z.size)
-    f0, J = np.empty(z.size), np.empty((z.size, z.size))
-    assert rhs_dimensional_jac_dt(0.0, z, phi0, om0, al, jerk, args, f0, J, out) == 0
+    out = _eval_record(rec, 0.0, z)[2]
     np.testing.assert_allclose(out, fd, rtol=1e-5, atol=1e-7 * np.abs(fd).max())

@@ -2,7 +2,8 @@
 
 * :mod:`.linear` - fixed-bearing frequencies, static equilibrium, linear stability of the
   balanced rotor, bearing coefficients;
-* :mod:`.runup` (with :mod:`.runup_integrator`) - run-up simulations (section 3.1);
+* :mod:`.runup` (on the structure engine of :mod:`.structure_integrator`) - run-up
+  simulations (section 3.1);
 * :mod:`.postprocess` - envelopes, orbits, spectrograms, the ``ds.runup`` accessor;
 * :mod:`.periodic`, :mod:`.branches` - periodic orbits, branches and curves of bifurcations
   (section 3.2);

@@ -21,7 +21,7 @@ from ..model.profiles import SpeedProfile
 from ..model.systems import DimensionalSystem
 from . import postprocess  # noqa: F401  (registers the ds.runup accessor of these Datasets)
 
-__all__ = ["Outcome", "Setup", "runup_dataset"]
+__all__ = ["CONTACT_STATES", "Outcome", "Setup", "contact_states", "runup_dataset"]
 
 log = logging.getLogger("liquidrotor.analyses.runup")
 
@@ -148,11 +148,18 @@ def _envelope(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
 
 
 def _contact_states(ds: xr.Dataset) -> np.ndarray:
-    """none: off the wall; bouncing: on and off it; forward/backward whirl: on it all the
-    revolution, whirling with/against the rotation; mixed: on it, the direction changing."""
-    jmax, jmin = ds["journal_max"].values, ds["journal_min"].values
-    smax, smin = ds["journal_swirl_max"].values, ds["journal_swirl_min"].values
-    state = np.zeros(jmax.size, dtype=np.int8)
+    """The journal's contact state per revolution (:func:`contact_states`)."""
+    return contact_states(ds["journal_max"].values, ds["journal_min"].values,
+                          ds["journal_swirl_max"].values, ds["journal_swirl_min"].values)
+
+
+def contact_states(jmax, jmin, smax, smin) -> np.ndarray:
+    """Contact state per revolution (index into :data:`CONTACT_STATES`) from the extremes of
+    eps and of the swirl over it (arrays of any shape): none: off the wall; bouncing: on and
+    off it; forward/backward whirl: on it all the revolution, whirling with/against the
+    rotation; mixed: on it, the direction changing."""
+    jmax, jmin, smax, smin = (np.asarray(a) for a in (jmax, jmin, smax, smin))
+    state = np.zeros(jmax.shape, dtype=np.int8)
     touch = jmax > 1.0
     full = touch & (jmin > 1.0)
     state[touch & ~full] = 1

@@ -66,6 +66,7 @@ from ..structure import (
 from ..structure.linearise import linearised
 from ..structure.statics import G_STANDARD
 from .runup import FILM_VALIDITY_FRACTION, RunupOptions, _speed_profile
+from .runup_dataset import CONTACT_STATES, contact_states
 from .structure_integrator import STATUS_NAMES, StructureRunupParams
 
 __all__ = ["RunupModel", "runup_structure"]
@@ -595,7 +596,10 @@ def _run(setup, opts, y0, omega_max, progress):
     run = ig.new_run(y0, min(1e-6, 0.01 / max(omega_max, 1.0)), setup.model.n, method)
     status, wall = _integrate(setup, method, run, obs, progress)
     y = np.array(run.y)
-    if status == "step_size_collapse" and _films(setup, y)[2].min() < FILM_VALIDITY_FRACTION:
+    film = _films(setup, y)[2]
+    plain = [k for k, st in enumerate(setup.model.stations)  # a wall goes on through contact
+             if st.model.has_film and st.model.eps_limit <= 1.0]  # fmt: skip
+    if status == "step_size_collapse" and any(film[k] < FILM_VALIDITY_FRACTION for k in plain):
         status = "film_limit"
     return obs, run, status, wall, y
 
@@ -835,6 +839,45 @@ def _integrate(setup: _Setup, method, run, obs, progress) -> tuple[str, float]:
     return name, time.perf_counter() - wall0
 
 
+def _station_walls(setup: _Setup, ds: xr.Dataset, Y: np.ndarray, tt: np.ndarray) -> None:
+    """Per station with a wall (:class:`~liquidrotor.bearings.ContactBearing`): contact force,
+    friction force and torque, contact flag on ``t`` x ``station`` (0 at stations without a
+    wall) and the contact state per revolution (``rev_contact``); nothing without walls."""
+    p, n = setup.params, setup.model.n
+    (x, y), _, _ = _films(setup, Y)
+    (u, v), _, _ = _films(setup, np.roll(Y[:, : 2 * n], -n, axis=1))  # velocities
+    om = setup.prof.omega(tt)
+    shape = (tt.size, len(setup.model.stations))
+    out = {k: np.zeros(shape) for k in ("normal", "friction", "torque", "in_contact")}
+    walls = []
+    for k, st in enumerate(setup.model.stations):
+        w = st.model.wall_forces(x[:, k], y[:, k], u[:, k], v[:, k], om, p.clear[k])
+        if w is not None:
+            walls.append(k)
+            for key in out:
+                out[key][:, k] = w[key]
+    if not walls:
+        return
+    ts = ("t", "station")
+    ds["contact_force"] = (ts, out["normal"], {
+        "units": "N", "long_name": "normal force of the bearing wall on the journal"})
+    ds["friction_force"] = (ts, out["friction"], {
+        "units": "N", "long_name": "friction force on the journal, along the rotation"})
+    ds["friction_torque"] = (ts, out["torque"], {
+        "units": "N m", "long_name": "friction torque on the rotor (negative brakes it)"})
+    ds["in_contact"] = (ts, out["in_contact"].astype(np.int8), {
+        "long_name": "journal in contact with the wall", "flag_values": np.array([0, 1], np.int8),
+        "flag_meanings": "free in_contact"})  # fmt: skip
+    state = contact_states(ds["eps_max"].values, ds["eps_min"].values,
+                           ds["swirl_max"].values, ds["swirl_min"].values)  # fmt: skip
+    nowall = [k for k in range(shape[1]) if k not in walls]
+    state[:, nowall] = 0
+    ds["rev_contact"] = (("revolution", "station"), state, {
+        "long_name": "contact with the bearing wall in the revolution",
+        "flag_values": np.arange(len(CONTACT_STATES), dtype=np.int8),
+        "flag_meanings": " ".join(CONTACT_STATES)})  # fmt: skip
+
+
 def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     model, prof, p = setup.model, setup.prof, setup.params
     tags = [st.tag for st in model.stations]
@@ -877,6 +920,7 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
         ds[name] = (rs, vals[:, 2 * (ns + nk) + j :: 2], {
             "units": "1/s", "long_name": f"journal swirl (x y' - y x') / C^2, {name[-3:]} over "
             "the revolution: > 0 forward, < 0 backward whirl"})  # fmt: skip
+    _station_walls(setup, ds, Y, tt)
     _, eps_f, film_f = _films(setup, y)
     f_end = float(prof.f_hz(t_final))
     where = f"t = {t_final:.6g} s, {f_end:.6g} Hz"

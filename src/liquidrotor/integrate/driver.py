@@ -163,7 +163,7 @@ def integrate(p, method: Method, run: Run, obs, t_stop: float, t_end: float) -> 
     -----
     Model problems with closed-form solutions drive the engine in ``tests/test_integrate.py``
     (``tests/integrate_problems.py``); the rotor's problem is
-    :mod:`liquidrotor.analyses.runup_integrator`, run by :func:`liquidrotor.runup`.
+    :mod:`liquidrotor.analyses.structure_integrator`, run by :func:`liquidrotor.runup`.
     """
     return engine_for(type(p))(p, method, run, obs, float(t_stop), float(t_end))
 

@@ -1,9 +1,9 @@
 """The problem interface of the engine: generic functions implemented per problem record type.
 
-A problem is a record (a namedtuple class of its own, e.g. the rotor's ``RunupParams``) holding
+A problem is a record (a namedtuple class of its own, e.g. ``StructureRunupParams``) holding
 its parameters. The engine calls the generic functions below with that record first; a problem
 implements them for its record class with numba's ``@overload`` (see :func:`is_record` and
-:mod:`liquidrotor.analyses.runup_integrator` for the rotor)::
+:mod:`liquidrotor.analyses.structure_integrator` for a rotor)::
 
     rhs(p, t, y, out) -> status          z' = f(t, y) into out; 0, or nonzero where f cannot be
                                           evaluated (the stage fails and the step is halved)

@@ -11,6 +11,10 @@ ring spin [phi_R, phi_R'] of eq. (11b) for a dimensional, filled rotor). One com
     acceleration alpha, eqs. (1c,d): the imbalance m_e e_D (omega^2 cos phi +
     alpha sin phi, omega^2 sin phi - alpha cos phi) and F_B in newtons.
 
+These are the paper's linear views and :class:`~liquidrotor.model.systems.DimensionalSystem`
+(its ``rhs``/``jac``); the paper's run-up runs the same equations on the structure engine
+(:mod:`liquidrotor.analyses.structure_integrator`, on ``structure_of(rotor)``).
+
 The bearing model enters as (code, data) through :func:`liquidrotor.bearings.dispatch.bearing_eval`.
 Kernels return a status: STATUS_OK, or STATUS_OUTSIDE when the journal is outside the bearing
 model's domain (eps_B >= 1, or beyond a finite-bearing table).
@@ -25,7 +29,7 @@ import numba as nb
 from ..bearings.dispatch import bearing_eval, journal_pinned, outside
 
 __all__ = ["STATUS_OK", "STATUS_OUTSIDE", "eom_kernel", "first_order_dimensional",
-           "rhs_dimensional", "rhs_dimensional_jac_dt", "rhs_dimensionless"]  # fmt: skip
+           "rhs_dimensional", "rhs_dimensionless"]  # fmt: skip
 
 STATUS_OK = 0
 #: The journal is outside the bearing model's domain.
@@ -143,9 +147,10 @@ def rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, bcode, bdata,
 def first_order_dimensional(t, z, phi, om, al, model, dz, jac, want_jac):
     """Form (b) of :func:`rhs_dimensional` on the kernel arguments ``model``.
 
-    Returns (status, fx_w, fy_w) as :func:`_eom`. Compiled once (not inlined) for the
-    right-hand side with and without Jacobian: every inlined copy of the film model costs
-    seconds of compilation (docs/decisions.md).
+    Returns (status, fx_w, fy_w) as :func:`_eom`. The paper's linear and Python-level views
+    (:class:`~liquidrotor.model.systems.DimensionalSystem`'s ``rhs``/``jac``) evaluate it; the
+    paper's run-up integrates the same equations on the structure engine
+    (:mod:`liquidrotor.analyses.structure_integrator`, on ``structure_of(rotor)``).
     """
     minv, Cm, K0, K1, K2, fb, lscale, grav, imb, spin, bcode, bdata = model
     n = minv.size
@@ -199,39 +204,3 @@ def rhs_dimensional(
     """
     model = (minv, Cm, K0, K1, K2, fb, lscale, grav, imb, spin, bcode, bdata)
     return first_order_dimensional(t, z, phi, om, al, model, dz, jac, want_jac)[0]
-
-
-@nb.njit(cache=True, inline="always")
-def rhs_dimensional_jac_dt(t, z, phi, om, al, jerk, model, dz, jac, dt_out):
-    """Form (b) with its Jacobian and its explicit time derivative d(dz/dt)/dt (compiled).
-
-    ``model`` is :meth:`~liquidrotor.model.systems.DimensionalSystem.args`; ``jerk`` = alpha'.
-    The right-hand side depends on t through phi_D(t), omega(t), alpha(t): the imbalance of
-    eqs. (1c,d), the speed in the bearing force, in K1 and in omega^2 K2, and the ring spin.
-    Needed by Rosenbrock methods; the bearing is evaluated once for all three. Returns the
-    status.
-    """
-    # a computed flag, not the constant True: numba would compile one copy per literal
-    st, fx_w, fy_w = first_order_dimensional(t, z, phi, om, al, model, dz, jac, jac.size > 0)
-    if st != 0:
-        return st
-    minv, K1, K2, fb, imb, spin = model[0], model[3], model[4], model[5], model[8], model[9]
-    n = minv.size
-    for i in range(z.size):
-        dt_out[i] = 0.0
-    for i in range(n):
-        s = 0.0
-        for j in range(n):
-            s -= (K1[i, j] + 2.0 * om * K2[i, j]) * z[j]
-        dt_out[n + i] = s * al
-    c = math.cos(phi)
-    s_ = math.sin(phi)
-    dt_out[n + 2] += imb * (3.0 * om * al * c + (jerk - om**3) * s_)
-    dt_out[n + 3] += imb * (3.0 * om * al * s_ + (om**3 - jerk) * c)
-    dt_out[n] += fb * fx_w * al
-    dt_out[n + 1] += fb * fy_w * al
-    for i in range(n):
-        dt_out[n + i] *= minv[i]
-    if z.size > 2 * n:
-        dt_out[2 * n + 1] = spin * al
-    return STATUS_OK
