@@ -124,3 +124,27 @@ def test_contact_channels_per_station_on_a_structure():
     assert np.all(ds["friction_torque"].sel(station="bearing").values[inc] < 0.0)
     states = np.bincount(ds["rev_contact"].sel(station="bearing").values, minlength=5)
     assert states[2] > 0.5 * states.sum()
+
+
+def test_orbit_snapshots_per_station_and_disk_start_where_the_ramp_reaches_the_speed():
+    """A snapshot at 22 Hz of the ramp 20 Hz + 100 Hz/s starts at t = (22 - 20) / 100 s, takes
+    samples_per_rev points per revolution of 22 Hz, and holds the journal's and the disk's
+    motion of the series there (linear interpolation of the 20 kHz series: error ~ (2 pi /
+    900)^2 / 8 of the orbit); a speed the run does not reach is listed."""
+    rotor = lr.presets.paper().variant("empty")
+    s = structure_of(rotor)
+    ds = lr.runup(s, t_end=0.2, f0=20.0, rate=100.0, g=rotor.g, fs_out=20000.0,
+                  snapshot_speeds=[22.0, 80.0], snapshot_revs=2,
+                  imbalances=[Imbalance("disk", rotor.m_e * rotor.e_D)])  # fmt: skip
+    assert ds.attrs["status"] == "completed", ds.attrs["message"]
+    assert list(ds["snapshot"].values) == [22.0]
+    assert list(ds.attrs["snapshots_not_reached"]) == [80.0]
+    ts = ds["snap_t"].values[0]
+    assert ts.size == 2 * 64
+    assert ts[0] == pytest.approx(0.02, rel=1e-9)
+    np.testing.assert_allclose(np.diff(ts), 1.0 / (64 * 22.0), rtol=1e-9)
+    t = ds["t"].values
+    for snap, series, dim in (("snap_x", "x", "station"), ("snap_disk_y", "disk_y", "disk")):
+        a = ds[snap].isel({dim: 0}).values[0]
+        b = np.interp(ts, t, ds[series].isel({dim: 0}).values)
+        assert np.max(np.abs(a - b)) < 1e-4 * np.ptp(b) + 1e-6 * rotor.C

@@ -65,7 +65,8 @@ from ..structure import (
 )
 from ..structure.linearise import linearised
 from ..structure.statics import G_STANDARD
-from .runup import FILM_VALIDITY_FRACTION, RunupOptions, _speed_profile
+from ..units import check_scalar, is_quantity, speed_to_hz
+from .runup import FILM_VALIDITY_FRACTION, RunupOptions, _first_time_at, _speed_profile
 from .runup_dataset import CONTACT_STATES, contact_states
 from .structure_integrator import STATUS_NAMES, StructureRunupParams
 
@@ -407,6 +408,8 @@ class _Setup:
     disks: tuple[str, ...]
     params: StructureRunupParams
     rings: tuple = ()
+    snapshots: tuple = ()  # (speed in Hz, start time) of the orbit snapshots the run reaches
+    skipped: tuple = ()  # the requested speeds it does not reach, Hz
 
 
 def runup_structure(
@@ -427,6 +430,7 @@ def runup_structure(
     g: float = G_STANDARD,
     model: RunupModel | None = None,
     reduction: ReducedModel | Mapping[str, object] | None = None,
+    snapshot_speeds: Sequence[float] = (),
     **option_kw,
 ) -> xr.Dataset:
     """Simulate a run-up of a finite-element rotor with nonlinear film stations.
@@ -446,7 +450,8 @@ def runup_structure(
     profile : SpeedProfile or callable, optional
         A speed profile; a callable f(t) in Hz is sampled on [0, t_end].
     options : RunupOptions, optional
-        Numerical options (``snapshots`` are the paper rotor's and are not used here).
+        Numerical options (``snapshots`` are the paper rotor's omega_bar and are not used
+        here: ``snapshot_speeds`` takes speeds in Hz).
     progress : callable, optional
         Called as progress(t, f_hz) after every chunk.
     label : str, optional
@@ -468,6 +473,11 @@ def runup_structure(
         ``n_modes``, ``nodes``, ``boundary``; default ``top_speed`` the run's top speed, so the
         cut-off is 3 x it). The film stations, their supports, the disks and the imbalances'
         nodes are always boundary nodes, so their displacements stay physical.
+    snapshot_speeds : sequence of float, optional
+        Speeds (Hz, or quantities) at which orbits are recorded from the first time the
+        profile reaches them: ``snapshot_revs`` revolutions of ``samples_per_rev`` points
+        (:class:`~liquidrotor.analyses.runup.RunupOptions`); speeds the run does not reach
+        are listed in ``attrs["snapshots_not_reached"]``.
     **option_kw
         Fields of :class:`~liquidrotor.analyses.runup.RunupOptions`.
 
@@ -479,7 +489,14 @@ def runup_structure(
         ``ring_offset`` (m) of the liquid rings (coordinate ``ring_node``: the node each sits
         on); ``f`` (Hz) and ``phi`` (rad) on ``t``; per ``revolution``:
         ``eps_max``, ``eps_min`` (x ``station``), ``disk_max``, ``disk_min`` (m, x ``disk``),
-        ``rev_t``, ``rev_f``. ``attrs["status"]`` and ``attrs["message"]`` say how it ended;
+        ``swirl_max``, ``swirl_min`` (1/s, x ``station``: (x y' - y x') / C^2, its sign the
+        whirl direction), ``rev_t``, ``rev_f``; at stations with a wall
+        (:class:`~liquidrotor.bearings.ContactBearing`) ``contact_force``,
+        ``friction_force``, ``friction_torque``, ``in_contact`` on ``t`` x ``station`` and
+        ``rev_contact`` per revolution; orbit snapshots ``snap_t`` on ``snapshot`` (the
+        requested speed, Hz) x ``sample``, ``snap_x``, ``snap_y`` (m, x ``station``) and
+        ``snap_disk_x``, ``snap_disk_y`` (m, x ``disk``). ``attrs["status"]`` and
+        ``attrs["message"]`` say how it ended;
         ``attrs["reduction"]`` is ``"none"`` or the reduction's method, with (reduced) the
         state counts ``states_full`` and ``states_reduced``, ``n_modes``, ``cutoff`` (rad/s)
         and the eigenvalue comparison at the start speed (``reduction_report``,
@@ -489,8 +506,9 @@ def runup_structure(
     ------
     ParameterError
         For a bad time, profile, speed, option, imbalance node, state0 or reduction, both
-        ``model`` and ``reduction``, a rigid station (a
-        model without a film: use a stiff BearingElement), a linear bearing whose
+        ``model`` and ``reduction``, a rigid station whose journal the mass matrix couples
+        to other coordinates or that sits on a support (use a stiff BearingElement), a
+        snapshot speed that is not a finite number > 0, a linear bearing whose
         coefficients change with speed, or no film station.
     BearingContactError
         When the films cannot carry the load at the start speed.
@@ -518,6 +536,7 @@ def runup_structure(
     model, start = _model_and_start(structure, model, reduction, state0, omega0, omega_max,
                                     imbalances, gravity, g)  # fmt: skip
     setup = _setup(structure, model, prof, opts, t_end, omega_max, imbalances)
+    setup = _with_snapshots(setup, snapshot_speeds)
     y0 = _initial_state(setup, model, start, state0, omega0)
     obs, run, status, wall, y = _run(setup, opts, y0, omega_max, progress)
     ds = _dataset(setup, obs, float(run.clock[0]), y, status, run.stats, wall)
@@ -526,6 +545,20 @@ def runup_structure(
     ds.attrs.update({"reduction": "none", "states_full": 2 * structure.n_dof,
                      "states_reduced": 2 * model.n, **model.info})  # fmt: skip
     return ds
+
+
+def _with_snapshots(setup: _Setup, speeds) -> _Setup:
+    """The setup with the (speed, start time) of the orbit snapshots the profile reaches."""
+    if isinstance(speeds, str | bytes) or not hasattr(speeds, "__iter__"):
+        raise ParameterError(f"snapshot_speeds must be speeds in Hz, got {speeds!r}")
+    snaps, skipped = [], []
+    for f in speeds:
+        f = check_scalar(speed_to_hz(f, "snapshot_speeds") if is_quantity(f) else f,
+                         "snapshot_speeds", lo=0.0, lo_open=True, unit="Hz")  # fmt: skip
+        tk = _first_time_at(setup.prof, 2 * math.pi * f, setup.t_end)
+        (skipped if tk is None else snaps).append((f, tk))
+    return dataclasses.replace(setup, snapshots=tuple(snaps),
+                               skipped=tuple(f for f, _ in skipped))  # fmt: skip
 
 
 def _profile_speeds(profile, f0, rate, t_end: float):
@@ -817,9 +850,14 @@ def _observers(setup: _Setup) -> ig.Observers:
                              "or t_end")  # fmt: skip
     n_rev = int(float(setup.prof.phi(setup.t_end)) / (2 * math.pi)) + 4
     ns, nk = len(setup.model.stations), len(setup.disks)
+    t0, dt, counts = [0.0], [1.0 / opts.fs_out], [n]
+    for f, tk in setup.snapshots:  # streams 1..: the orbit snapshots
+        t0.append(tk)
+        dt.append(1.0 / (opts.samples_per_rev * f))
+        counts.append(opts.snapshot_revs * opts.samples_per_rev)
     return ig.Observers(ig.Sampling(16.0, 8), ig.ThresholdEvent(1.0, 60),
                         ig.envelope(n_rev, 2 * ns + nk),
-                        ig.streams([0.0], [1.0 / opts.fs_out], [n], m))  # fmt: skip
+                        ig.streams(t0, dt, counts, m))  # fmt: skip
 
 
 def _integrate(setup: _Setup, method, run, obs, progress) -> tuple[str, float]:
@@ -878,6 +916,37 @@ def _station_walls(setup: _Setup, ds: xr.Dataset, Y: np.ndarray, tt: np.ndarray)
         "flag_meanings": " ".join(CONTACT_STATES)})  # fmt: skip
 
 
+def _structure_snapshots(setup: _Setup, obs, ds: xr.Dataset) -> xr.Dataset:
+    """Orbit snapshots (streams 1..), complete ones only: journals per station, disks."""
+    st, p = obs.streams, setup.params
+    rows, fs, tk = [], [], []
+    for j, (f, _) in enumerate(setup.snapshots, start=1):
+        if st.next[j] >= st.n[j]:
+            sl = slice(st.off[j], st.off[j] + st.n[j])
+            rows.append(st.buf[sl])
+            tk.append(st.tbuf[sl])
+            fs.append(f)
+    if setup.skipped:
+        ds.attrs["snapshots_not_reached"] = np.array(setup.skipped)
+    if not rows:
+        return ds
+    R = np.stack(rows)
+    (x, y), _, _ = _films(setup, R)
+    ds = ds.assign_coords(snapshot=("snapshot", np.array(fs), {
+        "units": "Hz", "long_name": "requested rotor speed of the orbit"}))  # fmt: skip
+    ss, sk = ("snapshot", "sample", "station"), ("snapshot", "sample", "disk")
+    ds["snap_t"] = (("snapshot", "sample"), np.stack(tk), {"units": "s", "long_name": "time"})
+    ds["snap_x"] = (ss, x, {"units": "m", "long_name": "journal displacement x on the orbit"})
+    ds["snap_y"] = (ss, y, {"units": "m", "long_name": "journal displacement y on the orbit"})
+    ds["snap_disk_x"] = (sk, R[:, :, p.ddof[:, 0]], {"units": "m",
+                                                      "long_name": "disk displacement x on "
+                                                      "the orbit"})  # fmt: skip
+    ds["snap_disk_y"] = (sk, R[:, :, p.ddof[:, 1]], {"units": "m",
+                                                      "long_name": "disk displacement y on "
+                                                      "the orbit"})  # fmt: skip
+    return ds
+
+
 def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     model, prof, p = setup.model, setup.prof, setup.params
     tags = [st.tag for st in model.stations]
@@ -921,6 +990,7 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
             "units": "1/s", "long_name": f"journal swirl (x y' - y x') / C^2, {name[-3:]} over "
             "the revolution: > 0 forward, < 0 backward whirl"})  # fmt: skip
     _station_walls(setup, ds, Y, tt)
+    ds = _structure_snapshots(setup, obs, ds)
     _, eps_f, film_f = _films(setup, y)
     f_end = float(prof.f_hz(t_final))
     where = f"t = {t_final:.6g} s, {f_end:.6g} Hz"
