@@ -148,3 +148,23 @@ def test_orbit_snapshots_per_station_and_disk_start_where_the_ramp_reaches_the_s
         a = ds[snap].isel({dim: 0}).values[0]
         b = np.interp(ts, t, ds[series].isel({dim: 0}).values)
         assert np.max(np.abs(a - b)) < 1e-4 * np.ptp(b) + 1e-6 * rotor.C
+
+
+def test_ring_spin_follows_its_closed_form_on_a_ramp():
+    """Eq. (11b) on the ramp Omega = w0 + a t from phi_R' = w0: phi_R' = w0 + a t
+    - (a / s)(1 - exp(-s t)) and phi_R = w0 t + a t^2 / 2 - (a / s)(t - (1 - exp(-s t)) / s),
+    within 10 x the run's error bound (rtol |y| + atol, atol = rtol Omega_max for the spin)."""
+    rotor = lr.presets.paper()
+    f0, rate = 30.0, 200.0
+    ds = lr.runup(rotor, t_end=0.5, f0=f0, rate=rate, fs_out=1000.0, snapshots=())
+    assert ds.attrs["status"] == "completed", ds.attrs["message"]
+    s = rotor.xi * rotor.L * rotor.R_R**2 / rotor.J_R
+    w0, a = 2 * np.pi * f0, 2 * np.pi * rate
+    t = ds["t"].values
+    e = 1.0 - np.exp(-s * t)
+    spin = w0 + a * t - (a / s) * e
+    angle = w0 * t + 0.5 * a * t**2 - (a / s) * (t - e / s)
+    rtol, atol = ds.attrs["rtol"], np.asarray(ds.attrs["atol"])
+    assert np.all(np.abs(ds["phi_R_dot"].values - spin) <= 10 * (rtol * np.abs(spin) + atol[-1]))
+    assert np.all(np.abs(ds["phi_R"].values - angle) <= 10 * (rtol * np.abs(angle) + atol[-2]))
+    assert np.max(np.abs(spin - 2 * np.pi * ds["f_D"].values)) > 100 * atol[-1]  # it lags
