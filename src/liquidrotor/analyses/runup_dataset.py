@@ -21,7 +21,8 @@ from ..model.profiles import SpeedProfile
 from ..model.systems import DimensionalSystem
 from . import postprocess  # noqa: F401  (registers the ds.runup accessor of these Datasets)
 
-__all__ = ["CONTACT_STATES", "Outcome", "Setup", "contact_states", "runup_dataset"]
+__all__ = ["CONTACT_STATES", "Outcome", "Setup", "complete_snapshots", "contact_states",
+           "runup_dataset", "wall_variables"]  # fmt: skip
 
 log = logging.getLogger("liquidrotor.analyses.runup")
 
@@ -178,28 +179,42 @@ def _wall(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
                                   2 * math.pi * ds["f_D"].values, rotor.C)  # fmt: skip
     if w is None:
         return ds
-    ds["contact_force"] = ("t", w["normal"], {
-        "units": "N", "long_name": "normal force of the bearing wall on the journal"})
-    ds["friction_force"] = ("t", w["friction"], {
-        "units": "N", "long_name": "friction force on the journal, along the rotation"})
-    ds["friction_torque"] = ("t", w["torque"], {
-        "units": "N m", "long_name": "friction torque on the rotor (negative brakes it)"})
-    ds["in_contact"] = ("t", w["in_contact"].astype(np.int8), {
-        "long_name": "journal in contact with the wall", "flag_values": np.array([0, 1], np.int8),
-        "flag_meanings": "free in_contact"})  # fmt: skip
+    wall_variables(ds, "t", w)
     return ds
 
 
-def _snapshots(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
-    """Orbit snapshots (streams 1..), complete ones only (fig. 3)."""
+def wall_variables(ds: xr.Dataset, dims, w: dict) -> None:
+    """The wall's contact channels (:meth:`~liquidrotor.bearings.base.BearingModel.wall_forces`'
+    arrays on ``dims``) as the run-up Dataset's variables ``contact_force``, ``friction_force``,
+    ``friction_torque`` and ``in_contact``."""
+    ds["contact_force"] = (dims, w["normal"], {
+        "units": "N", "long_name": "normal force of the bearing wall on the journal"})
+    ds["friction_force"] = (dims, w["friction"], {
+        "units": "N", "long_name": "friction force on the journal, along the rotation"})
+    ds["friction_torque"] = (dims, w["torque"], {
+        "units": "N m", "long_name": "friction torque on the rotor (negative brakes it)"})
+    ds["in_contact"] = (dims, np.asarray(w["in_contact"]).astype(np.int8), {
+        "long_name": "journal in contact with the wall", "flag_values": np.array([0, 1], np.int8),
+        "flag_meanings": "free in_contact"})  # fmt: skip
+
+
+def complete_snapshots(obs: Observers, snapshots) -> tuple[list, list, list]:
+    """The states, times and requested speeds of the complete orbit snapshots (streams 1..,
+    one per (speed, start time) of ``snapshots``)."""
     st = obs.streams
     rows, ws, tk = [], [], []
-    for j, (w, _) in enumerate(setup.snapshots, start=1):
+    for j, (w, _) in enumerate(snapshots, start=1):
         if st.next[j] >= st.n[j]:
             sl = slice(st.off[j], st.off[j] + st.n[j])
             rows.append(st.buf[sl])
             tk.append(st.tbuf[sl])
             ws.append(w)
+    return rows, tk, ws
+
+
+def _snapshots(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
+    """Orbit snapshots (streams 1..), complete ones only (fig. 3)."""
+    rows, tk, ws = complete_snapshots(obs, setup.snapshots)
     if not rows:
         return ds
     R = np.stack(rows)

@@ -67,7 +67,7 @@ from ..structure.linearise import linearised
 from ..structure.statics import G_STANDARD
 from ..units import check_scalar, is_quantity, speed_to_hz
 from .runup import FILM_VALIDITY_FRACTION, RunupOptions, _first_time_at, _speed_profile
-from .runup_dataset import CONTACT_STATES, contact_states
+from .runup_dataset import CONTACT_STATES, complete_snapshots, contact_states, wall_variables
 from .structure_integrator import STATUS_NAMES, StructureRunupParams
 
 __all__ = ["RunupModel", "runup_structure"]
@@ -896,16 +896,7 @@ def _station_walls(setup: _Setup, ds: xr.Dataset, Y: np.ndarray, tt: np.ndarray)
                 out[key][:, k] = w[key]
     if not walls:
         return
-    ts = ("t", "station")
-    ds["contact_force"] = (ts, out["normal"], {
-        "units": "N", "long_name": "normal force of the bearing wall on the journal"})
-    ds["friction_force"] = (ts, out["friction"], {
-        "units": "N", "long_name": "friction force on the journal, along the rotation"})
-    ds["friction_torque"] = (ts, out["torque"], {
-        "units": "N m", "long_name": "friction torque on the rotor (negative brakes it)"})
-    ds["in_contact"] = (ts, out["in_contact"].astype(np.int8), {
-        "long_name": "journal in contact with the wall", "flag_values": np.array([0, 1], np.int8),
-        "flag_meanings": "free in_contact"})  # fmt: skip
+    wall_variables(ds, ("t", "station"), out)
     state = contact_states(ds["eps_max"].values, ds["eps_min"].values,
                            ds["swirl_max"].values, ds["swirl_min"].values)  # fmt: skip
     nowall = [k for k in range(shape[1]) if k not in walls]
@@ -918,14 +909,8 @@ def _station_walls(setup: _Setup, ds: xr.Dataset, Y: np.ndarray, tt: np.ndarray)
 
 def _structure_snapshots(setup: _Setup, obs, ds: xr.Dataset) -> xr.Dataset:
     """Orbit snapshots (streams 1..), complete ones only: journals per station, disks."""
-    st, p = obs.streams, setup.params
-    rows, fs, tk = [], [], []
-    for j, (f, _) in enumerate(setup.snapshots, start=1):
-        if st.next[j] >= st.n[j]:
-            sl = slice(st.off[j], st.off[j] + st.n[j])
-            rows.append(st.buf[sl])
-            tk.append(st.tbuf[sl])
-            fs.append(f)
+    p = setup.params
+    rows, tk, fs = complete_snapshots(obs, setup.snapshots)
     if setup.skipped:
         ds.attrs["snapshots_not_reached"] = np.array(setup.skipped)
     if not rows:
