@@ -168,3 +168,33 @@ def test_ring_spin_follows_its_closed_form_on_a_ramp():
     assert np.all(np.abs(ds["phi_R_dot"].values - spin) <= 10 * (rtol * np.abs(spin) + atol[-1]))
     assert np.all(np.abs(ds["phi_R"].values - angle) <= 10 * (rtol * np.abs(angle) + atol[-2]))
     assert np.max(np.abs(spin - 2 * np.pi * ds["f_D"].values)) > 100 * atol[-1]  # it lags
+
+
+def test_papers_runup_runs_on_the_structure_engine(monkeypatch):
+    """One path: lr.runup of the paper's rotor integrates its structure's record on the
+    structure engine; the Laval run-up problem and its time-derivative kernel are gone."""
+    import importlib
+
+    from liquidrotor import integrate
+    from liquidrotor.analyses import runup as runup_module
+    from liquidrotor.analyses.structure_integrator import StructureRunupParams
+    from liquidrotor.model import kernels
+
+    with pytest.raises(ModuleNotFoundError):
+        importlib.import_module("liquidrotor.analyses.runup_integrator")
+    assert not hasattr(kernels, "rhs_dimensional_jac_dt")
+    seen = []
+    real = integrate.integrate
+
+    def spy(p, *args):
+        seen.append(p)
+        return real(p, *args)
+
+    monkeypatch.setattr(runup_module.ig, "integrate", spy)
+    rotor = lr.presets.paper()
+    ds = lr.runup(rotor, t_end=0.01, f0=30.0, rate=0.0, snapshots=())
+    assert ds.attrs["status"] == "completed"
+    assert seen and all(type(p) is StructureRunupParams for p in seen)
+    p = seen[0]
+    assert p.spin.size == 1 and p.codes.size == 1 and p.ddof.shape == (1, 2)
+    assert len(ds.attrs["state_final"]) == 2 * 6 + 2
