@@ -21,8 +21,7 @@ from ..model.profiles import SpeedProfile
 from ..model.systems import DimensionalSystem
 from . import postprocess  # noqa: F401  (registers the ds.runup accessor of these Datasets)
 
-__all__ = ["CONTACT_STATES", "Outcome", "Setup", "complete_snapshots", "contact_states",
-           "runup_dataset", "wall_variables"]  # fmt: skip
+__all__ = ["Outcome", "Setup", "runup_dataset"]
 
 log = logging.getLogger("liquidrotor.analyses.runup")
 

@@ -92,9 +92,10 @@ STATUS_NAMES = {DONE: "completed", EVENT: "contact", OUTSIDE: "contact",
 #:   ``aK1, aK2`` (n x m): those columns of -M^-1 K_1 and -M^-1 K_2 (m = 0 without rings);
 #: * per station k: ``jdof`` (ns x 2, int64) the journal's x, y coordinates, ``sdof``
 #:   (ns x 2, int64) the support's (-1: the ground), ``codes`` (ns, int64) the model codes,
-#:   ``bdata`` (ns x L, read-only) their kernel data (padded rows), ``fscale`` (ns) the force
-#:   scale s_k (N s), ``clear`` (ns) the clearance C_k (m), ``eps_stop`` (ns) where the run
-#:   stops (the model's domain limit or ``eps_contact``);
+#:   ``bdata`` (ns x L, read-only) their kernel data (padded rows), ``scales`` (ns x 3) the
+#:   force scale s_k (N s), the clearance C_k (m) and eps_stop_k, where the run stops (the
+#:   model's domain limit or ``eps_contact``), in one array (each array of the record costs
+#:   compile time at every out-of-line call site);
 #: * ``family``: a :data:`~liquidrotor.bearings.codes.ClosedFormCode` or
 #:   :data:`~liquidrotor.bearings.codes.KernelCode` instance (its type picks the dispatcher);
 #: * per imbalance: ``idof`` (ni x 2, int64) its x, y coordinates, ``ime`` (ni) m e (kg m),
@@ -105,7 +106,7 @@ STATUS_NAMES = {DONE: "completed", EVENT: "contact", OUTSIDE: "contact",
 #: * ``nojac``: an unused (0, 0) matrix for the right-hand side without Jacobian.
 StructureRunupParams = namedtuple(
     "StructureRunupParams",
-    "breaks coefs minv aK aC aG ag kcol aK1 aK2 jdof sdof codes bdata fscale clear eps_stop family "
+    "breaks coefs minv aK aC aG ag kcol aK1 aK2 jdof sdof codes bdata scales family "
     "idof ime iphase ddof spin nojac",
 )
 
@@ -188,10 +189,10 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
     m = z.size
     phi, om, al, je = _profile(t, p.breaks, p.coefs)
     ns = p.codes.size
-    minv, jdof, sdof, clear, codes, bdata = p.minv, p.jdof, p.sdof, p.clear, p.codes, p.bdata
+    minv, jdof, sdof, scales, codes, bdata = p.minv, p.jdof, p.sdof, p.scales, p.codes, p.bdata
     for k in range(ns):
         X, Y = _pair(jdof, sdof, k, z, 0)
-        c = clear[k]
+        c = scales[k, 1]
         if outside(_wrap(p.family, codes[k]), bdata[k], X / c, Y / c):
             return 1
     ag, aK, aC, aG = p.ag, p.aK, p.aC, p.aG
@@ -241,12 +242,12 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
             if want_dt:
                 dT[n + i] += minv[i, ix] * gx + minv[i, iy] * gy
     for k in range(ns):
-        c = clear[k]
+        c = scales[k, 1]
         X, Y = _pair(jdof, sdof, k, z, 0)
         U, V = _pair(jdof, sdof, k, z, n)
         r = bearing_eval(_wrap(p.family, codes[k]), bdata[k], X / c, Y / c, U / c, V / c,
                          om, want_jac)  # fmt: skip
-        s = p.fscale[k]
+        s = scales[k, 0]
         g = s / c
         jx = jdof[k, 0]
         jy = jdof[k, 1]
@@ -361,16 +362,16 @@ def structure_stations(p, y, out, what):
     reconstruction.
     """
     v = 0.0
-    jdof, sdof, clear = p.jdof, p.sdof, p.clear
+    jdof, sdof, scales = p.jdof, p.sdof, p.scales
     ns = p.codes.size
     for k in range(ns):
         X, Y = _pair(jdof, sdof, k, y, 0)
-        c = clear[k]
+        c = scales[k, 1]
         if what == 0:
             if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
                 return 1.0
         elif what == 1:
-            e = math.sqrt(X * X + Y * Y) / (c * p.eps_stop[k])
+            e = math.sqrt(X * X + Y * Y) / (c * scales[k, 2])
             if e > v:
                 v = e
         else:

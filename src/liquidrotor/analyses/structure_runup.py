@@ -779,9 +779,9 @@ def structure_params(structure: Structure, model: RunupModel, breaks, coefs, eps
         aK1=np.ascontiguousarray(-minv @ model.K1[:, kcol]),
         aK2=np.ascontiguousarray(-minv @ model.K2[:, kcol]), jdof=jdof, sdof=sdof,
         codes=np.array(codes, dtype=np.int64), bdata=bdata,
-        fscale=np.array([st.scale for st in stations], dtype=float),
-        clear=np.array([st.C for st in stations], dtype=float),
-        eps_stop=np.array(eps_stop, dtype=float), family=family, idof=idof,
+        scales=np.array([[st.scale, st.C, e] for st, e in zip(stations, eps_stop, strict=True)],
+                        dtype=float).reshape(-1, 3),
+        family=family, idof=idof,
         ime=np.array([im.me for im in imbs], dtype=float),
         iphase=np.array([im.phase for im in imbs], dtype=float), ddof=ddof,
         spin=np.array(spin, dtype=float).reshape(-1), nojac=np.empty((0, 0)),
@@ -836,7 +836,7 @@ def _films(setup: _Setup, Y: np.ndarray):
     Y = np.asarray(Y)
     x = Y[..., p.jdof[:, 0]] - np.where(p.sdof[:, 0] >= 0, Y[..., p.sdof[:, 0]], 0.0)
     y = Y[..., p.jdof[:, 1]] - np.where(p.sdof[:, 1] >= 0, Y[..., p.sdof[:, 1]], 0.0)
-    eps = np.hypot(x, y) / p.clear
+    eps = np.hypot(x, y) / p.scales[:, 1]
     return (x, y), eps, 1.0 - eps
 
 
@@ -889,7 +889,7 @@ def _station_walls(setup: _Setup, ds: xr.Dataset, Y: np.ndarray, tt: np.ndarray)
     out = {k: np.zeros(shape) for k in ("normal", "friction", "torque", "in_contact")}
     walls = []
     for k, st in enumerate(setup.model.stations):
-        w = st.model.wall_forces(x[:, k], y[:, k], u[:, k], v[:, k], om, p.clear[k])
+        w = st.model.wall_forces(x[:, k], y[:, k], u[:, k], v[:, k], om, p.scales[k, 1])
         if w is not None:
             walls.append(k)
             for key in out:
@@ -949,7 +949,7 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     ds["x"] = (ts, x, {"units": "m", "long_name": "journal displacement x (down)"})
     ds["y"] = (ts, yy, {"units": "m", "long_name": "journal displacement y (horizontal)"})
     ds["eps"] = (ts, eps, {"units": "1", "long_name": "journal eccentricity ratio"})
-    ds["h_min"] = (ts, film * p.clear, {"units": "m", "long_name": "minimum film thickness"})
+    ds["h_min"] = (ts, film * p.scales[:, 1], {"units": "m", "long_name": "minimum film thickness"})
     ds["disk_x"] = (tk, Y[:, p.ddof[:, 0]], {"units": "m", "long_name": "disk displacement x"})
     ds["disk_y"] = (tk, Y[:, p.ddof[:, 1]], {"units": "m", "long_name": "disk displacement y"})
     _ring_variables(ds, setup.rings, Y)
@@ -984,7 +984,7 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
         "completed": f"reached t_end = {t_final:.6g} s at {f_end:.6g} Hz",
         "contact": f"station {tags[k]!r} reached eps = {setup.eps_stop[k]:g} (its model's limit "
         f"or eps_contact) at {where}: stopped",
-        "film_limit": f"film at station {tags[k]!r} {film_f[k] * p.clear[k] * 1e6:.3g} µm thin "
+        "film_limit": f"film at station {tags[k]!r} {film_f[k] * p.scales[k, 1] * 1e6:.3g} µm thin "
         f"at {where} (eps = {eps_f[k]:.5g}): the film model does not hold there; stopped",
         "interrupted": f"interrupted at {where}; results up to there kept",
     }.get(status, f"step size collapsed at {where}, largest eps {eps_f.max():.6g}: the "
@@ -992,7 +992,7 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     ds.attrs.update({
         "title": "liquidrotor run-up of a structure", "status": status, "message": msg,
         "t_final": t_final, "f_final": f_end, "state_final": y,
-        "min_film_final": float(np.min(film_f * p.clear)),
+        "min_film_final": float(np.min(film_f * p.scales[:, 1])),
         "revolutions": float(prof.phi(t_final)) / (2 * math.pi), "profile": prof.description,
         "integrator": f"{setup.opts.method.upper()} (compiled, analytic Jacobian)",
         "rtol": setup.opts.rtol, "atol": setup.atol, "fs_out": setup.opts.fs_out,
