@@ -86,16 +86,15 @@ STATUS_NAMES = {DONE: "completed", EVENT: "contact", OUTSIDE: "contact",
 #: The compiled problem of a structure's run-up (all arrays float64 unless said):
 #:
 #: * ``breaks, coefs``: the speed profile (piecewise quartic of phi);
-#: * ``minv`` (n x n): M^-1; ``aK, aC, aG`` (n x n): -M^-1 K, -M^-1 C, -M^-1 G;
-#:   ``ag`` (n): M^-1 f_g;
+#: * ``mats`` (4 x n x n): M^-1, -M^-1 K, -M^-1 C, -M^-1 G in one array (each array of the
+#:   record costs compile time at every out-of-line call site); ``ag`` (n): M^-1 f_g;
 #: * ``kcol`` (m, int64): the coordinates on which the rings' speed-dependent stiffness acts;
 #:   ``aK1, aK2`` (n x m): those columns of -M^-1 K_1 and -M^-1 K_2 (m = 0 without rings);
 #: * per station k: ``jdof`` (ns x 2, int64) the journal's x, y coordinates, ``sdof``
 #:   (ns x 2, int64) the support's (-1: the ground), ``codes`` (ns, int64) the model codes,
 #:   ``bdata`` (ns x L, read-only) their kernel data (padded rows), ``scales`` (ns x 3) the
 #:   force scale s_k (N s), the clearance C_k (m) and eps_stop_k, where the run stops (the
-#:   model's domain limit or ``eps_contact``), in one array (each array of the record costs
-#:   compile time at every out-of-line call site);
+#:   model's domain limit or ``eps_contact``);
 #: * ``family``: a :data:`~liquidrotor.bearings.codes.ClosedFormCode` or
 #:   :data:`~liquidrotor.bearings.codes.KernelCode` instance (its type picks the dispatcher);
 #: * per imbalance: ``idof`` (ni x 2, int64) its x, y coordinates, ``ime`` (ni) m e (kg m),
@@ -106,7 +105,7 @@ STATUS_NAMES = {DONE: "completed", EVENT: "contact", OUTSIDE: "contact",
 #: * ``nojac``: an unused (0, 0) matrix for the right-hand side without Jacobian.
 StructureRunupParams = namedtuple(
     "StructureRunupParams",
-    "breaks coefs minv aK aC aG ag kcol aK1 aK2 jdof sdof codes bdata scales family "
+    "breaks coefs mats ag kcol aK1 aK2 jdof sdof codes bdata scales family "
     "idof ime iphase ddof spin nojac",
 )
 
@@ -185,17 +184,18 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
     compile (docs/decisions.md, the structure run-up's cold compile). Then the rows of the
     journals a rigid bearing pins (:func:`_pin_and_spin`) and the ring spin states.
     """
-    n = p.minv.shape[0]
+    mats = p.mats
+    n = mats.shape[1]
     m = z.size
     phi, om, al, je = _profile(t, p.breaks, p.coefs)
     ns = p.codes.size
-    minv, jdof, sdof, scales, codes, bdata = p.minv, p.jdof, p.sdof, p.scales, p.codes, p.bdata
+    minv, jdof, sdof, scales, codes, bdata = mats[0], p.jdof, p.sdof, p.scales, p.codes, p.bdata
     for k in range(ns):
         X, Y = _pair(jdof, sdof, k, z, 0)
         c = scales[k, 1]
         if outside(_wrap(p.family, codes[k]), bdata[k], X / c, Y / c):
             return 1
-    ag, aK, aC, aG = p.ag, p.aK, p.aC, p.aG
+    ag, aK, aC, aG = p.ag, mats[1], mats[2], mats[3]
     kcol, aK1, aK2 = p.kcol, p.aK1, p.aK2
     om2 = om * om
     for i in range(n):
@@ -376,7 +376,7 @@ def structure_stations(p, y, out, what):
                 v = e
         else:
             out[k] = math.sqrt(X * X + Y * Y) / c
-            U, V = _pair(jdof, sdof, k, y, p.minv.shape[0])
+            U, V = _pair(jdof, sdof, k, y, p.mats.shape[1])
             out[ns + p.ddof.shape[0] + k] = (X * V - Y * U) / (c * c)
     if what == 2:
         ddof = p.ddof
@@ -397,7 +397,7 @@ def _outside(p, y):
 @overload(pb.second_order_dofs, inline="always")
 def _second_order_dofs(p):
     if _is_structure(p):
-        return lambda p: p.minv.shape[0]
+        return lambda p: p.mats.shape[1]
     return None
 
 

@@ -190,7 +190,7 @@ def _setup(rotor, imbalances, gravity, g, reduction, f_lo, f_hi, *, lscale=None,
     params, _, disks = structure_params(structure, model, breaks, coefs, None, imbs)
     L = min((st.C for st in model.stations), default=1e-4) if lscale is None else lscale
     ring = structure if structure.rings else None
-    minv = params.minv if ring is not None else None
+    minv = params.mats[0] if ring is not None else None
     return _Setup(model, params, float(L), tuple(st.tag for st in model.stations),
                   np.array([st.C for st in model.stations]), disks, ring, minv,
                   pins)  # fmt: skip
@@ -262,7 +262,9 @@ def _args_at(setup: _Setup, om: float) -> tuple:
     p = setup.params._replace(coefs=coefs)
     if setup.structure is not None:
         m = setup.structure.matrices(om)
-        p = p._replace(aK=-setup.minv @ m.K, aC=-setup.minv @ m.C)
+        mats = p.mats.copy()
+        mats[1], mats[2] = -setup.minv @ m.K, -setup.minv @ m.C
+        p = p._replace(mats=mats)
     return (p, setup.lscale, om, np.empty(2 * setup.model.n), setup.pins)
 
 

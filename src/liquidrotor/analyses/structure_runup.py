@@ -774,8 +774,9 @@ def structure_params(structure: Structure, model: RunupModel, breaks, coefs, eps
     # the rings' speed-dependent stiffness: only the columns it acts on (empty without rings)
     kcol = np.flatnonzero(np.any(model.K1 != 0.0, axis=0) | np.any(model.K2 != 0.0, axis=0))
     params = StructureRunupParams(
-        breaks=breaks, coefs=coefs, minv=minv, aK=-minv @ model.K, aC=-minv @ model.C,
-        aG=-minv @ model.G, ag=minv @ model.f_gravity, kcol=kcol.astype(np.int64),
+        breaks=breaks, coefs=coefs,
+        mats=np.stack([minv, -minv @ model.K, -minv @ model.C, -minv @ model.G]),
+        ag=minv @ model.f_gravity, kcol=kcol.astype(np.int64),
         aK1=np.ascontiguousarray(-minv @ model.K1[:, kcol]),
         aK2=np.ascontiguousarray(-minv @ model.K2[:, kcol]), jdof=jdof, sdof=sdof,
         codes=np.array(codes, dtype=np.int64), bdata=bdata,
