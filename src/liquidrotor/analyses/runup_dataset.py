@@ -129,8 +129,11 @@ def _envelope(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
     ds["rev_f_D"] = ("revolution", rev_f, {"units": "Hz", "long_name": "mean rotor speed"})
     ds["rev_omega_bar"] = ("revolution", 2 * math.pi * rev_f * _time_scale(setup.rotor), {
         "units": "1", "long_name": "mean rotor speed omega sqrt(C/g)"})  # fmt: skip
+    # the structure engine's measures of station 0 and disk 0: the journal's eps, the disk's
+    # radius (m), the journal's swirl (:mod:`.structure_integrator`)
     for q, name in enumerate(("journal_max", "journal_min", "disk_max", "disk_min")):
-        ds[name] = ("revolution", env.vals[e, q] / setup.rotor.C,
+        scale = 1.0 if q < 2 else 1.0 / setup.rotor.C
+        ds[name] = ("revolution", env.vals[e, q] * scale,
                     {"units": "1", "long_name": f"{name} radius / C"})  # fmt: skip
     for q, name in ((4, "journal_swirl_max"), (5, "journal_swirl_min")):
         ds[name] = ("revolution", env.vals[e, q], {
@@ -145,11 +148,18 @@ def _envelope(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
 
 
 def _contact_states(ds: xr.Dataset) -> np.ndarray:
-    """none: off the wall; bouncing: on and off it; forward/backward whirl: on it all the
-    revolution, whirling with/against the rotation; mixed: on it, the direction changing."""
-    jmax, jmin = ds["journal_max"].values, ds["journal_min"].values
-    smax, smin = ds["journal_swirl_max"].values, ds["journal_swirl_min"].values
-    state = np.zeros(jmax.size, dtype=np.int8)
+    """The journal's contact state per revolution (:func:`contact_states`)."""
+    return contact_states(ds["journal_max"].values, ds["journal_min"].values,
+                          ds["journal_swirl_max"].values, ds["journal_swirl_min"].values)
+
+
+def contact_states(jmax, jmin, smax, smin) -> np.ndarray:
+    """Contact state per revolution (index into :data:`CONTACT_STATES`) from the extremes of
+    eps and of the swirl over it (arrays of any shape): none: off the wall; bouncing: on and
+    off it; forward/backward whirl: on it all the revolution, whirling with/against the
+    rotation; mixed: on it, the direction changing."""
+    jmax, jmin, smax, smin = (np.asarray(a) for a in (jmax, jmin, smax, smin))
+    state = np.zeros(jmax.shape, dtype=np.int8)
     touch = jmax > 1.0
     full = touch & (jmin > 1.0)
     state[touch & ~full] = 1
@@ -168,28 +178,42 @@ def _wall(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
                                   2 * math.pi * ds["f_D"].values, rotor.C)  # fmt: skip
     if w is None:
         return ds
-    ds["contact_force"] = ("t", w["normal"], {
-        "units": "N", "long_name": "normal force of the bearing wall on the journal"})
-    ds["friction_force"] = ("t", w["friction"], {
-        "units": "N", "long_name": "friction force on the journal, along the rotation"})
-    ds["friction_torque"] = ("t", w["torque"], {
-        "units": "N m", "long_name": "friction torque on the rotor (negative brakes it)"})
-    ds["in_contact"] = ("t", w["in_contact"].astype(np.int8), {
-        "long_name": "journal in contact with the wall", "flag_values": np.array([0, 1], np.int8),
-        "flag_meanings": "free in_contact"})  # fmt: skip
+    wall_variables(ds, "t", w)
     return ds
 
 
-def _snapshots(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
-    """Orbit snapshots (streams 1..), complete ones only (fig. 3)."""
+def wall_variables(ds: xr.Dataset, dims, w: dict) -> None:
+    """The wall's contact channels (:meth:`~liquidrotor.bearings.base.BearingModel.wall_forces`'
+    arrays on ``dims``) as the run-up Dataset's variables ``contact_force``, ``friction_force``,
+    ``friction_torque`` and ``in_contact``."""
+    ds["contact_force"] = (dims, w["normal"], {
+        "units": "N", "long_name": "normal force of the bearing wall on the journal"})
+    ds["friction_force"] = (dims, w["friction"], {
+        "units": "N", "long_name": "friction force on the journal, along the rotation"})
+    ds["friction_torque"] = (dims, w["torque"], {
+        "units": "N m", "long_name": "friction torque on the rotor (negative brakes it)"})
+    ds["in_contact"] = (dims, np.asarray(w["in_contact"]).astype(np.int8), {
+        "long_name": "journal in contact with the wall", "flag_values": np.array([0, 1], np.int8),
+        "flag_meanings": "free in_contact"})  # fmt: skip
+
+
+def complete_snapshots(obs: Observers, snapshots) -> tuple[list, list, list]:
+    """The states, times and requested speeds of the complete orbit snapshots (streams 1..,
+    one per (speed, start time) of ``snapshots``)."""
     st = obs.streams
     rows, ws, tk = [], [], []
-    for j, (w, _) in enumerate(setup.snapshots, start=1):
+    for j, (w, _) in enumerate(snapshots, start=1):
         if st.next[j] >= st.n[j]:
             sl = slice(st.off[j], st.off[j] + st.n[j])
             rows.append(st.buf[sl])
             tk.append(st.tbuf[sl])
             ws.append(w)
+    return rows, tk, ws
+
+
+def _snapshots(setup: Setup, obs: Observers, ds: xr.Dataset) -> xr.Dataset:
+    """Orbit snapshots (streams 1..), complete ones only (fig. 3)."""
+    rows, tk, ws = complete_snapshots(obs, setup.snapshots)
     if not rows:
         return ds
     R = np.stack(rows)

@@ -41,7 +41,13 @@ node's), so the record holds the columns of -M^-1 K_1 and -M^-1 K_2 at those coo
 is phi'' (K_1 + 2 phi' K_2) q.
 
 The first-order state is z = [q, q'] (the layout of :mod:`liquidrotor.integrate.linalg` with
-nd = number of coordinates). M is factorised once in Python: the record holds M^-1 and the
+nd = number of coordinates), followed by the spin (phi_R, phi_R') of every ring the record
+gives a rate for (``spin``; eq. 11b of the paper: phi_R'' = s_R (phi' - phi_R'), s_R =
+xi L R_R^2 / J_R): they enter no acceleration, so the layout's ne extra states hold them. A
+station whose model is rigid (no film) pins its journal, q'' = -(q + 2 q') on its rows (q = 0
+from rest), where M^-1 couples the journal to no other coordinate (checked in Python).
+
+M is factorised once in Python: the record holds M^-1 and the
 premultiplied constant blocks -M^-1 K, -M^-1 C, -M^-1 G, so that the Jacobian
 d(q'')/d(q, q') is the constant structural part plus, per station, the 2 x 4 film Jacobian
 spread through the two columns of M^-1 B_k at the journal's (and support's) dofs. The exact
@@ -51,7 +57,8 @@ and the films' speed derivative dF/dOmega phi''.
 This module is the record :data:`StructureRunupParams` and its implementation of the generic
 functions of :mod:`liquidrotor.integrate.problem` (numba overloads): ``outside`` is any
 journal outside its model's domain, ``phase`` the rotor angle (envelope per revolution),
-``measures`` the eccentricity of every station then the radius of every disk (m),
+``measures`` the eccentricity of every station, the radius of every disk (m), then the
+swirl (x y' - y x') / C^2 of every station (1/s),
 ``event_value`` the largest eps_k / eps_stop_k (the run stops at 1), no ``channels``. All
 stations share one kernel family (:func:`liquidrotor.bearings.codes.kernel_code`): the
 record's ``family`` is a wrapper instance whose type chooses the compiled dispatcher.
@@ -65,36 +72,78 @@ from collections import namedtuple
 import numba as nb
 from numba.extending import overload
 
-from ..bearings.codes import ClosedFormCode, KernelCode
+from ..bearings.codes import RIGID, ClosedFormCode, KernelCode
 from ..bearings.dispatch import bearing_eval, outside
+from ..integrate import DONE, EVENT, OUTSIDE, STEP_COLLAPSE
 from ..integrate import problem as pb
-from .runup_integrator import _profile
 
-__all__ = ["StructureRunupParams"]
+__all__ = ["STATUS_NAMES", "StructureRunupParams"]
+
+#: engine status -> run-up status (leaving the model's domain at an accepted state is contact)
+STATUS_NAMES = {DONE: "completed", EVENT: "contact", OUTSIDE: "contact",
+                STEP_COLLAPSE: "step_size_collapse"}  # fmt: skip
 
 #: The compiled problem of a structure's run-up (all arrays float64 unless said):
 #:
 #: * ``breaks, coefs``: the speed profile (piecewise quartic of phi);
-#: * ``minv`` (n x n): M^-1; ``aK, aC, aG`` (n x n): -M^-1 K, -M^-1 C, -M^-1 G;
-#:   ``ag`` (n): M^-1 f_g;
+#: * ``mats`` (4 x n x n): M^-1, -M^-1 K, -M^-1 C, -M^-1 G in one array (each array of the
+#:   record costs compile time at every out-of-line call site); ``ag`` (n): M^-1 f_g;
 #: * ``kcol`` (m, int64): the coordinates on which the rings' speed-dependent stiffness acts;
 #:   ``aK1, aK2`` (n x m): those columns of -M^-1 K_1 and -M^-1 K_2 (m = 0 without rings);
 #: * per station k: ``jdof`` (ns x 2, int64) the journal's x, y coordinates, ``sdof``
 #:   (ns x 2, int64) the support's (-1: the ground), ``codes`` (ns, int64) the model codes,
-#:   ``bdata`` (ns x L, read-only) their kernel data (padded rows), ``fscale`` (ns) the force
-#:   scale s_k (N s), ``clear`` (ns) the clearance C_k (m), ``eps_stop`` (ns) where the run
-#:   stops (the model's domain limit or ``eps_contact``);
+#:   ``bdata`` (ns x L, read-only) their kernel data (padded rows), ``scales`` (ns x 3) the
+#:   force scale s_k (N s), the clearance C_k (m) and eps_stop_k, where the run stops (the
+#:   model's domain limit or ``eps_contact``);
 #: * ``family``: a :data:`~liquidrotor.bearings.codes.ClosedFormCode` or
 #:   :data:`~liquidrotor.bearings.codes.KernelCode` instance (its type picks the dispatcher);
 #: * per imbalance: ``idof`` (ni x 2, int64) its x, y coordinates, ``ime`` (ni) m e (kg m),
 #:   ``iphase`` (ni) its phase (rad);
 #: * ``ddof`` (nk x 2, int64): the x, y coordinates of the observed disks (measures);
+#: * ``spin`` (nr): the relaxation rates (1/s) of the ring spin states after z = [q, q']
+#:   (empty: none);
 #: * ``nojac``: an unused (0, 0) matrix for the right-hand side without Jacobian.
 StructureRunupParams = namedtuple(
     "StructureRunupParams",
-    "breaks coefs minv aK aC aG ag kcol aK1 aK2 jdof sdof codes bdata fscale clear eps_stop family "
-    "idof ime iphase ddof nojac",
+    "breaks coefs mats ag kcol aK1 aK2 jdof sdof codes bdata scales family "
+    "idof ime iphase ddof spin nojac",
 )
+
+
+@nb.njit(cache=True)
+def _segment(breaks, t):
+    """The last i with breaks[i] <= t (0 before the first break), by bisection.
+
+    The same as ``max(np.searchsorted(breaks, t, side="right") - 1, 0)``, whose generic
+    implementation added 0.4 s to the first run-up's compile. Not inlined: numba's SSA
+    reconstruction mishandles the loop's variables inlined through the ``phase`` overload.
+    """
+    lo = 0
+    hi = breaks.size
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if breaks[mid] <= t:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo - 1 if lo > 0 else 0
+
+
+@nb.njit(cache=True, inline="always")
+def _profile(t, breaks, coefs):
+    """phi, phi', phi'', phi''' of the piecewise quartic profile at t."""
+    i = _segment(breaks, t)
+    s = t - breaks[i]
+    c0 = coefs[0, i]
+    c1 = coefs[1, i]
+    c2 = coefs[2, i]
+    c3 = coefs[3, i]
+    c4 = coefs[4, i]
+    phi = (((c0 * s + c1) * s + c2) * s + c3) * s + c4
+    om = ((4.0 * c0 * s + 3.0 * c1) * s + 2.0 * c2) * s + c3
+    al = (12.0 * c0 * s + 6.0 * c1) * s + 2.0 * c2
+    je = 24.0 * c0 * s + 6.0 * c1
+    return phi, om, al, je
 
 
 def _wrap(family, c):
@@ -132,18 +181,21 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
     One pass over the rows per term (the structure, each imbalance, each station) computes
     the force, its time derivative and its Jacobian columns together, each entry summed in
     the order of separate passes (the same values to the last bit): fewer loop nests to
-    compile (docs/decisions.md, the structure run-up's cold compile).
+    compile (docs/decisions.md, the structure run-up's cold compile). Then the rows of the
+    journals a rigid bearing pins (:func:`_pin_and_spin`) and the ring spin states.
     """
-    n = p.minv.shape[0]
+    mats = p.mats
+    n = mats.shape[1]
+    m = z.size
     phi, om, al, je = _profile(t, p.breaks, p.coefs)
     ns = p.codes.size
-    minv, jdof, sdof, clear, codes, bdata = p.minv, p.jdof, p.sdof, p.clear, p.codes, p.bdata
+    minv, jdof, sdof, scales, codes, bdata = mats[0], p.jdof, p.sdof, p.scales, p.codes, p.bdata
     for k in range(ns):
         X, Y = _pair(jdof, sdof, k, z, 0)
-        c = clear[k]
+        c = scales[k, 1]
         if outside(_wrap(p.family, codes[k]), bdata[k], X / c, Y / c):
             return 1
-    ag, aK, aC, aG = p.ag, p.aK, p.aC, p.aG
+    ag, aK, aC, aG = p.ag, mats[1], mats[2], mats[3]
     kcol, aK1, aK2 = p.kcol, p.aK1, p.aK2
     om2 = om * om
     for i in range(n):
@@ -171,6 +223,9 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
             J[i, n + i] = 1.0
             for c in range(kcol.size):
                 J[n + i, kcol[c]] += om * aK1[i, c] + om2 * aK2[i, c]
+            for j in range(2 * n, m):  # the ring spin states enter no acceleration
+                J[i, j] = 0.0
+                J[n + i, j] = 0.0
     idof = p.idof
     for d in range(p.ime.size):
         me = p.ime[d]
@@ -187,12 +242,12 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
             if want_dt:
                 dT[n + i] += minv[i, ix] * gx + minv[i, iy] * gy
     for k in range(ns):
-        c = clear[k]
+        c = scales[k, 1]
         X, Y = _pair(jdof, sdof, k, z, 0)
         U, V = _pair(jdof, sdof, k, z, n)
         r = bearing_eval(_wrap(p.family, codes[k]), bdata[k], X / c, Y / c, U / c, V / c,
                          om, want_jac)  # fmt: skip
-        s = p.fscale[k]
+        s = scales[k, 0]
         g = s / c
         jx = jdof[k, 0]
         jy = jdof[k, 1]
@@ -215,7 +270,47 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
                     J[n + i, off + jdof[k, a % 2]] += v
                     if sx >= 0:
                         J[n + i, off + sdof[k, a % 2]] -= v
+    _pin_and_spin(z, f, J, dT, n, codes, jdof, p.spin, om, al, want_jac, want_dt)
     return 0
+
+
+@nb.njit(cache=True, inline="always")
+def _pin_and_spin(z, f, J, dT, n, codes, jdof, spin, om, al, want_jac, want_dt):
+    """The rows of pinned journals and of the ring spin states (loops, no slices).
+
+    A station whose model is rigid (:func:`~liquidrotor.bearings.dispatch.journal_pinned`)
+    holds its journal: q'' = -(q + 2 q') on its x, y rows, which keeps q = 0 from rest (the
+    caller checks that M^-1 couples those coordinates to nothing, so the other rows do not
+    see the force that holds it). Ring r's spin (phi_R, phi_R') after z = [q, q'] (eq. 11b):
+    phi_R'' = spin_r (Omega - phi_R'), Jacobian -spin_r, time derivative spin_r Omega'.
+    """
+    m = z.size
+    for k in range(codes.size):
+        if codes[k] == RIGID:
+            for a in range(2):
+                i = jdof[k, a]
+                f[n + i] = -(z[i] + 2.0 * z[n + i])
+                if want_dt:
+                    dT[n + i] = 0.0
+                if want_jac:
+                    for j in range(m):
+                        J[n + i, j] = 0.0
+                    J[n + i, i] = -1.0
+                    J[n + i, n + i] = -2.0
+    for r in range(spin.size):
+        a = 2 * n + 2 * r
+        b = a + 1
+        f[a] = z[b]
+        f[b] = spin[r] * (om - z[b])
+        if want_dt:
+            dT[a] = 0.0
+            dT[b] = spin[r] * al
+        if want_jac:
+            for j in range(m):
+                J[a, j] = 0.0
+                J[b, j] = 0.0
+            J[a, b] = 1.0
+            J[b, b] = -spin[r]
 
 
 @nb.njit(cache=True, inline="always")
@@ -259,26 +354,30 @@ def structure_stations(p, y, out, what):
 
     ``what`` 0: 1.0 if any journal lies outside its model's domain, else 0.0; 1: the event
     value max_k eps_k / eps_stop_k (the run stops where it reaches 1); 2: eps of every
-    station, then the radius (m) of every observed disk, into ``out`` (returns 0.0). The
+    station, then the radius (m) of every observed disk, then every station's swirl
+    (x y' - y x') / C^2 (1/s, = eps^2 gamma': its sign is the instantaneous whirl direction),
+    into ``out`` (returns 0.0). The
     callers pass ``what`` computed, not as a literal: numba compiles a function once per
     literal. Not inlined: loops through an inlined overload upset numba's SSA
     reconstruction.
     """
     v = 0.0
-    jdof, sdof, clear = p.jdof, p.sdof, p.clear
+    jdof, sdof, scales = p.jdof, p.sdof, p.scales
     ns = p.codes.size
     for k in range(ns):
         X, Y = _pair(jdof, sdof, k, y, 0)
-        c = clear[k]
+        c = scales[k, 1]
         if what == 0:
             if outside(_wrap(p.family, p.codes[k]), p.bdata[k], X / c, Y / c):
                 return 1.0
         elif what == 1:
-            e = math.sqrt(X * X + Y * Y) / (c * p.eps_stop[k])
+            e = math.sqrt(X * X + Y * Y) / (c * scales[k, 2])
             if e > v:
                 v = e
         else:
             out[k] = math.sqrt(X * X + Y * Y) / c
+            U, V = _pair(jdof, sdof, k, y, p.mats.shape[1])
+            out[ns + p.ddof.shape[0] + k] = (X * V - Y * U) / (c * c)
     if what == 2:
         ddof = p.ddof
         for d in range(ddof.shape[0]):
@@ -298,7 +397,7 @@ def _outside(p, y):
 @overload(pb.second_order_dofs, inline="always")
 def _second_order_dofs(p):
     if _is_structure(p):
-        return lambda p: p.minv.shape[0]
+        return lambda p: p.mats.shape[1]
     return None
 
 

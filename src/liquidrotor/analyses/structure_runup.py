@@ -65,9 +65,10 @@ from ..structure import (
 )
 from ..structure.linearise import linearised
 from ..structure.statics import G_STANDARD
-from .runup import FILM_VALIDITY_FRACTION, RunupOptions, _speed_profile
-from .runup_integrator import STATUS_NAMES
-from .structure_integrator import StructureRunupParams
+from ..units import check_scalar, is_quantity, speed_to_hz
+from .runup import FILM_VALIDITY_FRACTION, RunupOptions, _first_time_at, _speed_profile
+from .runup_dataset import CONTACT_STATES, complete_snapshots, contact_states, wall_variables
+from .structure_integrator import STATUS_NAMES, StructureRunupParams
 
 __all__ = ["RunupModel", "runup_structure"]
 
@@ -358,6 +359,12 @@ def _model_equilibrium(model: RunupModel, omega: float) -> np.ndarray:
         J = K.copy()
         for k, st in enumerate(model.stations):
             (jx, jy), (sx, sy) = sel[k]
+            if st.pinned:  # a rigid bearing holds its journal at the centre
+                for i in (jx, jy):
+                    R[i] = q[i]
+                    J[i] = 0.0
+                    J[i, i] = 1.0
+                continue
             d = q[[jx, jy]] - (q[[sx, sy]] if sx >= 0 else 0.0)
             F = np.array(st.force(d[0], d[1], speed=omega))
             Jf = st.jacobian(d[0], d[1], speed=omega)[:, :2]
@@ -401,6 +408,8 @@ class _Setup:
     disks: tuple[str, ...]
     params: StructureRunupParams
     rings: tuple = ()
+    snapshots: tuple = ()  # (speed in Hz, start time) of the orbit snapshots the run reaches
+    skipped: tuple = ()  # the requested speeds it does not reach, Hz
 
 
 def runup_structure(
@@ -421,6 +430,7 @@ def runup_structure(
     g: float = G_STANDARD,
     model: RunupModel | None = None,
     reduction: ReducedModel | Mapping[str, object] | None = None,
+    snapshot_speeds: Sequence[float] = (),
     **option_kw,
 ) -> xr.Dataset:
     """Simulate a run-up of a finite-element rotor with nonlinear film stations.
@@ -440,7 +450,8 @@ def runup_structure(
     profile : SpeedProfile or callable, optional
         A speed profile; a callable f(t) in Hz is sampled on [0, t_end].
     options : RunupOptions, optional
-        Numerical options (``snapshots`` are the paper rotor's and are not used here).
+        Numerical options (``snapshots`` are the paper rotor's omega_bar and are not used
+        here: ``snapshot_speeds`` takes speeds in Hz).
     progress : callable, optional
         Called as progress(t, f_hz) after every chunk.
     label : str, optional
@@ -462,6 +473,11 @@ def runup_structure(
         ``n_modes``, ``nodes``, ``boundary``; default ``top_speed`` the run's top speed, so the
         cut-off is 3 x it). The film stations, their supports, the disks and the imbalances'
         nodes are always boundary nodes, so their displacements stay physical.
+    snapshot_speeds : sequence of float, optional
+        Speeds (Hz, or quantities) at which orbits are recorded from the first time the
+        profile reaches them: ``snapshot_revs`` revolutions of ``samples_per_rev`` points
+        (:class:`~liquidrotor.analyses.runup.RunupOptions`); speeds the run does not reach
+        are listed in ``attrs["snapshots_not_reached"]``.
     **option_kw
         Fields of :class:`~liquidrotor.analyses.runup.RunupOptions`.
 
@@ -473,7 +489,14 @@ def runup_structure(
         ``ring_offset`` (m) of the liquid rings (coordinate ``ring_node``: the node each sits
         on); ``f`` (Hz) and ``phi`` (rad) on ``t``; per ``revolution``:
         ``eps_max``, ``eps_min`` (x ``station``), ``disk_max``, ``disk_min`` (m, x ``disk``),
-        ``rev_t``, ``rev_f``. ``attrs["status"]`` and ``attrs["message"]`` say how it ended;
+        ``swirl_max``, ``swirl_min`` (1/s, x ``station``: (x y' - y x') / C^2, its sign the
+        whirl direction), ``rev_t``, ``rev_f``; at stations with a wall
+        (:class:`~liquidrotor.bearings.ContactBearing`) ``contact_force``,
+        ``friction_force``, ``friction_torque``, ``in_contact`` on ``t`` x ``station`` and
+        ``rev_contact`` per revolution; orbit snapshots ``snap_t`` on ``snapshot`` (the
+        requested speed, Hz) x ``sample``, ``snap_x``, ``snap_y`` (m, x ``station``) and
+        ``snap_disk_x``, ``snap_disk_y`` (m, x ``disk``). ``attrs["status"]`` and
+        ``attrs["message"]`` say how it ended;
         ``attrs["reduction"]`` is ``"none"`` or the reduction's method, with (reduced) the
         state counts ``states_full`` and ``states_reduced``, ``n_modes``, ``cutoff`` (rad/s)
         and the eigenvalue comparison at the start speed (``reduction_report``,
@@ -483,8 +506,9 @@ def runup_structure(
     ------
     ParameterError
         For a bad time, profile, speed, option, imbalance node, state0 or reduction, both
-        ``model`` and ``reduction``, a rigid station (a
-        model without a film: use a stiff BearingElement), a linear bearing whose
+        ``model`` and ``reduction``, a rigid station whose journal the mass matrix couples
+        to other coordinates or that sits on a support (use a stiff BearingElement), a
+        snapshot speed that is not a finite number > 0, a linear bearing whose
         coefficients change with speed, or no film station.
     BearingContactError
         When the films cannot carry the load at the start speed.
@@ -512,6 +536,7 @@ def runup_structure(
     model, start = _model_and_start(structure, model, reduction, state0, omega0, omega_max,
                                     imbalances, gravity, g)  # fmt: skip
     setup = _setup(structure, model, prof, opts, t_end, omega_max, imbalances)
+    setup = _with_snapshots(setup, snapshot_speeds)
     y0 = _initial_state(setup, model, start, state0, omega0)
     obs, run, status, wall, y = _run(setup, opts, y0, omega_max, progress)
     ds = _dataset(setup, obs, float(run.clock[0]), y, status, run.stats, wall)
@@ -520,6 +545,20 @@ def runup_structure(
     ds.attrs.update({"reduction": "none", "states_full": 2 * structure.n_dof,
                      "states_reduced": 2 * model.n, **model.info})  # fmt: skip
     return ds
+
+
+def _with_snapshots(setup: _Setup, speeds) -> _Setup:
+    """The setup with the (speed, start time) of the orbit snapshots the profile reaches."""
+    if isinstance(speeds, str | bytes) or not hasattr(speeds, "__iter__"):
+        raise ParameterError(f"snapshot_speeds must be speeds in Hz, got {speeds!r}")
+    snaps, skipped = [], []
+    for f in speeds:
+        f = check_scalar(speed_to_hz(f, "snapshot_speeds") if is_quantity(f) else f,
+                         "snapshot_speeds", lo=0.0, lo_open=True, unit="Hz")  # fmt: skip
+        tk = _first_time_at(setup.prof, 2 * math.pi * f, setup.t_end)
+        (skipped if tk is None else snaps).append((f, tk))
+    return dataclasses.replace(setup, snapshots=tuple(snaps),
+                               skipped=tuple(f for f, _ in skipped))  # fmt: skip
 
 
 def _profile_speeds(profile, f0, rate, t_end: float):
@@ -587,10 +626,13 @@ def _run(setup, opts, y0, omega_max, progress):
     tab = ig.method_named(opts.method).tableau()
     method = ig.Method(tab, ig.controller(opts.controller, tab.expo, h_max=np.inf),
                        ig.Tolerances(opts.rtol, setup.atol))  # fmt: skip
-    run = ig.new_run(y0, min(1e-6, 0.01 / max(omega_max, 1.0)), y0.size // 2, method)
+    run = ig.new_run(y0, min(1e-6, 0.01 / max(omega_max, 1.0)), setup.model.n, method)
     status, wall = _integrate(setup, method, run, obs, progress)
     y = np.array(run.y)
-    if status == "step_size_collapse" and _films(setup, y)[2].min() < FILM_VALIDITY_FRACTION:
+    film = _films(setup, y)[2]
+    plain = [k for k, st in enumerate(setup.model.stations)  # a wall goes on through contact
+             if st.model.has_film and st.model.eps_limit <= 1.0]  # fmt: skip
+    if status == "step_size_collapse" and any(film[k] < FILM_VALIDITY_FRACTION for k in plain):
         status = "film_limit"
     return obs, run, status, wall, y
 
@@ -640,25 +682,60 @@ def _setup(structure, model, prof, opts, t_end, omega_max, imbalances) -> _Setup
             big = np.abs(model.T[tr]).max(axis=0)
             modal = np.array([d.startswith("mode") for d in model.dofs]) & (big > 0.0)
             scale[modal] = c_min / big[modal]
-        atol = opts.rtol * np.concatenate([scale, scale * max(omega_max, 1.0)])
+        spin = [1.0, max(omega_max, 1.0)] * params.spin.size  # ring angle (rad) and spin
+        atol = opts.rtol * np.concatenate([scale, scale * max(omega_max, 1.0), spin])
     else:
-        atol = np.broadcast_to(np.asarray(opts.atol, dtype=float), (2 * n,)).copy()
+        m = 2 * n + 2 * params.spin.size
+        atol = np.broadcast_to(np.asarray(opts.atol, dtype=float), (m,)).copy()
     return _Setup(model, prof, opts, t_end, atol, omega_max, np.array(eps_stop), disks, params,
                   _ring_dofs(structure, model))  # fmt: skip
 
 
+def check_pins(model: RunupModel, pinned, pins) -> None:
+    """A rigid bearing pins its journal only where the mass matrix couples it to nothing (the
+    paper's point mass on a rigid bearing); a link to a support is refused."""
+    for st in pinned:
+        if st.link is not None:
+            raise ParameterError(f"station {st.tag!r}: a {st.model.model} bearing on a support "
+                                 "pins nothing: use a stiff BearingElement")  # fmt: skip
+    M = model.M
+    owner = {i: st for st in pinned for i in model.node_dofs[st.node]}
+    for i in pins:
+        row = np.delete(M[i], i)
+        if np.any(row != 0.0):
+            st = owner[int(i)]
+            raise ParameterError(f"station {st.tag!r}: the {st.model.model} bearing's journal "
+                                 f"({model.dofs[i]}) is coupled by the mass matrix: pin it with "
+                                 "a stiff BearingElement")  # fmt: skip
+
+
+def pinned_coordinates(model: RunupModel) -> tuple[list, np.ndarray]:
+    """The stations whose rigid bearing pins their journal, and those journals' coordinates."""
+    pinned = [st for st in model.stations if st.pinned]
+    pins = np.array([i for st in pinned for i in model.node_dofs[st.node]], dtype=np.int64)
+    return pinned, pins
+
+
+def ring_spin_rates(structure: Structure) -> np.ndarray:
+    """The spin relaxation rate xi L R^2 / J (L = 2 pi R, 1/s) of every ring of a structure,
+    eq. (11b): the ring's spin phi_R'' = rate (Omega - phi_R'), in the order of its rings."""
+    return np.array([r.xi * (2.0 * math.pi * r.R) * r.R**2 / r.J for r in structure.rings],
+                    dtype=float)  # fmt: skip
+
+
 def structure_params(structure: Structure, model: RunupModel, breaks, coefs, eps_contact,
-                     imbalances) -> tuple[StructureRunupParams, list, tuple]:  # fmt: skip
+                     imbalances, spin=()) -> tuple[StructureRunupParams, list, tuple]:  # fmt: skip
     """The compiled record of a model's equations (stations, imbalances, observed disks) at
     the speed profile (breaks, coefs); (record, eps_stop per station, observed disk nodes).
+    Stations with a rigid bearing pin their journals (refused where the mass matrix couples
+    them, :func:`check_pins`); ``spin`` the rates of the ring spin states (none by default).
     Shared by the run-up and the forced periodic problem (:mod:`.structure_periodic`)."""
     stations = model.stations
+    pinned, pins = pinned_coordinates(model)
+    if pinned:
+        check_pins(model, pinned, pins)
     codes, datas, eps_stop = [], [], []
     for st in stations:
-        if st.pinned:
-            raise ParameterError(f"runup: station {st.tag!r} is a {st.model.model} bearing "
-                                 "without a film, which pins its journal: run-ups take film "
-                                 "models only (use a stiff BearingElement instead)")  # fmt: skip
         code, data = kernel_data(st.model, force_scale=st.scale, lscale=st.C, velocity_scale=1.0)
         codes.append(code.code)
         datas.append(data)
@@ -697,17 +774,18 @@ def structure_params(structure: Structure, model: RunupModel, breaks, coefs, eps
     # the rings' speed-dependent stiffness: only the columns it acts on (empty without rings)
     kcol = np.flatnonzero(np.any(model.K1 != 0.0, axis=0) | np.any(model.K2 != 0.0, axis=0))
     params = StructureRunupParams(
-        breaks=breaks, coefs=coefs, minv=minv, aK=-minv @ model.K, aC=-minv @ model.C,
-        aG=-minv @ model.G, ag=minv @ model.f_gravity, kcol=kcol.astype(np.int64),
+        breaks=breaks, coefs=coefs,
+        mats=np.stack([minv, -minv @ model.K, -minv @ model.C, -minv @ model.G]),
+        ag=minv @ model.f_gravity, kcol=kcol.astype(np.int64),
         aK1=np.ascontiguousarray(-minv @ model.K1[:, kcol]),
         aK2=np.ascontiguousarray(-minv @ model.K2[:, kcol]), jdof=jdof, sdof=sdof,
         codes=np.array(codes, dtype=np.int64), bdata=bdata,
-        fscale=np.array([st.scale for st in stations], dtype=float),
-        clear=np.array([st.C for st in stations], dtype=float),
-        eps_stop=np.array(eps_stop, dtype=float), family=family, idof=idof,
+        scales=np.array([[st.scale, st.C, e] for st, e in zip(stations, eps_stop, strict=True)],
+                        dtype=float).reshape(-1, 3),
+        family=family, idof=idof,
         ime=np.array([im.me for im in imbs], dtype=float),
         iphase=np.array([im.phase for im in imbs], dtype=float), ddof=ddof,
-        nojac=np.empty((0, 0)),
+        spin=np.array(spin, dtype=float).reshape(-1), nojac=np.empty((0, 0)),
     )  # fmt: skip
     return params, eps_stop, disks
 
@@ -759,22 +837,28 @@ def _films(setup: _Setup, Y: np.ndarray):
     Y = np.asarray(Y)
     x = Y[..., p.jdof[:, 0]] - np.where(p.sdof[:, 0] >= 0, Y[..., p.sdof[:, 0]], 0.0)
     y = Y[..., p.jdof[:, 1]] - np.where(p.sdof[:, 1] >= 0, Y[..., p.sdof[:, 1]], 0.0)
-    eps = np.hypot(x, y) / p.clear
+    eps = np.hypot(x, y) / p.scales[:, 1]
     return (x, y), eps, 1.0 - eps
 
 
 def _observers(setup: _Setup) -> ig.Observers:
     opts = setup.opts
     n = math.floor(setup.t_end * opts.fs_out + 1e-9) + 1
-    size = n * 2 * setup.model.n * 8
+    m = 2 * setup.model.n + 2 * setup.params.spin.size  # the states
+    size = n * m * 8
     if size > 2e9:
         raise ParameterError(f"the run-up's series would take {size / 1e9:.3g} GB: lower fs_out "
                              "or t_end")  # fmt: skip
     n_rev = int(float(setup.prof.phi(setup.t_end)) / (2 * math.pi)) + 4
     ns, nk = len(setup.model.stations), len(setup.disks)
+    t0, dt, counts = [0.0], [1.0 / opts.fs_out], [n]
+    for f, tk in setup.snapshots:  # streams 1..: the orbit snapshots
+        t0.append(tk)
+        dt.append(1.0 / (opts.samples_per_rev * f))
+        counts.append(opts.snapshot_revs * opts.samples_per_rev)
     return ig.Observers(ig.Sampling(16.0, 8), ig.ThresholdEvent(1.0, 60),
-                        ig.envelope(n_rev, ns + nk),
-                        ig.streams([0.0], [1.0 / opts.fs_out], [n], 2 * setup.model.n))  # fmt: skip
+                        ig.envelope(n_rev, 2 * ns + nk),
+                        ig.streams(t0, dt, counts, m))  # fmt: skip
 
 
 def _integrate(setup: _Setup, method, run, obs, progress) -> tuple[str, float]:
@@ -794,6 +878,61 @@ def _integrate(setup: _Setup, method, run, obs, progress) -> tuple[str, float]:
     return name, time.perf_counter() - wall0
 
 
+def _station_walls(setup: _Setup, ds: xr.Dataset, Y: np.ndarray, tt: np.ndarray) -> None:
+    """Per station with a wall (:class:`~liquidrotor.bearings.ContactBearing`): contact force,
+    friction force and torque, contact flag on ``t`` x ``station`` (0 at stations without a
+    wall) and the contact state per revolution (``rev_contact``); nothing without walls."""
+    p, n = setup.params, setup.model.n
+    (x, y), _, _ = _films(setup, Y)
+    (u, v), _, _ = _films(setup, np.roll(Y[:, : 2 * n], -n, axis=1))  # velocities
+    om = setup.prof.omega(tt)
+    shape = (tt.size, len(setup.model.stations))
+    out = {k: np.zeros(shape) for k in ("normal", "friction", "torque", "in_contact")}
+    walls = []
+    for k, st in enumerate(setup.model.stations):
+        w = st.model.wall_forces(x[:, k], y[:, k], u[:, k], v[:, k], om, p.scales[k, 1])
+        if w is not None:
+            walls.append(k)
+            for key in out:
+                out[key][:, k] = w[key]
+    if not walls:
+        return
+    wall_variables(ds, ("t", "station"), out)
+    state = contact_states(ds["eps_max"].values, ds["eps_min"].values,
+                           ds["swirl_max"].values, ds["swirl_min"].values)  # fmt: skip
+    nowall = [k for k in range(shape[1]) if k not in walls]
+    state[:, nowall] = 0
+    ds["rev_contact"] = (("revolution", "station"), state, {
+        "long_name": "contact with the bearing wall in the revolution",
+        "flag_values": np.arange(len(CONTACT_STATES), dtype=np.int8),
+        "flag_meanings": " ".join(CONTACT_STATES)})  # fmt: skip
+
+
+def _structure_snapshots(setup: _Setup, obs, ds: xr.Dataset) -> xr.Dataset:
+    """Orbit snapshots (streams 1..), complete ones only: journals per station, disks."""
+    p = setup.params
+    rows, tk, fs = complete_snapshots(obs, setup.snapshots)
+    if setup.skipped:
+        ds.attrs["snapshots_not_reached"] = np.array(setup.skipped)
+    if not rows:
+        return ds
+    R = np.stack(rows)
+    (x, y), _, _ = _films(setup, R)
+    ds = ds.assign_coords(snapshot=("snapshot", np.array(fs), {
+        "units": "Hz", "long_name": "requested rotor speed of the orbit"}))  # fmt: skip
+    ss, sk = ("snapshot", "sample", "station"), ("snapshot", "sample", "disk")
+    ds["snap_t"] = (("snapshot", "sample"), np.stack(tk), {"units": "s", "long_name": "time"})
+    ds["snap_x"] = (ss, x, {"units": "m", "long_name": "journal displacement x on the orbit"})
+    ds["snap_y"] = (ss, y, {"units": "m", "long_name": "journal displacement y on the orbit"})
+    ds["snap_disk_x"] = (sk, R[:, :, p.ddof[:, 0]], {"units": "m",
+                                                      "long_name": "disk displacement x on "
+                                                      "the orbit"})  # fmt: skip
+    ds["snap_disk_y"] = (sk, R[:, :, p.ddof[:, 1]], {"units": "m",
+                                                      "long_name": "disk displacement y on "
+                                                      "the orbit"})  # fmt: skip
+    return ds
+
+
 def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     model, prof, p = setup.model, setup.prof, setup.params
     tags = [st.tag for st in model.stations]
@@ -811,7 +950,7 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     ds["x"] = (ts, x, {"units": "m", "long_name": "journal displacement x (down)"})
     ds["y"] = (ts, yy, {"units": "m", "long_name": "journal displacement y (horizontal)"})
     ds["eps"] = (ts, eps, {"units": "1", "long_name": "journal eccentricity ratio"})
-    ds["h_min"] = (ts, film * p.clear, {"units": "m", "long_name": "minimum film thickness"})
+    ds["h_min"] = (ts, film * p.scales[:, 1], {"units": "m", "long_name": "minimum film thickness"})
     ds["disk_x"] = (tk, Y[:, p.ddof[:, 0]], {"units": "m", "long_name": "disk displacement x"})
     ds["disk_y"] = (tk, Y[:, p.ddof[:, 1]], {"units": "m", "long_name": "disk displacement y"})
     _ring_variables(ds, setup.rings, Y)
@@ -827,9 +966,17 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     rs, rk = ("revolution", "station"), ("revolution", "disk")
     ds["eps_max"] = (rs, vals[:, 0 : 2 * ns : 2], {"units": "1", "long_name": "max eps"})
     ds["eps_min"] = (rs, vals[:, 1 : 2 * ns : 2], {"units": "1", "long_name": "min eps"})
-    ds["disk_max"] = (rk, vals[:, 2 * ns :: 2], {"units": "m", "long_name": "max disk radius"})
-    ds["disk_min"] = (rk, vals[:, 2 * ns + 1 :: 2], {"units": "m",
-                                                     "long_name": "min disk radius"})
+    nk = len(setup.disks)
+    dk = slice(2 * ns, 2 * (ns + nk), 2)
+    ds["disk_max"] = (rk, vals[:, dk], {"units": "m", "long_name": "max disk radius"})
+    ds["disk_min"] = (rk, vals[:, 2 * ns + 1 : 2 * (ns + nk) : 2],
+                      {"units": "m", "long_name": "min disk radius"})  # fmt: skip
+    for j, name in enumerate(("swirl_max", "swirl_min")):
+        ds[name] = (rs, vals[:, 2 * (ns + nk) + j :: 2], {
+            "units": "1/s", "long_name": f"journal swirl (x y' - y x') / C^2, {name[-3:]} over "
+            "the revolution: > 0 forward, < 0 backward whirl"})  # fmt: skip
+    _station_walls(setup, ds, Y, tt)
+    ds = _structure_snapshots(setup, obs, ds)
     _, eps_f, film_f = _films(setup, y)
     f_end = float(prof.f_hz(t_final))
     where = f"t = {t_final:.6g} s, {f_end:.6g} Hz"
@@ -838,7 +985,7 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
         "completed": f"reached t_end = {t_final:.6g} s at {f_end:.6g} Hz",
         "contact": f"station {tags[k]!r} reached eps = {setup.eps_stop[k]:g} (its model's limit "
         f"or eps_contact) at {where}: stopped",
-        "film_limit": f"film at station {tags[k]!r} {film_f[k] * p.clear[k] * 1e6:.3g} µm thin "
+        "film_limit": f"film at station {tags[k]!r} {film_f[k] * p.scales[k, 1] * 1e6:.3g} µm thin "
         f"at {where} (eps = {eps_f[k]:.5g}): the film model does not hold there; stopped",
         "interrupted": f"interrupted at {where}; results up to there kept",
     }.get(status, f"step size collapsed at {where}, largest eps {eps_f.max():.6g}: the "
@@ -846,7 +993,7 @@ def _dataset(setup: _Setup, obs, t_final, y, status, stats, wall) -> xr.Dataset:
     ds.attrs.update({
         "title": "liquidrotor run-up of a structure", "status": status, "message": msg,
         "t_final": t_final, "f_final": f_end, "state_final": y,
-        "min_film_final": float(np.min(film_f * p.clear)),
+        "min_film_final": float(np.min(film_f * p.scales[:, 1])),
         "revolutions": float(prof.phi(t_final)) / (2 * math.pi), "profile": prof.description,
         "integrator": f"{setup.opts.method.upper()} (compiled, analytic Jacobian)",
         "rtol": setup.opts.rtol, "atol": setup.atol, "fs_out": setup.opts.fs_out,
