@@ -1,19 +1,17 @@
-"""Compiled right-hand sides of the equations of motion and their analytic Jacobians.
+"""The paper's dimensional equations of motion, eqs. (11a,b), compiled: a reference form.
 
-The equations of motion, eq. (11a), are written as a first-order system z = [x, x'] (plus the
-ring spin [phi_R, phi_R'] of eq. (11b) for a dimensional, filled rotor). One compiled kernel,
-:func:`eom_kernel`, evaluates the accelerations and their analytic Jacobian for both forms:
+The equations are written as a first-order system z = [x, x'] plus the ring spin
+[phi_R, phi_R'] of eq. (11b) for a filled rotor, with a prescribed rotor angle phi_D(t), speed
+omega and acceleration alpha (eqs. 1c,d: the imbalance m_e e_D (omega^2 cos phi + alpha sin phi,
+omega^2 sin phi - alpha cos phi), F_B in newtons); :func:`_eom` gives the accelerations
+M^-1 (f - C x' - (K0 + omega K1 + omega^2 K2) x) and their analytic Jacobian.
 
-(a) dimensionless at constant omega_bar, time tau = omega t, states in clearance
-    units, eq. (15a): M omega_bar^2 x'' + (D + G) omega_bar x' + (K0 + K1 omega_bar) x
-    = [S_m f_B + m_B, ..., m_e rho omega_bar^2 (cos tau, sin tau) + m_D, ..., m_R, 0];
-(b) dimensional with a prescribed rotor angle phi_D(t), speed omega and
-    acceleration alpha, eqs. (1c,d): the imbalance m_e e_D (omega^2 cos phi +
-    alpha sin phi, omega^2 sin phi - alpha cos phi) and F_B in newtons.
-
-These are the paper's linear views and :class:`~liquidrotor.model.systems.DimensionalSystem`
-(its ``rhs``/``jac``); the paper's run-up runs the same equations on the structure engine
-(:mod:`liquidrotor.analyses.structure_integrator`, on ``structure_of(rotor)``).
+No analysis runs on this module: the paper's run-up integrates the same equations on the
+structure engine (:mod:`liquidrotor.analyses.structure_integrator`, on ``structure_of(rotor)``)
+and its linear views take the structure's matrices (:class:`~liquidrotor.model.systems.
+ConstantSpeedSystem`). It stays as :class:`~liquidrotor.model.systems.DimensionalSystem`'s
+``rhs``/``jac`` - the paper's equations written out per term, which the tests compare the
+structure's compiled record against - and as the compiled peer in ``bench/bench_runup.py``.
 
 The bearing model enters as (code, data) through :func:`liquidrotor.bearings.dispatch.bearing_eval`.
 Kernels return a status: STATUS_OK, or STATUS_OUTSIDE when the journal is outside the bearing
@@ -28,27 +26,11 @@ import numba as nb
 
 from ..bearings.dispatch import bearing_eval, journal_pinned, outside
 
-__all__ = ["STATUS_OK", "STATUS_OUTSIDE", "eom_kernel", "first_order_dimensional",
-           "rhs_dimensional", "rhs_dimensionless"]  # fmt: skip
+__all__ = ["STATUS_OK", "STATUS_OUTSIDE", "first_order_dimensional", "rhs_dimensional"]
 
 STATUS_OK = 0
 #: The journal is outside the bearing model's domain.
 STATUS_OUTSIDE = 1
-
-
-@nb.njit(cache=True, inline="always")
-def eom_kernel(
-    q, qd, minv, Cm, K0, K1, K2, wk, wk2, fb, lscale, wb, bcode, bdata, fext, ex, ey, acc, jq,
-    jqd, want_jac,
-):  # fmt: skip
-    """Accelerations M^-1 (f - C x' - (K0 + wk K1 + wk2 K2) x) and their Jacobian; the status.
-
-    See :func:`_eom`.
-    """
-    return _eom(
-        q, qd, minv, Cm, K0, K1, K2, wk, wk2, fb, lscale, wb, bcode, bdata, fext, ex, ey, acc, jq,
-        jqd, want_jac,
-    )[0]  # fmt: skip
 
 
 @nb.njit(cache=True, inline="always")
@@ -109,38 +91,6 @@ def _eom(q, qd, minv, Cm, K0, K1, K2, wk, wk2, fb, lscale, wb, bcode, bdata, fex
                 jq[i, i] = -1.0
                 jqd[i, i] = -2.0
     return STATUS_OK, r[10], r[11]
-
-
-@nb.njit(cache=True)
-def rhs_dimensionless(tau, z, minv, Cm, K0, K1, wk, fb, grav, imb, bcode, bdata, dz, jac, want_jac):
-    """First-order form (a): z = [x, x'] in clearance units, time tau (compiled).
-
-    A speed-dependent ring spring is folded into K0 (K0 + omega_bar^2 K2) by the caller.
-    ``imb`` is the imbalance amplitude m_e rho omega_bar^2 / (m_D omega_bar^2) premultiplied;
-    the forcing on the disk rows is imb * (cos tau, sin tau).
-    """
-    n = minv.size
-    q = z[:n]
-    qd = z[n:]
-    ex = imb * math.cos(tau)
-    ey = imb * math.sin(tau)
-    acc = dz[n:]
-    jq = jac[n:, :n]
-    jqd = jac[n:, n:]
-    st = eom_kernel(
-        q, qd, minv, Cm, K0, K1, K1, wk, 0.0, fb, 1.0, 1.0, bcode, bdata, grav, ex, ey, acc, jq,
-        jqd, want_jac,
-    )  # fmt: skip
-    if st != 0:
-        return st
-    for i in range(n):  # loops: a slice assignment compiles numba's shape-error formatting
-        dz[i] = qd[i]
-    if want_jac:
-        for i in range(n):
-            for j in range(jac.shape[1]):
-                jac[i, j] = 0.0
-            jac[i, n + i] = 1.0
-    return 0
 
 
 @nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
