@@ -120,7 +120,8 @@ def _stages(rhs, tau, h, z, args, work):
         work[6], work[7]  # fmt: skip
     A = A_RADAU
     n = z.size
-    if rhs(tau, z, args, F[0], jac, True) != 0:
+    yes = n >= 0  # True typed bool: a literal True/False compiled the rhs once more each
+    if rhs(tau, z, args, F[0], jac, yes) != 0:
         return 1
     for j in range(3):
         copy_matrix(jac, Js[j])
@@ -136,7 +137,7 @@ def _stages(rhs, tau, h, z, args, work):
         for i in range(3):
             for r in range(n):
                 Y[r] = z[r] + Z[i, r]
-            if rhs(tau + C_RADAU[i] * h, Y, args, F[i], jac, False) != 0:
+            if rhs(tau + C_RADAU[i] * h, Y, args, F[i], jac, not yes) != 0:
                 return 2  # a Newton iterate outside the domain: the step is too long
         for i in range(3):
             for r in range(n):
@@ -164,10 +165,11 @@ def _sensitivity(rhs, tau, h, z, args, work, Phi):
     col, D, Pn = work[8], work[9], work[10]
     A = A_RADAU
     n = z.size
+    yes = n >= 0  # as in _stages
     for i in range(3):
         for r in range(n):
             Y[r] = z[r] + Z[i, r]
-        if rhs(tau + C_RADAU[i] * h, Y, args, F[i], jac, True) != 0:
+        if rhs(tau + C_RADAU[i] * h, Y, args, F[i], jac, yes) != 0:
             return 1
         copy_matrix(jac, Js[i])
     _block_matrix(W, h, Js)
