@@ -113,44 +113,76 @@ def _block_matrix(W, h, Js):
         W[k, k] += 1.0
 
 
-@nb.njit(cache=False, inline="always")
-def _stages(rhs, tau, h, z, args, work):
-    """Simplified Newton for the stage increments Z (status 0, or 1 outside, 2 no convergence)."""
-    Z, F, Y, jac, Js, W, piv, rvec = work[0], work[1], work[2], work[3], work[4], work[5], \
-        work[6], work[7]  # fmt: skip
-    A = A_RADAU
-    n = z.size
-    yes = n >= 0  # True typed bool: a literal True/False compiled the rhs once more each
-    if rhs(tau, z, args, F[0], jac, yes) != 0:
-        return 1
+@nb.njit(cache=True)
+def _shifted(Y, z, Z):
+    """Y[i] = z + Z[i]: the stages' states."""
+    for i in range(3):
+        for r in range(z.size):
+            Y[i, r] = z[r] + Z[i, r]
+
+
+@nb.njit(cache=True)
+def _start(h, z, Z, Y, jac, Js, W, piv):
+    """W = I - h [a_ij J(z0)] factored (simplified Newton) and the first iterate's stage
+    states Y; returns the Newton tolerance's scale max(1, |z|_inf), or -1 when W is
+    singular."""
     for j in range(3):
         copy_matrix(jac, Js[j])
     _block_matrix(W, h, Js)
     if not lu_factor(W, piv):
-        return 2
+        return -1.0
+    _shifted(Y, z, Z)
     scale = 1.0
-    for i in range(n):
+    for i in range(z.size):
         scale = max(scale, abs(z[i]))
+    return scale
+
+
+@nb.njit(cache=True)
+def _newton_update(h, z, Z, F, Y, W, piv, rvec):
+    """One simplified Newton step on the stage equations: Z += dZ and Y = z + Z (the next
+    iterate's stage states, or the converged ones); returns max |dZ|."""
+    A = A_RADAU
+    n = Z.shape[1]
+    for i in range(3):
+        for r in range(n):
+            s = Z[i, r]
+            for j in range(3):
+                s -= h * A[i, j] * F[j, r]
+            rvec[i * n + r] = -s
+    lu_solve(W, piv, rvec)
+    big = 0.0
+    for i in range(3):
+        for r in range(n):
+            Z[i, r] += rvec[i * n + r]
+            big = max(big, abs(rvec[i * n + r]))
+    _shifted(Y, z, Z)
+    return big
+
+
+@nb.njit(cache=False, inline="always")
+def _stages(rhs, tau, h, z, args, work):
+    """Simplified Newton for the stage increments Z (status 0, or 1 outside, 2 no convergence).
+
+    Only the right-hand side's calls are inlined here: the loops live in called helpers
+    (numba copies an inlined function's IR block by block with its whole scope, which made
+    the inlined loops most of the flow's own compile time).
+    """
+    Z, F, Y, jac, Js, W, piv, rvec = work[0], work[1], work[2], work[3], work[4], work[5], \
+        work[6], work[7]  # fmt: skip
+    yes = z.size >= 0  # True typed bool: a literal True/False compiled the rhs once more each
+    if rhs(tau, z, args, F[0], jac, yes) != 0:
+        return 1
+    scale = _start(h, z, Z, Y, jac, Js, W, piv)
+    if scale < 0.0:
+        return 2
     last = np.inf
     for _it in range(NEWTON_MAX):
         # Z starts from the previous step's increments (the orbit is smooth)
         for i in range(3):
-            for r in range(n):
-                Y[r] = z[r] + Z[i, r]
-            if rhs(tau + C_RADAU[i] * h, Y, args, F[i], jac, not yes) != 0:
+            if rhs(tau + C_RADAU[i] * h, Y[i], args, F[i], jac, not yes) != 0:
                 return 2  # a Newton iterate outside the domain: the step is too long
-        for i in range(3):
-            for r in range(n):
-                s = Z[i, r]
-                for j in range(3):
-                    s -= h * A[i, j] * F[j, r]
-                rvec[i * n + r] = -s
-        lu_solve(W, piv, rvec)
-        big = 0.0
-        for i in range(3):
-            for r in range(n):
-                Z[i, r] += rvec[i * n + r]
-                big = max(big, abs(rvec[i * n + r]))
+        big = _newton_update(h, z, Z, F, Y, W, piv, rvec)
         # converged, or stalled at the round-off of a stiff step (|F| h large)
         if big < NEWTON_TOL * scale or (big < 1e-9 * scale and big > 0.3 * last):
             return 0
@@ -158,20 +190,11 @@ def _stages(rhs, tau, h, z, args, work):
     return 2
 
 
-@nb.njit(cache=False, inline="always")
-def _sensitivity(rhs, tau, h, z, args, work, Phi):
-    """Phi <- (I + dZ_3) Phi with (I - h [a_ij J_j]) dZ = h [sum_j a_ij J_j] (exact)."""
-    Z, F, Y, jac, Js, W, piv = work[0], work[1], work[2], work[3], work[4], work[5], work[6]
-    col, D, Pn = work[8], work[9], work[10]
+@nb.njit(cache=True)
+def _propagate(h, Js, W, piv, col, D, Pn, Phi):
+    """Phi <- (I + dZ_3) Phi from the stage Jacobians Js (status 0, or 2 singular)."""
     A = A_RADAU
-    n = z.size
-    yes = n >= 0  # as in _stages
-    for i in range(3):
-        for r in range(n):
-            Y[r] = z[r] + Z[i, r]
-        if rhs(tau + C_RADAU[i] * h, Y, args, F[i], jac, yes) != 0:
-            return 1
-        copy_matrix(jac, Js[i])
+    n = Js.shape[1]
     _block_matrix(W, h, Js)
     if not lu_factor(W, piv):
         return 2
@@ -196,6 +219,32 @@ def _sensitivity(rhs, tau, h, z, args, work, Phi):
 
 
 @nb.njit(cache=False, inline="always")
+def _sensitivity(rhs, tau, h, z, args, work, Phi):
+    """Phi <- (I + dZ_3) Phi with (I - h [a_ij J_j]) dZ = h [sum_j a_ij J_j] (exact)."""
+    Z, F, Y, jac, Js, W, piv = work[0], work[1], work[2], work[3], work[4], work[5], work[6]
+    yes = z.size >= 0  # as in _stages
+    for i in range(3):  # Y: the converged stages' states (_newton_update)
+        if rhs(tau + C_RADAU[i] * h, Y[i], args, F[i], jac, yes) != 0:
+            return 1
+        copy_matrix(jac, Js[i])
+    return _propagate(h, Js, W, piv, work[8], work[9], work[10], Phi)
+
+
+@nb.njit(cache=True)
+def _advance(z, Z, measures, midx, last, Phi, want_M, z_out, M_out):
+    """z += Z_3 (stiffly accurate) and the peaks at the new state; after the last step
+    z_out = z and (if want_M) M_out = Phi."""
+    for r in range(z.size):
+        z[r] += Z[2, r]
+    peaks_update(z, measures, midx)
+    if last:
+        for i in range(z.size):
+            z_out[i] = z[i]
+        if want_M:
+            copy_matrix(Phi, M_out)
+
+
+@nb.njit(cache=False, inline="always")
 def flow_radau(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures, midx, half):
     """Radau IIA flow z(tau1) of z(tau0) = z0 and (if want_M) M = dz(tau1)/dz0 (see module)."""
     n = z0.size
@@ -203,14 +252,13 @@ def flow_radau(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures
     h = (tau1 - tau0) / nsteps
     z = z0.copy()
     m = n if want_M else 1
-    work = (np.zeros((3, n)), np.empty((3, n)), np.empty(n), np.zeros((n, n)),
+    work = (np.zeros((3, n)), np.empty((3, n)), np.empty((3, n)), np.zeros((n, n)),
             np.empty((3, n, n)), np.empty((m3, m3)), np.empty(m3, dtype=np.int64), np.empty(m3),
             np.empty(m3), np.empty((m, m)), np.empty((m, m)))  # fmt: skip
-    Z = work[0]
     Phi = np.eye(m)
     peaks_start(z, measures, midx)
     tau = tau0
-    for _ in range(nsteps):
+    for k in range(nsteps):
         st = _stages(rhs, tau, h, z, args, work)
         if st != 0:
             return st
@@ -218,16 +266,8 @@ def flow_radau(rhs, z0, tau0, tau1, nsteps, args, want_M, z_out, M_out, measures
             st = _sensitivity(rhs, tau, h, z, args, work, Phi)
             if st != 0:
                 return st
-        for r in range(n):
-            z[r] += Z[2, r]
+        _advance(z, work[0], measures, midx, k == nsteps - 1, Phi, want_M, z_out, M_out)
         tau += h
-        peaks_update(z, measures, midx)
-    for i in range(n):
-        z_out[i] = z[i]
-    if want_M:
-        for i in range(n):
-            for j in range(n):
-                M_out[i, j] = Phi[i, j]
     return 0
 
 
