@@ -221,7 +221,7 @@ def _propagate(h, Js, W, piv, col, D, Pn, Phi):
 @nb.njit(cache=False, inline="always")
 def _sensitivity(rhs, tau, h, z, args, work, Phi):
     """Phi <- (I + dZ_3) Phi with (I - h [a_ij J_j]) dZ = h [sum_j a_ij J_j] (exact)."""
-    Z, F, Y, jac, Js, W, piv = work[0], work[1], work[2], work[3], work[4], work[5], work[6]
+    F, Y, jac, Js, W, piv = work[1], work[2], work[3], work[4], work[5], work[6]
     yes = z.size >= 0  # as in _stages
     for i in range(3):  # Y: the converged stages' states (_newton_update)
         if rhs(tau + C_RADAU[i] * h, Y[i], args, F[i], jac, yes) != 0:
