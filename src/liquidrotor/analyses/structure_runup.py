@@ -17,12 +17,23 @@ by default), from the static equilibrium at the start speed
 matrices and the coordinates of its stations and nodes (a reduced model whose boundary keeps
 the stations' journals physical).
 
-The result is an xarray Dataset indexed by ``station`` (the film stations' tags) and ``disk``
-(the disks' nodes): journal displacement ``x``, ``y`` (m), eccentricity ``eps`` and minimum film
-``h_min`` per station on ``t``; disk displacements ``disk_x``, ``disk_y``; per rotor
-revolution the max and min of every station's eps and every disk's radius; and indexed by
-``ring`` (the liquid rings' names, :class:`~liquidrotor.structure.RingFilling`, on any node) the
-rings' displacements ``ring_x``, ``ring_y`` and their distance from their node ``ring_offset``.
+The result is an xarray Dataset indexed by ``station`` (the film stations' tags), ``disk``
+(the disks' nodes) and ``ring`` (the liquid rings' names,
+:class:`~liquidrotor.structure.RingFilling`, on any node). On ``t`` x ``station``: ``x``,
+``y`` (m), ``eps``, ``h_min`` (m); on ``t`` x ``disk``: ``disk_x``, ``disk_y`` (m); on ``t``
+x ``ring``: ``ring_x``, ``ring_y``, ``ring_offset`` (m) of the liquid rings (coordinate
+``ring_node``: the node each sits on); ``f`` (Hz) and ``phi`` (rad) on ``t``; per
+``revolution``: ``eps_max``, ``eps_min`` (x ``station``), ``disk_max``, ``disk_min`` (m, x
+``disk``), ``swirl_max``, ``swirl_min`` (1/s, x ``station``: (x y' - y x') / C^2, its sign
+the whirl direction), ``rev_t``, ``rev_f``; at stations with a wall
+(:class:`~liquidrotor.bearings.ContactBearing`) ``contact_force``, ``friction_force``,
+``friction_torque``, ``in_contact`` on ``t`` x ``station`` and ``rev_contact`` per
+revolution; orbit snapshots ``snap_t`` on ``snapshot`` (the requested speed, Hz) x
+``sample``, ``snap_x``, ``snap_y`` (m, x ``station``) and ``snap_disk_x``, ``snap_disk_y``
+(m, x ``disk``). ``attrs["status"]`` and ``attrs["message"]`` say how it ended;
+``attrs["reduction"]`` is ``"none"`` or the reduction's method, with (reduced) the state
+counts ``states_full`` and ``states_reduced``, ``n_modes``, ``cutoff`` (rad/s) and the
+eigenvalue comparison at the start speed (``reduction_report``, ``reduction_max_error``).
 
 A liquid ring's stiffness changes with the speed, k_R + k_R2 Omega^2 and the circulatory
 Omega terms of its friction: the model carries the split K + Omega K_1 + Omega^2 K_2 of
@@ -484,23 +495,10 @@ def runup_structure(
     Returns
     -------
     xarray.Dataset
-        On ``t`` x ``station``: ``x``, ``y`` (m), ``eps``, ``h_min`` (m); on ``t`` x ``disk``:
-        ``disk_x``, ``disk_y`` (m); on ``t`` x ``ring``: ``ring_x``, ``ring_y``,
-        ``ring_offset`` (m) of the liquid rings (coordinate ``ring_node``: the node each sits
-        on); ``f`` (Hz) and ``phi`` (rad) on ``t``; per ``revolution``:
-        ``eps_max``, ``eps_min`` (x ``station``), ``disk_max``, ``disk_min`` (m, x ``disk``),
-        ``swirl_max``, ``swirl_min`` (1/s, x ``station``: (x y' - y x') / C^2, its sign the
-        whirl direction), ``rev_t``, ``rev_f``; at stations with a wall
-        (:class:`~liquidrotor.bearings.ContactBearing`) ``contact_force``,
-        ``friction_force``, ``friction_torque``, ``in_contact`` on ``t`` x ``station`` and
-        ``rev_contact`` per revolution; orbit snapshots ``snap_t`` on ``snapshot`` (the
-        requested speed, Hz) x ``sample``, ``snap_x``, ``snap_y`` (m, x ``station``) and
-        ``snap_disk_x``, ``snap_disk_y`` (m, x ``disk``). ``attrs["status"]`` and
-        ``attrs["message"]`` say how it ended;
-        ``attrs["reduction"]`` is ``"none"`` or the reduction's method, with (reduced) the
-        state counts ``states_full`` and ``states_reduced``, ``n_modes``, ``cutoff`` (rad/s)
-        and the eigenvalue comparison at the start speed (``reduction_report``,
-        ``reduction_max_error``).
+        Series per station, disk and ring, envelopes per revolution, contact channels and
+        snapshots, indexed by ``station``, ``disk``, ``ring`` (the module docstring lists
+        every variable); ``attrs["status"]`` and ``attrs["message"]`` say how it ended, and
+        ``attrs["reduction"]`` what model ran.
 
     Raises
     ------
