@@ -15,7 +15,9 @@ reduction keeps 4, 8, 16 or 32 fixed-interface modes. Prints, in one run (median
    same compiled right-hand side and Jacobian called back from Python: both against a tight
    reference (scipy Radau at rtol 1e-10 on that right-hand side), LSODA at the loosest rtol of
    1e-4 .. 1e-10 that reaches the compiled run's accuracy (max journal error over the
-   clearance), and the ratio of the costs; target >= 20x.
+   clearance), and the ratio of the costs; target >= 20x. The compiled run is timed with the
+   default RODAS4 (predictive control) and with Rodas5P (PI control), each against the LSODA
+   run that first reaches its error.
 
 Run:  python bench/bench_structure_runup.py [--repeats 3] [--t-end 0.5] [--modes 4 8 16 32]
 """
@@ -49,6 +51,10 @@ from liquidrotor.structure import (
 FRISWELL = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
 IMB = [Imbalance("n10", 2e-4)]
 BOUNDARY = ["n0", "n10", "n20"]
+#: The compiled runs of section 2: the default method and control, and Rodas5P with PI control
+#: (order 5: fewer steps at rtol 1e-6 on this smooth run; docs/decisions.md on why RODAS4 and
+#: the predictive controller stay the defaults).
+CONFIGS = (("rodas4", "predictive"), ("rodas5p", "pi"))
 
 
 def rotor(n_el: int = 20) -> Structure:
@@ -142,16 +148,20 @@ def lsoda(s: Structure, args) -> None:
         return float(np.max(np.abs(y_journal - ref.y[jd]))) / C
 
     revs = ds.attrs["revolutions"]
-    us_ours, ds = per_rev(lambda: lr.runup(s, reduction=red, rtol=1e-6, **kw), args.repeats)
-    mine = np.array([ds[v].isel(station=k).values for k in range(p.jdof.shape[0])
-                     for v in ("x", "y")])  # fmt: skip
-    e_ours = err_of(mine)
     print(f"\n2. LSODA on the reduced model ({n} coordinates, {2 * n} states), {revs:.1f} rev; "
           f"reference Radau rtol 1e-10 ({t_ref:.1f} s)")
-    print(f"   compiled Rosenbrock rtol 1e-6: error {e_ours:.2e} C, {ds.attrs['steps']} steps, "
-          f"{ds.attrs['rhs_evaluations']} rhs, {us_ours:.0f} us/rev")
-    print("| LSODA rtol | error / C | rhs / Jacobians | us/rev (median) | ratio to compiled |")
-    print("|---|---|---|---|---|")
+    ours = {}
+    for method, ctl in CONFIGS:
+        us, ds = per_rev(lambda method=method, ctl=ctl: lr.runup(
+            s, reduction=red, rtol=1e-6, method=method, controller=ctl, **kw), args.repeats)
+        mine = np.array([ds[v].isel(station=k).values for k in range(p.jdof.shape[0])
+                         for v in ("x", "y")])  # fmt: skip
+        ours[method, ctl] = (us, err_of(mine))
+        print(f"   compiled {method}, {ctl} control, rtol 1e-6: error {ours[method, ctl][1]:.2e} "
+              f"C, {ds.attrs['steps']} steps, {ds.attrs['rhs_evaluations']} rhs, {us:.0f} us/rev")
+    print("| LSODA rtol | error / C | rhs / Jacobians | us/rev (median) |")
+    print("|---|---|---|---|")
+    equal = {}
     for k in range(4, 11):
         r = 10.0**-k
         walls = []
@@ -162,13 +172,19 @@ def lsoda(s: Structure, args) -> None:
             walls.append(time.perf_counter() - t0)
         us = statistics.median(walls) / revs * 1e6
         e = err_of(sol.y[jd]) if sol.success else math.inf
-        print(f"| 1e-{k} | {e:.2e} | {sol.nfev} / {sol.njev} | {us:.0f} | "
-              f"{us / us_ours:.1f} |")
-        if e <= e_ours:
-            print(f"   equal accuracy at LSODA rtol 1e-{k}: {us / us_ours:.1f}x (target >= 20x)")
+        print(f"| 1e-{k} | {e:.2e} | {sol.nfev} / {sol.njev} | {us:.0f} |")
+        for cfg, (us_c, e_c) in ours.items():
+            if cfg not in equal and e <= e_c:
+                equal[cfg] = (k, us / us_c)
+        if len(equal) == len(ours):
             break
-    else:
-        print("   LSODA did not reach the compiled run's accuracy by rtol 1e-10")
+    for cfg in ours:
+        if cfg in equal:
+            k, ratio = equal[cfg]
+            print(f"   {cfg[0]} ({cfg[1]}): LSODA reaches its error at rtol 1e-{k}: "
+                  f"{ratio:.1f}x faster than LSODA (target >= 20x)")
+        else:
+            print(f"   {cfg[0]} ({cfg[1]}): LSODA did not reach its error by rtol 1e-10")
 
 
 def main() -> None:

@@ -174,7 +174,7 @@ def _pair(jdof, sdof, k, y, off):
     return a, b
 
 
-@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True, _nrt=False)
 def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
     """f = z', optionally J = df/dz and dT = df/dt; returns 0, or 1 outside a film's domain.
 
@@ -183,6 +183,10 @@ def structure_eom(p, t, z, f, J, dT, want_jac, want_dt):
     the order of separate passes (the same values to the last bit): fewer loop nests to
     compile (docs/decisions.md, the structure run-up's cold compile). Then the rows of the
     journals a rigid bearing pins (:func:`_pin_and_spin`) and the ring spin states.
+
+    Compiled without reference counting (``_nrt=False``): it allocates nothing, and the
+    record's arrays, bound to new names in every inlined helper, then cost no counter updates
+    (the caller owns them for the call).
     """
     mats = p.mats
     n = mats.shape[1]
@@ -322,11 +326,17 @@ def _row(minv, i, jx, jy, sx, sy, fx, fy):
     return v
 
 
+#: Options of the overloads' implementations: numba compiles each one to type it even though
+#: it is inlined, and its Python and C wrappers (which would unbox the whole record) are never
+#: called.
+_NO_WRAPPERS = {"no_cpython_wrapper": True, "no_cfunc_wrapper": True}
+
+
 def _is_structure(p):
     return pb.is_record(p, StructureRunupParams)
 
 
-@overload(pb.rhs, inline="always")
+@overload(pb.rhs, inline="always", jit_options=_NO_WRAPPERS)
 def _rhs(p, t, y, out):
     if _is_structure(p):
         return lambda p, t, y, out: structure_eom(p, t, y, out, p.nojac, out, y.size < 0,
@@ -334,7 +344,7 @@ def _rhs(p, t, y, out):
     return None
 
 
-@overload(pb.rhs_jac_dt, inline="always")
+@overload(pb.rhs_jac_dt, inline="always", jit_options=_NO_WRAPPERS)
 def _rhs_jac_dt(p, t, y, f, J, dT):
     if _is_structure(p):
         return lambda p, t, y, f, J, dT: structure_eom_jac(p, t, y, f, J, dT)
@@ -348,7 +358,7 @@ def structure_eom_jac(p, t, y, f, J, dT):
     return structure_eom(p, t, y, f, J, dT, yes, yes)
 
 
-@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+@nb.njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True, _nrt=False)
 def structure_stations(p, y, out, what):
     """The per-station observers in one compiled function (one compile instead of three).
 
@@ -387,21 +397,21 @@ def structure_stations(p, y, out, what):
     return v
 
 
-@overload(pb.outside, inline="always")
+@overload(pb.outside, inline="always", jit_options=_NO_WRAPPERS)
 def _outside(p, y):
     if _is_structure(p):
         return lambda p, y: structure_stations(p, y, y, y.size * 0) > 0.0
     return None
 
 
-@overload(pb.second_order_dofs, inline="always")
+@overload(pb.second_order_dofs, inline="always", jit_options=_NO_WRAPPERS)
 def _second_order_dofs(p):
     if _is_structure(p):
         return lambda p: p.mats.shape[1]
     return None
 
 
-@overload(pb.phase, inline="always")
+@overload(pb.phase, inline="always", jit_options=_NO_WRAPPERS)
 def _phase(p, t):
     """Rotor angle (rad) and speed (rad/s): the envelope is per revolution."""
     if _is_structure(p):
@@ -414,21 +424,21 @@ def _phase(p, t):
     return None
 
 
-@overload(pb.measures, inline="always")
+@overload(pb.measures, inline="always", jit_options=_NO_WRAPPERS)
 def _measures(p, t, y, out):
     if _is_structure(p):
         return lambda p, t, y, out: structure_stations(p, y, out, y.size * 0 + 2)
     return None
 
 
-@overload(pb.event_value, inline="always")
+@overload(pb.event_value, inline="always", jit_options=_NO_WRAPPERS)
 def _event_value(p, t, y):
     if _is_structure(p):
         return lambda p, t, y: structure_stations(p, y, y, y.size * 0 + 1)
     return None
 
 
-@overload(pb.channels, inline="always")
+@overload(pb.channels, inline="always", jit_options=_NO_WRAPPERS)
 def _channels(p, t, y, out):
     """No output channels beyond the states."""
     if _is_structure(p):

@@ -44,7 +44,8 @@ def _view_value(context, builder, ty, val):
             item = _view_value(context, builder, item_ty, builder.extract_value(val, i))
             out = builder.insert_value(out, item, i)
         return out
-    context.nrt.incref(builder, ty, val)
+    if context.enable_nrt:
+        context.nrt.incref(builder, ty, val)
     return val
 
 

@@ -180,6 +180,11 @@ def engine_for(record_class: type):
     process that cannot import it) and (b) editing the problem's module compiles afresh (numba
     itself checks only the engine's file). Edits to kernels the problem calls in other modules
     still need the caches cleared (docs/architecture.md, "Numba notes").
+
+    The loop is compiled without numba's reference counting (``_nrt=False``): it allocates
+    nothing (every array is the caller's, borrowed for the call), and without it numba emits
+    no counter update for the fifty-odd arrays of the records at each of the inlined helpers'
+    bindings: 10-15 % less compile and run time of a first run-up (docs/decisions.md).
     """
     eng = _ENGINES.get(record_class)
     if eng is None:
@@ -193,7 +198,7 @@ def engine_for(record_class: type):
         code = _loop.__code__.replace(co_name=name, co_qualname=name)
         fn = types.FunctionType(code, _loop.__globals__, name)
         fn.__module__ = _loop.__module__
-        eng = _ENGINES[record_class] = nb.njit(cache=True)(fn)
+        eng = _ENGINES[record_class] = nb.njit(cache=True, _nrt=False)(fn)
     return eng
 
 
