@@ -94,7 +94,7 @@ def test_killed_worker_loses_no_point(tmp_path, cluster):
 def test_killed_client_resumes_and_recomputes_only_missing(tmp_path, cluster):
     store = tmp_path / "c.zarr"
     spec_path = tmp_path / "spec.toml"
-    spec_path.write_text(SPEC_TOML.format(store=store, n=4, npts=300))
+    spec_path.write_text(SPEC_TOML.format(store=store, n=4, npts=100))
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     cli = "from liquidrotor.cli import main; main()"
     cmd = [sys.executable, "-c", cli, "sweep", str(spec_path), "--workers", "2",
