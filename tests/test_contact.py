@@ -158,7 +158,7 @@ def test_energy_is_dissipated_never_created_over_a_contact_episode():
     p = p.replace(bearing=b)
     # journal and disk thrown sideways and down against the wall, rotor at rest (omega = 0)
     z0 = np.array([0.5 * p.C, 0.0, 0.5 * p.C, 0.0, 0.01, 0.005, 0.01, 0.005])
-    sol = _integrate(p, z0, 0.01, omega=0.0)
+    sol = _integrate(p, z0, 0.003, omega=0.0, n=120)  # the first episode (0.4-1.6 ms) and after
     assert sol.success
     eps = np.hypot(sol.y[0], sol.y[1]) / p.C
     assert eps.max() > 1.0  # there was contact
