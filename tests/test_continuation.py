@@ -238,7 +238,8 @@ def test_pd_and_fold_curves_follow_the_closed_form(rhs_name, start, lo, hi, kind
     c0 = 0.3
     one = ForcedProblem(rhs, len(start), lambda lam: (lam, c0), "mu")
     direction = -1 if kind == "LP" else 1
-    br = continue_problem(one, lo, hi, start=np.array(start), direction=direction)
+    # past the fold the unstable branch creeps (1900 points to mu = 1.5); the fold is point 17
+    br = continue_problem(one, lo, hi, start=np.array(start), direction=direction, max_points=60)
     bif = next(b for b in br.bifurcations if b.kind == kind)
     assert bif.param == pytest.approx(curve(c0), abs=1e-8)
     two = TwoParameterProblem(rhs, len(start), lambda lam, c: (lam, c), ("mu", "c"), (0, 1, 0, 1))
