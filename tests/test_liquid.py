@@ -510,7 +510,7 @@ def test_one_ring_fitted_over_a_range_of_rotors_matches_each_of_them():
     fill = lr.LiquidFill(radius=0.05, length=0.25, filling_ratio=0.8, viscosity=0.0,
                          mass=0.7515)  # fmt: skip
     fit = lr.fit_ring(p, fill, 250.0, 1600.0, stiffness_factors=(0.7, 1.4), n=20,
-                      max_evaluations=400)  # fmt: skip
+                      max_evaluations=280)  # fmt: skip
     assert fit.status == "ok" and fit.residual < 0.01, fit.message
     assert [row["factor"] for row in fit.points] == [0.7, 1.4]
     for factor in (0.7, 1.4):
