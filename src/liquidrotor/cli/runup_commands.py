@@ -179,7 +179,7 @@ def runup(
         cached = kernels_cached()
         if cached is False:
             say("first run: compiling the run-up kernels (numba), once per installation - "
-                "about 45 s on 2 cores; later runs start at once", style="yellow")  # fmt: skip
+                "about 40 s on 2 cores; later runs start at once", style="yellow")  # fmt: skip
         interrupted = run_variants(p, names, kw, jobs_n, o, runs, cached)
         summary(runs, kw["t_end"])
         empty = [name for name, ds in runs.items() if ds.sizes["t"] == 0]
