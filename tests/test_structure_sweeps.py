@@ -5,7 +5,6 @@ import math
 import numpy as np
 import pytest
 import xarray as xr
-from dask.distributed import LocalCluster
 
 import liquidrotor as lr
 from liquidrotor.errors import ParameterError
@@ -19,7 +18,13 @@ from liquidrotor.structure import (
     modes,
     stability_margin,
 )
-from liquidrotor.studies.sweeps import SweepSpec, evaluate_point, load_spec, sweep
+from liquidrotor.studies.sweeps import (
+    SweepSpec,
+    _local_cluster,
+    evaluate_point,
+    load_spec,
+    sweep,
+)
 
 FILM = dict(model=lr.ShortBearing(), R=0.05, B=0.03, C=1e-4, eta=0.1)
 OPTIONS = {"f_min": 20.0, "f_max": 300.0, "n": 8}
@@ -44,10 +49,7 @@ def _onset_hz(c_a: float) -> float:
 
 @pytest.fixture(scope="module")
 def cluster():
-    with LocalCluster(  # no dashboard on a fixed port (the library's own settings)
-        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-    ) as c:
+    with _local_cluster(2) as c:  # the library's own cluster: no dashboard on a fixed port
         yield c
 
 

@@ -10,7 +10,7 @@ import time
 import numpy as np
 import pytest
 import xarray as xr
-from dask.distributed import Client, LocalCluster
+from dask.distributed import Client
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
@@ -19,7 +19,13 @@ import liquidrotor as lr
 from liquidrotor.cli import app
 from liquidrotor.errors import ParameterError
 from liquidrotor.plots import plot_sweep_map
-from liquidrotor.studies.sweeps import SweepSpec, evaluate_point, load_spec, sweep
+from liquidrotor.studies.sweeps import (
+    SweepSpec,
+    _local_cluster,
+    evaluate_point,
+    load_spec,
+    sweep,
+)
 from rotors import whirl_rotor
 
 CLI = "from liquidrotor.cli import main; main()"
@@ -43,10 +49,7 @@ n = {npts}
 
 @pytest.fixture(scope="module")
 def cluster():
-    with LocalCluster(  # no dashboard on a fixed port (the library's own settings)
-        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-    ) as c:
+    with _local_cluster(2) as c:  # the library's own cluster: no dashboard on a fixed port
         yield c
 
 

@@ -924,17 +924,24 @@ class _Writer:
 CONNECT_TIMEOUT = 5.0
 
 
+def _local_cluster(n_workers: int | None, log_level: int | None = None):
+    """A quiet LocalCluster of single-threaded worker processes (the tests' clusters too)."""
+    from dask.distributed import LocalCluster
+
+    # no dashboard; the scheduler's HTTP server on a free local port, not 8787
+    return LocalCluster(
+        n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+        dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+        silence_logs=log_level or logging.CRITICAL,
+    )  # fmt: skip
+
+
 def _connect(scheduler: str | None, n_workers: int | None, log_level: int | None):
     """(client, cluster): a LocalCluster, or a client of the scheduler at that address."""
-    from dask.distributed import Client, LocalCluster
+    from dask.distributed import Client
 
     if scheduler is None:
-        # no dashboard; the scheduler's HTTP server on a free local port, not 8787
-        cluster = LocalCluster(
-            n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-            dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-            silence_logs=log_level or logging.CRITICAL,
-        )  # fmt: skip
+        cluster = _local_cluster(n_workers, log_level)
         return Client(cluster), cluster
     try:
         return Client(scheduler, timeout=CONNECT_TIMEOUT), None
