@@ -22,8 +22,9 @@ Prints, in one run (medians; the targets of issue 18 beside the figures):
 4. the cold compile time: a fresh process with an empty numba cache directory runs the first
    run-up (median of ``--compile-repeats``, default 3); target < 15 s on 2 cores. With
    ``--baseline SRC`` (e.g. ``git archive <rev> src | tar -x -C /tmp/base``, then
-   ``--baseline /tmp/base/src``) another tree is measured alternately in the same minutes: the
-   machine's speed drifts by 20-50 % within an hour, so only that ratio compares two trees.
+   ``--baseline /tmp/base/src``) the ratio to another tree's compile comes from
+   :mod:`bench_compile`'s pairs (both trees started together, one per core): the machine's
+   speed drifts by 20-50 % within minutes, so runs one after the other cannot compare trees.
 
 Run:  python bench/bench_runup.py [--t-end 70] [--method rodas4] [--skip-full] [--skip-compile]
       [--compile-repeats 3] [--baseline /tmp/base/src]
@@ -33,16 +34,19 @@ from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import numba as nb
 import numpy as np
 from scipy.integrate import solve_ivp
 
+import bench_compile  # the paired cold-compile rounds (a sibling script)
 import liquidrotor as lr
 from liquidrotor.analyses.runup import initial_state
 from liquidrotor.model.kernels import first_order_dimensional
@@ -290,21 +294,21 @@ def _cold_once(method: str, src: str | None) -> tuple[float, float, float, float
 
 
 def print_compile(method: str, repeats: int = 3, baseline: str | None = None) -> None:
-    """Cold compile, medians of ``repeats`` runs (this tree and a baseline tree alternately)."""
-    runs: dict[str | None, list] = {None: [], baseline: []} if baseline else {None: []}
-    for _ in range(repeats):
-        for src in runs:
-            runs[src].append(_cold_once(method, src))
-    first, imp, wall, warm = np.median(np.array(runs[None]), axis=0)
-    spread = ", ".join(f"{r[0]:.1f}" for r in runs[None])
+    """Cold compile, medians of ``repeats`` runs; against a baseline tree in paired rounds."""
+    runs = [_cold_once(method, None) for _ in range(repeats)]
+    first, imp, wall, warm = np.median(np.array(runs), axis=0)
+    spread = ", ".join(f"{r[0]:.1f}" for r in runs)
     print(f"\n4. cold start ({method}): first run-up (its compile) in a fresh process with an "
           f"empty numba cache {first:.1f} s (median of {repeats}: {spread}; target < 15 s on 2 "
           f"cores); import liquidrotor {imp:.1f} s, the process in all {wall:.1f} s; the same "
           f"process again from the cache {warm:.1f} s")
     if baseline:
-        b = np.median(np.array(runs[baseline]), axis=0)[0]
-        print(f"   baseline tree {baseline}, alternately in the same minutes: {b:.1f} s "
-              f"({b / first:.2f}x this tree)")
+        ratios = [a / b for a, b in (bench_compile.one_round(Path(baseline).resolve(), "empty",
+                                                             k % 2 == 0)
+                                     for k in range(repeats))]  # fmt: skip
+        print(f"   against {baseline}, both started together (CPU, empty rotor): this / "
+              f"baseline {', '.join(f'{r:.3f}' for r in ratios)}, median "
+              f"{statistics.median(ratios):.3f}")
 
 
 def main() -> None:
@@ -317,7 +321,7 @@ def main() -> None:
     ap.add_argument("--skip-contact", action="store_true")
     ap.add_argument("--compile-repeats", type=int, default=3)
     ap.add_argument("--baseline", help="source tree (the folder holding liquidrotor/) whose cold "
-                    "compile is measured alternately with this one's")
+                    "compile is compared with this one's in pairs started together")
     args = ap.parse_args()
     if not args.skip_compile:
         print_compile(args.method, args.compile_repeats, args.baseline)

@@ -10,6 +10,11 @@ three quarters of the run time (measured with perf, docs/decisions.md).
 pointer: numba's increments and decrements on them test a null pointer and return. It is
 safe for records owned by the caller for the duration of the compiled call (arguments passed
 from Python are); a borrowed array must not be returned to Python or outlive its owner.
+
+Since session 12 the loop itself is compiled without reference counting (``_nrt=False``,
+:func:`~.driver.engine_for`); the borrowed views still spare the atomic updates in the
+out-of-line callees that count (``dense_eval``, the bearing kernels' data, the profile's
+bisection).
 """
 
 from __future__ import annotations
